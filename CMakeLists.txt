@@ -1,0 +1,87 @@
+cmake_minimum_required(VERSION 3.22)
+project(wbp VERSION 0.1.0 LANGUAGES CXX)
+
+# ---- Options ------------------------------------------------------------------------------------
+option(WBP_WITH_NLOPT "Build the NLopt SLSQP solver backend" ON)
+option(WBP_WITH_CERES "Build the Ceres feasibility solver backend" ON)
+option(WBP_WITH_IPOPT "Build the IPOPT solver backend" ON)
+option(WBP_BUILD_TESTS "Build the test suite" ON)
+option(WBP_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(WBP_CHECK_NO_MALLOC
+       "Define EIGEN_RUNTIME_NO_MALLOC so tests can prove hot paths do not allocate" OFF)
+option(WBP_WERROR "Treat warnings in wbp's own code as errors" ON)
+option(BUILD_SHARED_LIBS "Build wbp's libraries as shared libraries (needed for plugins)" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+if(NOT DEFINED CMAKE_INSTALL_RPATH)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
+include(CMakePackageConfigHelpers)
+find_package(PkgConfig REQUIRED)
+
+# ---- Dependencies (Debian 12 packages only; see ../shared/docs/STACK.md) -------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED CONFIG)
+find_package(tinyxml2 REQUIRED CONFIG)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fcl 0.7 REQUIRED CONFIG)
+find_package(assimp REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+if(WBP_WITH_NLOPT)
+  find_package(NLopt 2.7 REQUIRED CONFIG)
+endif()
+if(WBP_WITH_CERES)
+  find_package(Ceres 2.1 REQUIRED CONFIG)
+endif()
+if(WBP_WITH_IPOPT)
+  pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+endif()
+
+# ---- Compile flags for wbp's own code -----------------------------------------------------------
+add_library(wbp_options INTERFACE)
+add_library(wbp::options ALIAS wbp_options)
+target_compile_options(wbp_options INTERFACE
+  $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wno-unused-parameter>
+  $<BUILD_INTERFACE:$<$<BOOL:${WBP_WERROR}>:-Werror>>)
+if(WBP_CHECK_NO_MALLOC)
+  # Only installs Eigen's allocation check; allocation stays allowed unless a test fences a call.
+  target_compile_definitions(wbp_options INTERFACE EIGEN_RUNTIME_NO_MALLOC WBP_CHECK_NO_MALLOC)
+endif()
+install(TARGETS wbp_options EXPORT wbpTargets)
+
+set(WBP_INCLUDE_INSTALL_DIR ${CMAKE_INSTALL_INCLUDEDIR}/wbp)
+
+# ---- Libraries and tools ------------------------------------------------------------------------
+add_subdirectory(core)
+add_subdirectory(constraints)
+add_subdirectory(solvers)
+add_subdirectory(tools)
+
+if(WBP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(WBP_BUILD_BENCH)
+  find_package(benchmark REQUIRED CONFIG)
+  add_subdirectory(bench)
+endif()
+
+# ---- Package config: find_package(wbp) -> wbp::core, wbp::constraints, wbp::solvers -------------
+install(EXPORT wbpTargets NAMESPACE wbp:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wbp)
+configure_package_config_file(cmake/wbpConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/wbpConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wbp)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/wbpConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/wbpConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/wbpConfigVersion.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wbp)

@@ -1,0 +1,1 @@
+# wbp::constraints — the constraint plugins and their registry (see README.md).

@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// Kinematics algorithms on a `Model`, writing into a `KinematicsData`. Free functions in the
+/// style `Algorithm(model, data, q, ...)`; none allocates. q and v follow the conventions of
+/// core/model/model.h. Derivatives "with respect to q" are taken along the configuration
+/// tangent: column i is d f(q (+) e_i t)/dt at t = 0, with the same (+) as Integrate, so they
+/// equal velocity Jacobians. `ConfigurationTangentMap` turns them into derivatives with respect
+/// to the raw coordinates of q (including the 4 quaternion coefficients).
+///
+/// Design for second order: all derivatives come from the world-frame joint axes S_W and the
+/// identity dS_i/dq_j = S_j x S_i (j an ancestor dof of i); second-order terms of FK, CoM and
+/// A(q) v are built from the same identity (see docs/kinematics.md).
+
+#include <Eigen/Core>
+
+#include "core/kinematics/kinematics_data.h"
+#include "core/model/model.h"
+
+namespace wbp {
+
+/// Fills X_WB, X_WF and S_W for configuration q (size nq; the base quaternion is normalised
+/// internally, so results depend on q only through q/|q| for the quaternion).
+/// @pre q.size() == model.nq.
+void ForwardKinematics(const Model& model, KinematicsData& data,
+                       const Eigen::Ref<const Eigen::VectorXd>& q);
+
+/// Which axes a frame Jacobian is expressed in.
+enum class JacobianFrame {
+  kWorld,           ///< World axes, linear part = velocity of the frame origin.
+  kLocal,           ///< Frame F's own axes, linear part = velocity of the frame origin.
+};
+
+/// Jacobian of frame F (6 x nv, rows [angular; linear]) such that [w; v] = J v, where w is F's
+/// angular velocity and v its origin's velocity, both in the axes of `frame`.
+/// @pre ForwardKinematics was called. @pre J is 6 x nv.
+void FrameJacobian(const Model& model, const KinematicsData& data, int frame_index,
+                   JacobianFrame frame, Eigen::Ref<Matrix6Xd> J);
+
+/// Jacobian (3 x nv) of the world position of point P, fixed on frame F at p_FP (m).
+/// @pre ForwardKinematics was called. @pre J is 3 x nv.
+void PointJacobian(const Model& model, const KinematicsData& data, int frame_index,
+                   const Eigen::Vector3d& p_FP, Eigen::Ref<Eigen::Matrix3Xd> J);
+
+/// Fills p_WCm and J_com. @pre ForwardKinematics was called.
+void CenterOfMass(const Model& model, KinematicsData& data);
+
+/// Fills A (centroidal momentum matrix, Orin et al.) and also p_WCm/J_com.
+/// @pre ForwardKinematics was called.
+void CentroidalMomentumMatrix(const Model& model, KinematicsData& data);
+
+/// Fills A, p_WCm, J_com, h = A(q) v and dh_dq (exact, analytic).
+/// @pre ForwardKinematics was called. @pre v.size() == model.nv.
+void CentroidalMomentumDerivatives(const Model& model, KinematicsData& data,
+                                   const Eigen::Ref<const Eigen::VectorXd>& v);
+
+}  // namespace wbp

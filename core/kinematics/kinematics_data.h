@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// The preallocated workspace of the kinematics algorithms (Pinocchio-style Model/Data split).
+/// One `KinematicsData` per thread (or per trajectory knot); the `Model` is shared and const.
+/// Every field is sized by the constructor: the algorithms in kinematics.h never allocate.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "core/model/model.h"
+
+namespace wbp {
+
+/// 6 x nv matrix whose columns are spatial vectors [angular (3); linear (3)].
+using Matrix6Xd = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+/// Results and intermediates of the kinematics algorithms, valid for the q (and v) of the last
+/// call. Which fields an algorithm fills is stated on the algorithm.
+struct KinematicsData {
+  explicit KinematicsData(const Model& model);
+
+  /// Pose of each body frame B in world W (after ForwardKinematics).
+  std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> X_WB;
+  /// Pose of each frame F in world W, indexed like Model::frames (after ForwardKinematics).
+  std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> X_WF;
+  /// Column i: the spatial axis of velocity coordinate i in world coordinates, Plücker
+  /// [angular; linear] about the world origin, so the twist of body b is the sum of the columns
+  /// of its ancestors' dofs times v (after ForwardKinematics).
+  Matrix6Xd S_W;
+  /// For each velocity coordinate: the index of the body whose joint owns it.
+  std::vector<int> dof_body;
+  /// For each body: true for body j if j is b or one of its ancestors (row b, column j),
+  /// derived from the model at construction.
+  std::vector<std::vector<bool>> is_ancestor_or_self;
+
+  /// Centre of mass in world (m) and its Jacobian d p_WCm / d v (3 x nv) (after CenterOfMass).
+  Eigen::Vector3d p_WCm = Eigen::Vector3d::Zero();
+  Eigen::Matrix3Xd J_com;
+
+  /// Centroidal momentum matrix (6 x nv): rows [linear momentum; angular momentum about the CoM],
+  /// world axes, kg m/s and kg m^2/s per unit v (after CentroidalMomentumMatrix).
+  Matrix6Xd A;
+  /// Centroidal momentum h = A(q) v, [linear; angular about CoM], world axes (after
+  /// CentroidalMomentumDerivatives).
+  Vector6d h = Vector6d::Zero();
+  /// d h / d q along the configuration tangent (6 x nv): column i is the derivative of
+  /// A(q (+) e_i t) v at t = 0, v held fixed (after CentroidalMomentumDerivatives).
+  Matrix6Xd dh_dq;
+
+  /// Scratch space for the algorithms (sized at construction).
+  Matrix6Xd scratch6;
+  std::vector<Eigen::Matrix<double, 6, 6>, Eigen::aligned_allocator<Eigen::Matrix<double, 6, 6>>>
+      body_inertia_W;  ///< Spatial inertia of each body about the world origin, world axes.
+  std::vector<Eigen::Matrix<double, 6, 6>, Eigen::aligned_allocator<Eigen::Matrix<double, 6, 6>>>
+      subtree_inertia_W;  ///< Composite inertia of each body's subtree, about world origin.
+};
+
+}  // namespace wbp

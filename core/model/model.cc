@@ -1,0 +1,150 @@
+#include "core/model/model.h"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+namespace wbp {
+namespace {
+
+// Edit distance, used only to suggest names in error messages.
+int EditDistance(const std::string& a, const std::string& b) {
+  std::vector<int> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    int diagonal = row[0];
+    row[0] = static_cast<int>(i);
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const int up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::optional<int> Model::FindFrame(const std::string& frame_name) const {
+  for (int i = 0; i < num_frames(); ++i) {
+    if (frames[i].name == frame_name) return i;
+  }
+  return std::nullopt;
+}
+
+int Model::GetFrame(const std::string& frame_name) const {
+  if (auto index = FindFrame(frame_name)) return *index;
+  std::vector<std::pair<int, std::string>> candidates;
+  for (const Frame& frame : frames) {
+    candidates.emplace_back(EditDistance(frame_name, frame.name), frame.name);
+  }
+  std::sort(candidates.begin(), candidates.end());
+  std::ostringstream message;
+  message << "model '" << name << "' has no frame or body named '" << frame_name << "'";
+  if (!candidates.empty()) {
+    message << "; closest names:";
+    for (size_t i = 0; i < std::min<size_t>(3, candidates.size()); ++i) {
+      message << (i ? ", '" : " '") << candidates[i].second << "'";
+    }
+  }
+  throw std::invalid_argument(message.str());
+}
+
+std::optional<int> Model::FindJoint(const std::string& joint_name) const {
+  for (int i = 0; i < num_bodies(); ++i) {
+    const Body& body = bodies[i];
+    if ((body.joint_type == JointType::kRevolute || body.joint_type == JointType::kPrismatic) &&
+        body.joint_name == joint_name) {
+      return i;
+    }
+  }
+  return std::nullopt;
+}
+
+Eigen::VectorXd Model::NeutralConfiguration() const {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(nq);
+  for (const Body& body : bodies) {
+    if (body.joint_type == JointType::kFloating) {
+      q[body.idx_q + 3] = 1.0;  // quaternion w
+    } else if (body.idx_q >= 0) {
+      q[body.idx_q] = std::clamp(0.0, body.limits.lower, body.limits.upper);
+    }
+  }
+  return q;
+}
+
+void Model::AddFrame(const std::string& frame_name, int body_index,
+                     const Eigen::Isometry3d& X_BF) {
+  if (body_index < 0 || body_index >= num_bodies()) {
+    throw std::invalid_argument("cannot add frame '" + frame_name + "': body index " +
+                                std::to_string(body_index) + " out of range");
+  }
+  if (FindFrame(frame_name)) {
+    throw std::invalid_argument("cannot add frame '" + frame_name +
+                                "': model already has a frame with that name");
+  }
+  frames.push_back(Frame{frame_name, body_index, X_BF, Frame::Kind::kUser});
+}
+
+void Model::Finalize() {
+  nq = 0;
+  nv = 0;
+  q_names.clear();
+  v_names.clear();
+  total_mass = 0.0;
+  floating_base = !bodies.empty() && bodies[0].joint_type == JointType::kFloating;
+  for (int i = 0; i < num_bodies(); ++i) {
+    Body& body = bodies[i];
+    if (body.parent >= i) {
+      throw std::invalid_argument("model '" + name + "': body '" + body.name +
+                                  "' precedes its parent");
+    }
+    if (i > 0 && body.parent < 0) {
+      throw std::invalid_argument("model '" + name + "': body '" + body.name +
+                                  "' is a second root; a model has exactly one root");
+    }
+    if (body.joint_type == JointType::kFloating && i != 0) {
+      throw std::invalid_argument("model '" + name + "': only the root may float");
+    }
+    switch (body.joint_type) {
+      case JointType::kFloating:
+        body.idx_q = nq;
+        body.idx_v = nv;
+        nq += 7;
+        nv += 6;
+        for (const char* s : {"base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy",
+                              "base_qz"}) {
+          q_names.emplace_back(s);
+        }
+        for (const char* s : {"base_wx", "base_wy", "base_wz", "base_vx", "base_vy", "base_vz"}) {
+          v_names.emplace_back(s);
+        }
+        break;
+      case JointType::kRevolute:
+      case JointType::kPrismatic:
+        body.idx_q = nq++;
+        body.idx_v = nv++;
+        q_names.push_back(body.joint_name);
+        v_names.push_back(body.joint_name);
+        break;
+      case JointType::kFixed:
+        body.idx_q = -1;
+        body.idx_v = -1;
+        break;
+    }
+    const bool welded_root = i == 0 && body.joint_type == JointType::kFixed;
+    if (!welded_root) total_mass += body.inertia.mass;
+  }
+  // Body frames come first, in body order; keep any other frames after them.
+  std::vector<Frame> others;
+  for (const Frame& frame : frames) {
+    if (frame.kind != Frame::Kind::kBody) others.push_back(frame);
+  }
+  frames.clear();
+  for (int i = 0; i < num_bodies(); ++i) {
+    frames.push_back(Frame{bodies[i].name, i, Eigen::Isometry3d::Identity(), Frame::Kind::kBody});
+  }
+  frames.insert(frames.end(), others.begin(), others.end());
+}
+
+}  // namespace wbp

@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// A named block of decision variables with bounds and an initial value.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace wbp {
+
+/// Handle of a variable block inside one `Problem` (its index, in order of addition).
+using BlockId = int;
+
+/// A named block of decision variables: bounds (+-infinity for free) and initial values, all
+/// of size `size()`. Offsets in `unit_quaternions` mark 4-vectors (w, x, y, z) inside the block
+/// that are unit quaternions: derivative checkers perturb them on the sphere and manifold-aware
+/// solvers (Ceres) keep them unit; the problem builder adds the |q| = 1 constraint for others.
+struct VariableBlock {
+  std::string name;
+  Eigen::VectorXd lower;
+  Eigen::VectorXd upper;
+  Eigen::VectorXd initial;
+  std::vector<int> unit_quaternions;
+
+  int size() const { return static_cast<int>(initial.size()); }
+
+  /// A block of `size` unbounded variables starting at `initial` (zeros if empty).
+  static VariableBlock Free(std::string name, int size,
+                            const Eigen::VectorXd& initial = Eigen::VectorXd());
+  /// A block with the given bounds; initial values are clamped into them.
+  static VariableBlock Bounded(std::string name, const Eigen::VectorXd& lower,
+                               const Eigen::VectorXd& upper, const Eigen::VectorXd& initial);
+};
+
+}  // namespace wbp

@@ -1,0 +1,19 @@
+# Test suite: one gtest executable per unit. Tests that need ../shared/models find it through
+# WBP_SHARED_DIR and skip with a message where it is absent.
+set(WBP_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder (models, reference)")
+
+# wbp_add_test(NAME SOURCES ... LIBS ...): a gtest executable registered with ctest.
+function(wbp_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} wbp_options GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    WBP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WBP_SHARED_DIR="${WBP_SHARED_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+foreach(area model kinematics nlp solvers constraints tools)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
