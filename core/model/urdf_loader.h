@@ -1,0 +1,50 @@
+#pragma once
+/// @file
+/// Loading a `Model` from a URDF file: urdfdom for the standard elements plus our own reading of
+/// Drake's URDF dialect (top-level `<frame>` elements, `<capsule>` geometry, `<limit>` without
+/// effort or velocity, a default XML namespace on `<robot>`), and named frames from a frames
+/// YAML file. See docs/model.md for the conventions, the package search path and which problems
+/// are warnings and which are errors.
+
+#include <string>
+#include <vector>
+
+#include "core/model/model.h"
+
+namespace wbp {
+
+/// Options of LoadUrdfModel.
+struct UrdfLoadOptions {
+  /// true: the URDF root link gets a 6-dof floating joint; false: it is welded to world (arms).
+  bool floating_base = true;
+  /// Extra roots for `package://` URIs, searched before WBP_PACKAGE_PATH and ROS_PACKAGE_PATH.
+  std::vector<std::string> package_path;
+  /// Frames YAML file; "" = use "<urdf stem>.frames.yaml" beside the URDF if it exists.
+  std::string frames_file;
+  /// false: never read a frames file (not even the one named in `frames_file`).
+  bool load_frames_file = true;
+};
+
+/// Loads a URDF (urdfdom + our own reading of the Drake dialect). Warnings (degenerate
+/// inertias, ignored elements, unresolved meshes) are appended to *warnings, or printed to
+/// stderr as "wbp: warning: ..." if `warnings` is null.
+/// @throws std::runtime_error with "<file>: <element>: <what is wrong, what was expected>".
+Model LoadUrdfModel(const std::string& urdf_path, const UrdfLoadOptions& options = {},
+                    std::vector<std::string>* warnings = nullptr);
+
+/// Same as LoadUrdfModel for URDF text already in memory. `source_name` names it in messages;
+/// relative mesh paths and the package search fall back to `base_directory`. A frames file is
+/// read only if `options.frames_file` names one (there is no URDF path to derive it from).
+/// @throws std::runtime_error as LoadUrdfModel.
+Model LoadUrdfModelFromString(const std::string& xml, const std::string& source_name,
+                              const std::string& base_directory,
+                              const UrdfLoadOptions& options = {},
+                              std::vector<std::string>* warnings = nullptr);
+
+/// Reads a frames YAML file and adds its frames to the model (Frame::Kind::kUser). Format:
+/// `frames: [{name, parent, xyz (m, optional), rpy (rad, optional)}, ...]`; `parent` is a body,
+/// merged link or existing frame name, and xyz/rpy are in the parent frame.
+/// @throws std::runtime_error naming the file, the line and the field.
+void LoadFramesFile(const std::string& yaml_path, Model& model);
+
+}  // namespace wbp
