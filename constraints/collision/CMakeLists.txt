@@ -1,0 +1,1 @@
+# Collision avoidance (FCL, assimp for meshes): sources of wbp::constraints.
