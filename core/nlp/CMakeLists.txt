@@ -1,2 +1,2 @@
 # Sources of wbp::core's NLP part.
-target_sources(wbp_core PRIVATE variable_block.cc constraint_block.cc)
+target_sources(wbp_core PRIVATE variable_block.cc constraint_block.cc problem.cc)

@@ -77,7 +77,8 @@ class Problem {
   const std::vector<CostBinding>& costs() const;
 
   // ---- Evaluation at x (size num_variables()); @pre Finalize() was called. -----------------
-  /// Cost; writes the dense gradient (size num_variables()) if `gradient` is non-null.
+  /// Cost; writes the dense gradient (size num_variables()) if `gradient` is non-null (resized
+  /// if its size differs, which allocates: pass a correctly sized vector in hot loops).
   double EvaluateCost(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::VectorXd* gradient);
   /// g(x), size num_constraints().
   void EvaluateConstraints(const Eigen::Ref<const Eigen::VectorXd>& x,
@@ -97,7 +98,8 @@ class Problem {
                        const Eigen::Ref<const Eigen::VectorXd>& lambda,
                        Eigen::Ref<Eigen::VectorXd> values);
 
-  /// Worst violation of the constraint bounds and variable bounds at x (>= 0).
+  /// Worst violation of the constraint bounds and variable bounds at x (>= 0; +infinity if a
+  /// constraint value or x is NaN).
   double MaxViolation(const Eigen::Ref<const Eigen::VectorXd>& x);
 
  private:
