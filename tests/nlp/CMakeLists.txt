@@ -1,0 +1,7 @@
+# NLP layer tests and the shared test problems used by every solver backend's tests.
+add_library(wbp_nlp_hand_problem STATIC hand_problem.cc)
+target_link_libraries(wbp_nlp_hand_problem PUBLIC wbp_core PRIVATE wbp_options)
+
+wbp_add_test(nlp_problem_test SOURCES problem_test.cc LIBS wbp_nlp_hand_problem wbp_core)
+wbp_add_test(nlp_problem_no_malloc_test SOURCES problem_no_malloc_test.cc
+  LIBS wbp_nlp_hand_problem wbp_core)
