@@ -83,5 +83,8 @@ configure_package_config_file(cmake/wbpConfig.cmake.in ${CMAKE_CURRENT_BINARY_DI
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wbp)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/wbpConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
+# The bundled robot models (URDF + frames YAML + nominal state), in <prefix>/share/wbp/models.
+install(DIRECTORY models/quadruped models/humanoid
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/wbp/models)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/wbpConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/wbpConfigVersion.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wbp)
