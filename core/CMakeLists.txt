@@ -8,7 +8,8 @@ target_include_directories(wbp_core PUBLIC
   $<INSTALL_INTERFACE:${WBP_INCLUDE_INSTALL_DIR}>)
 target_link_libraries(wbp_core
   PUBLIC Eigen3::Eigen
-  PRIVATE $<BUILD_INTERFACE:wbp_options> urdfdom::urdfdom_model tinyxml2::tinyxml2 yaml-cpp)
+  PRIVATE $<BUILD_INTERFACE:wbp_options> urdfdom::urdfdom_model tinyxml2::tinyxml2 yaml-cpp
+          nlohmann_json::nlohmann_json)
 if(WBP_CHECK_NO_MALLOC)
   target_compile_definitions(wbp_core PUBLIC EIGEN_RUNTIME_NO_MALLOC WBP_CHECK_NO_MALLOC)
 endif()

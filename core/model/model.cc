@@ -73,8 +73,7 @@ Eigen::VectorXd Model::NeutralConfiguration() const {
   return q;
 }
 
-void Model::AddFrame(const std::string& frame_name, int body_index,
-                     const Eigen::Isometry3d& X_BF) {
+void Model::AddFrame(const std::string& frame_name, int body_index, const Eigen::Isometry3d& X_BF) {
   if (body_index < 0 || body_index >= num_bodies()) {
     throw std::invalid_argument("cannot add frame '" + frame_name + "': body index " +
                                 std::to_string(body_index) + " out of range");
@@ -112,8 +111,8 @@ void Model::Finalize() {
         body.idx_v = nv;
         nq += 7;
         nv += 6;
-        for (const char* s : {"base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy",
-                              "base_qz"}) {
+        for (const char* s :
+             {"base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz"}) {
           q_names.emplace_back(s);
         }
         for (const char* s : {"base_wx", "base_wy", "base_wz", "base_vx", "base_vy", "base_vz"}) {

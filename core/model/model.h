@@ -66,16 +66,16 @@ struct CollisionGeometry {
 
 /// A rigid body of the kinematic tree and the joint that connects it to its parent.
 struct Body {
-  std::string name;          ///< URDF link name of the body (the link that owns the joint).
-  int parent = -1;           ///< Parent body index; -1 for the root (attached to world).
-  std::string joint_name;    ///< URDF joint name; "" for the root.
+  std::string name;        ///< URDF link name of the body (the link that owns the joint).
+  int parent = -1;         ///< Parent body index; -1 for the root (attached to world).
+  std::string joint_name;  ///< URDF joint name; "" for the root.
   JointType joint_type = JointType::kFixed;
   Eigen::Isometry3d X_PB0 = Eigen::Isometry3d::Identity();  ///< Body frame in parent at q = 0.
   Eigen::Vector3d axis_B = Eigen::Vector3d::UnitZ();        ///< Unit joint axis, in B.
-  int idx_q = -1;            ///< First coordinate of this joint in q (-1 if none).
-  int idx_v = -1;            ///< First coordinate of this joint in v (-1 if none).
-  JointLimits limits;        ///< For 1-dof joints.
-  BodyInertia inertia;       ///< Includes all merged fixed-joint children.
+  int idx_q = -1;                             ///< First coordinate of this joint in q (-1 if none).
+  int idx_v = -1;                             ///< First coordinate of this joint in v (-1 if none).
+  JointLimits limits;                         ///< For 1-dof joints.
+  BodyInertia inertia;                        ///< Includes all merged fixed-joint children.
   std::vector<CollisionGeometry> collisions;  ///< Includes merged children's, moved into B.
 };
 
