@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <set>
 #include <stdexcept>
 #include <unordered_map>
@@ -611,6 +612,81 @@ double Problem::MaxViolation(const Eigen::Ref<const Eigen::VectorXd>& x) {
     accumulate(d.g_scratch[r], d.g_lower[r], d.g_upper[r]);
   for (int i = 0; i < d.num_variables; ++i) accumulate(x[i], d.x_lower[i], d.x_upper[i]);
   return worst;
+}
+
+}  // namespace wbp
+
+namespace wbp {
+
+std::string Problem::DescribeNonFinite(const Eigen::Ref<const Eigen::VectorXd>& x) {
+  Impl& d = *impl_;
+  d.CheckReady("DescribeNonFinite", x.size());
+  for (int i = 0; i < d.num_variables; ++i)
+    if (!std::isfinite(x[i]))
+      return "variable " + Quote(variable_name(i)) + " is " + std::to_string(x[i]);
+  d.UpdateShared(x.data());
+  auto describe = [](double value) { return std::isnan(value) ? "nan" : "infinite"; };
+  for (size_t c = 0; c < d.costs.size(); ++c) {
+    const BindingData& data = d.cost_data[c];
+    const std::string term = "cost " + Quote(d.costs[c].cost->name());
+    Eigen::VectorXd gradient = Eigen::VectorXd::Zero(d.gradient_term_values.size());
+    const BlockOutputs outputs(gradient.data() + data.first_start, data.first_offsets.data(),
+                               data.first_sizes.data(),
+                               static_cast<int>(data.first_offsets.size()));
+    const BlockValues values = MakeValues(x.data(), data);
+    const double value = d.costs[c].cost->Evaluate(values, &outputs);
+    if (!std::isfinite(value)) return term + ": value is " + describe(value);
+    for (size_t b = 0; b < data.x_offsets.size(); ++b)
+      for (int i = 0; i < data.x_sizes[b]; ++i) {
+        const double entry = outputs[static_cast<int>(b)][i];
+        if (!std::isfinite(entry))
+          return term + ": gradient entry for " + Quote(variable_name(data.x_offsets[b] + i)) +
+                 " is " + describe(entry);
+      }
+    if (data.has_hessian) {
+      Eigen::VectorXd hessian = Eigen::VectorXd::Zero(d.hessian_term_values.size());
+      const BlockOutputs hessian_outputs(hessian.data() + data.hessian_start,
+                                         data.hessian_offsets.data(), data.hessian_sizes.data(),
+                                         static_cast<int>(data.hessian_offsets.size()));
+      d.costs[c].cost->EvaluateHessian(values, 1.0, hessian_outputs);
+      for (int k = 0; k < hessian.size(); ++k)
+        if (!std::isfinite(hessian[k])) return term + ": Hessian is " + describe(hessian[k]);
+    }
+  }
+  Eigen::VectorXd jacobian = Eigen::VectorXd::Zero(static_cast<int>(d.jacobian_rows.size()));
+  for (size_t c = 0; c < d.constraints.size(); ++c) {
+    const BindingData& data = d.constraint_data[c];
+    const ConstraintBlock& constraint = *d.constraints[c].constraint;
+    const std::string term = "constraint " + Quote(constraint.name());
+    const int first_row = d.constraints[c].first_row;
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(data.num_rows);
+    const BlockOutputs outputs(jacobian.data() + data.first_start, data.first_offsets.data(),
+                               data.first_sizes.data(),
+                               static_cast<int>(data.first_offsets.size()));
+    const BlockValues values = MakeValues(x.data(), data);
+    constraint.Evaluate(values, g, &outputs);
+    for (int r = 0; r < data.num_rows; ++r)
+      if (!std::isfinite(g[r]))
+        return term + " row " + Quote(constraint.row_name(r)) + ": value is " + describe(g[r]);
+    const int end = data.first_start + static_cast<int>(std::accumulate(data.first_sizes.begin(),
+                                                                        data.first_sizes.end(), 0));
+    for (int k = data.first_start; k < end; ++k)
+      if (!std::isfinite(jacobian[k]))
+        return term + " row " + Quote(constraint.row_name(d.jacobian_rows[k] - first_row)) +
+               ": Jacobian entry for " + Quote(variable_name(d.jacobian_cols[k])) + " is " +
+               describe(jacobian[k]);
+    if (data.has_hessian) {
+      Eigen::VectorXd hessian = Eigen::VectorXd::Zero(d.hessian_term_values.size());
+      const BlockOutputs hessian_outputs(hessian.data() + data.hessian_start,
+                                         data.hessian_offsets.data(), data.hessian_sizes.data(),
+                                         static_cast<int>(data.hessian_offsets.size()));
+      constraint.EvaluateHessian(values, Eigen::VectorXd::Ones(data.num_rows), hessian_outputs);
+      for (int k = 0; k < hessian.size(); ++k)
+        if (!std::isfinite(hessian[k]))
+          return term + ": Hessian (all multipliers 1) is " + describe(hessian[k]);
+    }
+  }
+  return "";
 }
 
 }  // namespace wbp

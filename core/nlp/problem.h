@@ -98,6 +98,12 @@ class Problem {
                        const Eigen::Ref<const Eigen::VectorXd>& lambda,
                        Eigen::Ref<Eigen::VectorXd> values);
 
+  /// Evaluates every term on its own at x and describes the first whose value or first
+  /// derivatives (or Hessian, if it provides one) are not finite, naming the term, the row and
+  /// the variable, e.g. "constraint 'sqrt_domain' row 'sqrt_domain[0]': value is nan".
+  /// Returns "" if everything is finite. Allocates: meant for error messages, not hot loops.
+  std::string DescribeNonFinite(const Eigen::Ref<const Eigen::VectorXd>& x);
+
   /// Worst violation of the constraint bounds and variable bounds at x (>= 0; +infinity if a
   /// constraint value or x is NaN).
   double MaxViolation(const Eigen::Ref<const Eigen::VectorXd>& x);

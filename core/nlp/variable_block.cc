@@ -15,8 +15,7 @@ VariableBlock VariableBlock::Free(std::string name, int size, const Eigen::Vecto
 }
 
 VariableBlock VariableBlock::Bounded(std::string name, const Eigen::VectorXd& lower,
-                                     const Eigen::VectorXd& upper,
-                                     const Eigen::VectorXd& initial) {
+                                     const Eigen::VectorXd& upper, const Eigen::VectorXd& initial) {
   VariableBlock block;
   block.name = std::move(name);
   block.lower = lower;
