@@ -1,5 +1,6 @@
 #include "core/nlp/derivative_checker.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
