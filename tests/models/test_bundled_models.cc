@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <optional>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -30,11 +31,14 @@ struct BundledModelSpec {
   int nq;
   int nv;
   int num_bodies;
-  double min_mass;  ///< kg
-  double max_mass;  ///< kg
+  double min_mass;                         ///< kg
+  double max_mass;                         ///< kg
   std::vector<std::string> frames;         ///< Frames that must exist.
   std::vector<std::string> ground_frames;  ///< Frames on z = 0 in the nominal state.
 };
+
+/// Names the parameter in gtest's messages (instead of a byte dump).
+void PrintTo(const BundledModelSpec& spec, std::ostream* os) { *os << spec.name; }
 
 std::vector<std::string> QuadrupedLegs() {
   return {"front_left", "front_right", "hind_left", "hind_right"};
@@ -189,8 +193,8 @@ TEST_P(BundledModelTest, InertiasArePositiveDefiniteWithTriangleInequality) {
     const Eigen::Vector3d moments = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
     EXPECT_GT(moments.minCoeff(), 0.0) << body.name << " moments " << moments.transpose();
     // Eigenvalues are sorted ascending: the binding inequality is I0 + I1 >= I2.
-    EXPECT_GE(moments[0] + moments[1], moments[2]) << body.name << " moments "
-                                                    << moments.transpose();
+    EXPECT_GE(moments[0] + moments[1], moments[2])
+        << body.name << " moments " << moments.transpose();
   }
 }
 
@@ -229,8 +233,7 @@ TEST_P(BundledModelTest, NominalStateStandsOnTheGroundWithCenterOfMassOverSuppor
   const std::vector<Eigen::Vector2d> hull = ConvexHull(support);
   ASSERT_GE(hull.size(), 3u);
   // At least 1 cm inside the support polygon: a physical margin, not a numerical one.
-  EXPECT_GT(DistanceInside(hull, data.p_WCm.head<2>()), 0.01)
-      << "CoM " << data.p_WCm.transpose();
+  EXPECT_GT(DistanceInside(hull, data.p_WCm.head<2>()), 0.01) << "CoM " << data.p_WCm.transpose();
   // Left-right symmetric models in a symmetric posture: the CoM is on the sagittal plane.
   EXPECT_NEAR(data.p_WCm.y(), 0.0, 1e-9);
   EXPECT_GT(data.p_WCm.z(), 0.0);
@@ -238,16 +241,15 @@ TEST_P(BundledModelTest, NominalStateStandsOnTheGroundWithCenterOfMassOverSuppor
 
 INSTANTIATE_TEST_SUITE_P(Models, BundledModelTest,
                          ::testing::Values(QuadrupedSpec(), HumanoidSpec()),
-                         [](const ::testing::TestParamInfo<BundledModelSpec>& info) {
-                           return info.param.name;
+                         [](const ::testing::TestParamInfo<BundledModelSpec>& param_info) {
+                           return param_info.param.name;
                          });
 
 TEST(BundledHumanoid, SolesAreFlatAndCameraLooksForwardInNominalState) {
   const BundledModelSpec spec = HumanoidSpec();
   std::vector<std::string> warnings;
   const Model model = LoadUrdfModel(SourcePath(spec.urdf), UrdfLoadOptions{}, &warnings);
-  const RobotState state =
-      ParseRobotStateJson(model, ReadFile(SourcePath(spec.state)), spec.state);
+  const RobotState state = ParseRobotStateJson(model, ReadFile(SourcePath(spec.state)), spec.state);
   KinematicsData data(model);
   ForwardKinematics(model, data, state.q);
   for (const char* sole : {"l_foot_sole", "r_foot_sole"}) {
@@ -271,13 +273,12 @@ TEST(BundledHumanoid, SolesAreFlatAndCameraLooksForwardInNominalState) {
 }
 
 TEST(BundledHumanoid, HasAtlasJointNames) {
-  const Model model =
-      LoadUrdfModel(SourcePath(HumanoidSpec().urdf), UrdfLoadOptions{}, nullptr);
+  const Model model = LoadUrdfModel(SourcePath(HumanoidSpec().urdf), UrdfLoadOptions{}, nullptr);
   std::vector<std::string> joints = {"back_bkz", "back_bky", "back_bkx", "neck_ry"};
   for (const char* side : {"l", "r"}) {
-    for (const char* j : {"leg_hpz", "leg_hpx", "leg_hpy", "leg_kny", "leg_aky", "leg_akx",
-                          "arm_shz", "arm_shx", "arm_ely", "arm_elx", "arm_wry", "arm_wrx",
-                          "arm_wry2"}) {
+    for (const char* j :
+         {"leg_hpz", "leg_hpx", "leg_hpy", "leg_kny", "leg_aky", "leg_akx", "arm_shz", "arm_shx",
+          "arm_ely", "arm_elx", "arm_wry", "arm_wrx", "arm_wry2"}) {
       joints.push_back(std::string(side) + "_" + j);
     }
   }
@@ -288,8 +289,7 @@ TEST(BundledHumanoid, HasAtlasJointNames) {
 }
 
 TEST(BundledQuadruped, FeetAreSpheresAndContactsAtTheirBottom) {
-  const Model model =
-      LoadUrdfModel(SourcePath(QuadrupedSpec().urdf), UrdfLoadOptions{}, nullptr);
+  const Model model = LoadUrdfModel(SourcePath(QuadrupedSpec().urdf), UrdfLoadOptions{}, nullptr);
   for (const std::string& leg : QuadrupedLegs()) {
     const Frame& foot = model.frames[model.GetFrame(leg + "_foot")];
     const Frame& contact = model.frames[model.GetFrame(leg + "_foot_contact")];
