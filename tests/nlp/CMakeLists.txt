@@ -5,3 +5,8 @@ target_link_libraries(wbp_nlp_hand_problem PUBLIC wbp_core PRIVATE wbp_options)
 wbp_add_test(nlp_problem_test SOURCES problem_test.cc LIBS wbp_nlp_hand_problem wbp_core)
 wbp_add_test(nlp_problem_no_malloc_test SOURCES problem_no_malloc_test.cc
   LIBS wbp_nlp_hand_problem wbp_core)
+
+# The shared test problems (published optima, exact derivatives), linked by tests/solvers and
+# bench/solvers.
+add_library(wbp_test_problems STATIC test_problems.cc)
+target_link_libraries(wbp_test_problems PUBLIC wbp_core PRIVATE wbp_options)
