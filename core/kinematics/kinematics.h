@@ -26,8 +26,8 @@ void ForwardKinematics(const Model& model, KinematicsData& data,
 
 /// Which axes a frame Jacobian is expressed in.
 enum class JacobianFrame {
-  kWorld,           ///< World axes, linear part = velocity of the frame origin.
-  kLocal,           ///< Frame F's own axes, linear part = velocity of the frame origin.
+  kWorld,  ///< World axes, linear part = velocity of the frame origin.
+  kLocal,  ///< Frame F's own axes, linear part = velocity of the frame origin.
 };
 
 /// Jacobian of frame F (6 x nv, rows [angular; linear]) such that [w; v] = J v, where w is F's

@@ -16,6 +16,20 @@ namespace wbp {
 using Matrix6Xd = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
+/// Number of velocity coordinates of a body's joint: 6 floating, 1 revolute or prismatic, 0 fixed.
+inline int NumJointDofs(const Body& body) {
+  switch (body.joint_type) {
+    case JointType::kFloating:
+      return 6;
+    case JointType::kRevolute:
+    case JointType::kPrismatic:
+      return 1;
+    case JointType::kFixed:
+      return 0;
+  }
+  return 0;
+}
+
 /// Results and intermediates of the kinematics algorithms, valid for the q (and v) of the last
 /// call. Which fields an algorithm fills is stated on the algorithm.
 struct KinematicsData {
@@ -49,12 +63,27 @@ struct KinematicsData {
   /// A(q (+) e_i t) v at t = 0, v held fixed (after CentroidalMomentumDerivatives).
   Matrix6Xd dh_dq;
 
+  /// Spatial velocity of each body, world axes, Plücker [angular; linear] about the world origin
+  /// (after CentroidalMomentumDerivatives).
+  Matrix6Xd V_W;
+  /// Centre of mass of each body in world (m) (after CenterOfMass or CentroidalMomentumMatrix).
+  Eigen::Matrix3Xd p_WBcm;
+  /// Mass (kg) and first mass moment sum m p_WBcm (kg m) of each body's subtree, world axes
+  /// (after CenterOfMass or CentroidalMomentumMatrix). A welded root counts as massless.
+  Eigen::VectorXd subtree_mass;
+  Eigen::Matrix3Xd subtree_first_moment_W;
+  /// Spatial momentum [angular about world origin; linear] of each body's subtree, world axes
+  /// (after CentroidalMomentumDerivatives).
+  Matrix6Xd subtree_momentum_W;
+
   /// Scratch space for the algorithms (sized at construction).
   Matrix6Xd scratch6;
   std::vector<Eigen::Matrix<double, 6, 6>, Eigen::aligned_allocator<Eigen::Matrix<double, 6, 6>>>
-      body_inertia_W;  ///< Spatial inertia of each body about the world origin, world axes.
+      body_inertia_W;  ///< Spatial inertia of each body about the world origin, world axes
+                       ///< (6 x 6 mapping [w; v_O] to [angular momentum about O; linear]).
   std::vector<Eigen::Matrix<double, 6, 6>, Eigen::aligned_allocator<Eigen::Matrix<double, 6, 6>>>
-      subtree_inertia_W;  ///< Composite inertia of each body's subtree, about world origin.
+      subtree_inertia_W;  ///< Composite inertia of each body's subtree, about world origin
+                          ///< (both after CentroidalMomentumMatrix; a welded root is massless).
 };
 
 }  // namespace wbp

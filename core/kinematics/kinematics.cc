@@ -1,0 +1,251 @@
+#include "core/kinematics/kinematics.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "core/kinematics/spatial_algebra.h"
+
+namespace wbp {
+namespace {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+// Size checks are cheap next to the algorithms; they turn a caller's mistake into a message.
+void CheckData(const Model& model, const KinematicsData& data, const char* algorithm) {
+  if (static_cast<int>(data.X_WB.size()) != model.num_bodies() ||
+      static_cast<int>(data.X_WF.size()) != model.num_frames() || data.S_W.cols() != model.nv) {
+    throw std::invalid_argument(std::string(algorithm) +
+                                ": KinematicsData was not built for model '" + model.name +
+                                "' (sizes differ)");
+  }
+}
+
+void CheckFrame(const Model& model, int frame_index, const char* algorithm) {
+  if (frame_index < 0 || frame_index >= model.num_frames()) {
+    throw std::invalid_argument(std::string(algorithm) + ": frame index " +
+                                std::to_string(frame_index) + " out of range [0, " +
+                                std::to_string(model.num_frames()) + ") for model '" + model.name +
+                                "'");
+  }
+}
+
+void CheckColumns(const Model& model, Eigen::Index cols, const char* algorithm) {
+  if (cols != model.nv) {
+    throw std::invalid_argument(std::string(algorithm) + ": output has " + std::to_string(cols) +
+                                " columns, expected nv = " + std::to_string(model.nv));
+  }
+}
+
+// A welded (fixed-base) root never moves: it is left out of mass, CoM and momentum.
+double MovingMass(const Model& model, int b) {
+  return (b == 0 && model.bodies[0].joint_type == JointType::kFixed) ? 0.0
+                                                                     : model.bodies[b].inertia.mass;
+}
+
+// Fills p_WBcm, subtree_mass, subtree_first_moment_W and p_WCm.
+void ComputeSubtreeMasses(const Model& model, KinematicsData& data) {
+  const int n = model.num_bodies();
+  for (int b = 0; b < n; ++b) {
+    const double m = MovingMass(model, b);
+    data.p_WBcm.col(b) = data.X_WB[b] * model.bodies[b].inertia.p_BBcm;
+    data.subtree_mass[b] = m;
+    data.subtree_first_moment_W.col(b) = m * data.p_WBcm.col(b);
+  }
+  for (int b = n - 1; b > 0; --b) {
+    const int p = model.bodies[b].parent;
+    data.subtree_mass[p] += data.subtree_mass[b];
+    data.subtree_first_moment_W.col(p) += data.subtree_first_moment_W.col(b);
+  }
+  const double total = n > 0 ? data.subtree_mass[0] : 0.0;
+  data.p_WCm = total > 0.0 ? Eigen::Vector3d(data.subtree_first_moment_W.col(0) / total)
+                           : Eigen::Vector3d::Zero();
+}
+
+double InverseOrZero(double x) { return x > 0.0 ? 1.0 / x : 0.0; }
+
+}  // namespace
+
+void ForwardKinematics(const Model& model, KinematicsData& data,
+                       const Eigen::Ref<const Eigen::VectorXd>& q) {
+  CheckData(model, data, "ForwardKinematics");
+  if (q.size() != model.nq) {
+    throw std::invalid_argument("ForwardKinematics: q has size " + std::to_string(q.size()) +
+                                ", expected nq = " + std::to_string(model.nq) + " for model '" +
+                                model.name + "'");
+  }
+  for (int b = 0; b < model.num_bodies(); ++b) {
+    const Body& body = model.bodies[b];
+    Eigen::Isometry3d& X_WB = data.X_WB[b];
+    // X_WJ: the joint frame before the joint's motion (parent pose times X_PB0).
+    Eigen::Isometry3d X_WJ = body.X_PB0;
+    if (body.parent >= 0) X_WJ = data.X_WB[body.parent] * body.X_PB0;
+    switch (body.joint_type) {
+      case JointType::kFloating: {
+        const Eigen::Quaterniond quat(q[body.idx_q + 3], q[body.idx_q + 4], q[body.idx_q + 5],
+                                      q[body.idx_q + 6]);
+        X_WB.linear() = quat.normalized().toRotationMatrix();
+        X_WB.translation() = q.segment<3>(body.idx_q);
+        const Eigen::Matrix3d& R = X_WB.linear();
+        const Eigen::Vector3d& p = X_WB.translation();
+        for (int k = 0; k < 3; ++k) {
+          // Body-fixed columns Ad_{X_WB} e_k: rotation about the base origin, then translation.
+          const Eigen::Vector3d axis = R.col(k);
+          data.S_W.col(body.idx_v + k) << axis, p.cross(axis);
+          data.S_W.col(body.idx_v + 3 + k) << Eigen::Vector3d::Zero(), axis;
+        }
+        break;
+      }
+      case JointType::kRevolute: {
+        X_WB.linear().noalias() =
+            X_WJ.linear() * Eigen::AngleAxisd(q[body.idx_q], body.axis_B).toRotationMatrix();
+        X_WB.translation() = X_WJ.translation();
+        const Eigen::Vector3d axis = X_WJ.linear() * body.axis_B;
+        data.S_W.col(body.idx_v) << axis, X_WB.translation().cross(axis);
+        break;
+      }
+      case JointType::kPrismatic: {
+        const Eigen::Vector3d axis = X_WJ.linear() * body.axis_B;
+        X_WB.linear() = X_WJ.linear();
+        X_WB.translation() = X_WJ.translation() + axis * q[body.idx_q];
+        data.S_W.col(body.idx_v) << Eigen::Vector3d::Zero(), axis;
+        break;
+      }
+      case JointType::kFixed:
+        X_WB = X_WJ;
+        break;
+    }
+  }
+  for (int f = 0; f < model.num_frames(); ++f) {
+    const Frame& frame = model.frames[f];
+    data.X_WF[f] = data.X_WB[frame.body] * frame.X_BF;
+  }
+}
+
+void FrameJacobian(const Model& model, const KinematicsData& data, int frame_index,
+                   JacobianFrame frame, Eigen::Ref<Matrix6Xd> J) {
+  CheckFrame(model, frame_index, "FrameJacobian");
+  CheckColumns(model, J.cols(), "FrameJacobian");
+  J.setZero();
+  const Eigen::Isometry3d& X_WF = data.X_WF[frame_index];
+  const Eigen::Vector3d& p_WF = X_WF.translation();
+  const Eigen::Matrix3d R_FW = X_WF.linear().transpose();
+  for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
+    const Body& body = model.bodies[b];
+    for (int k = body.idx_v; k < body.idx_v + NumJointDofs(body); ++k) {
+      const auto S = data.S_W.col(k);
+      if (frame == JacobianFrame::kWorld) {
+        J.col(k) << S.head<3>(), PointVelocity(S, p_WF);
+      } else {
+        J.col(k) << R_FW * S.head<3>(), R_FW * PointVelocity(S, p_WF);
+      }
+    }
+  }
+}
+
+void PointJacobian(const Model& model, const KinematicsData& data, int frame_index,
+                   const Eigen::Vector3d& p_FP, Eigen::Ref<Eigen::Matrix3Xd> J) {
+  CheckFrame(model, frame_index, "PointJacobian");
+  CheckColumns(model, J.cols(), "PointJacobian");
+  J.setZero();
+  const Eigen::Vector3d p_WP = data.X_WF[frame_index] * p_FP;
+  for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
+    const Body& body = model.bodies[b];
+    for (int k = body.idx_v; k < body.idx_v + NumJointDofs(body); ++k) {
+      J.col(k) = PointVelocity(data.S_W.col(k), p_WP);
+    }
+  }
+}
+
+void CenterOfMass(const Model& model, KinematicsData& data) {
+  CheckData(model, data, "CenterOfMass");
+  ComputeSubtreeMasses(model, data);
+  // Column k: the mean velocity of the mass moved by dof k, m_sub (v + w x c_sub) / M.
+  const double inverse_mass = InverseOrZero(data.subtree_mass.size() ? data.subtree_mass[0] : 0);
+  for (int k = 0; k < model.nv; ++k) {
+    const int d = data.dof_body[k];
+    const auto S = data.S_W.col(k);
+    data.J_com.col(k) = inverse_mass * (data.subtree_mass[d] * S.tail<3>() +
+                                        S.head<3>().cross(data.subtree_first_moment_W.col(d)));
+  }
+}
+
+void CentroidalMomentumMatrix(const Model& model, KinematicsData& data) {
+  CheckData(model, data, "CentroidalMomentumMatrix");
+  ComputeSubtreeMasses(model, data);
+  const int n = model.num_bodies();
+  for (int b = 0; b < n; ++b) {
+    Matrix6d& I = data.body_inertia_W[b];
+    const double m = MovingMass(model, b);
+    if (b == 0 && model.bodies[0].joint_type == JointType::kFixed) {
+      I.setZero();
+    } else {
+      const Eigen::Matrix3d& R = data.X_WB[b].linear();
+      const Eigen::Vector3d c = data.p_WBcm.col(b);
+      const Eigen::Matrix3d c_cross = Skew(c);
+      // Rotational inertia about the world origin: R I_cm R^T + m [c]x^T [c]x.
+      I.topLeftCorner<3, 3>().noalias() = R * model.bodies[b].inertia.I_Bcm * R.transpose();
+      I.topLeftCorner<3, 3>().noalias() -= m * c_cross * c_cross;
+      I.topRightCorner<3, 3>() = m * c_cross;
+      I.bottomLeftCorner<3, 3>() = -m * c_cross;
+      I.bottomRightCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
+    }
+    data.subtree_inertia_W[b] = I;
+  }
+  for (int b = n - 1; b > 0; --b) {
+    data.subtree_inertia_W[model.bodies[b].parent] += data.subtree_inertia_W[b];
+  }
+  const double inverse_mass = InverseOrZero(n > 0 ? data.subtree_mass[0] : 0.0);
+  const Eigen::Vector3d& c = data.p_WCm;
+  for (int k = 0; k < model.nv; ++k) {
+    // Momentum of the subtree moved by dof k: [angular about O; linear] = I_sub S_k.
+    const Vector6d momentum = data.subtree_inertia_W[data.dof_body[k]] * data.S_W.col(k);
+    const Eigen::Vector3d linear = momentum.tail<3>();
+    data.A.col(k) << linear, momentum.head<3>() - c.cross(linear);
+    data.J_com.col(k) = inverse_mass * linear;
+  }
+}
+
+void CentroidalMomentumDerivatives(const Model& model, KinematicsData& data,
+                                   const Eigen::Ref<const Eigen::VectorXd>& v) {
+  if (v.size() != model.nv) {
+    throw std::invalid_argument(
+        "CentroidalMomentumDerivatives: v has size " + std::to_string(v.size()) +
+        ", expected nv = " + std::to_string(model.nv) + " for model '" + model.name + "'");
+  }
+  CentroidalMomentumMatrix(model, data);
+  const int n = model.num_bodies();
+  // Body twists and subtree momenta about the world origin.
+  for (int b = 0; b < n; ++b) {
+    const Body& body = model.bodies[b];
+    auto V = data.V_W.col(b);
+    if (body.parent >= 0) {
+      V = data.V_W.col(body.parent);
+    } else {
+      V.setZero();
+    }
+    for (int k = body.idx_v; k < body.idx_v + NumJointDofs(body); ++k) V += data.S_W.col(k) * v[k];
+    data.subtree_momentum_W.col(b).noalias() = data.body_inertia_W[b] * V;
+  }
+  for (int b = n - 1; b > 0; --b) {
+    data.subtree_momentum_W.col(model.bodies[b].parent) += data.subtree_momentum_W.col(b);
+  }
+  data.h.noalias() = data.A * v;
+  const Eigen::Vector3d P = data.h.head<3>();
+  const Eigen::Vector3d& c = data.p_WCm;
+  // Moving dof k moves its subtree rigidly with twist S_k: the subtree's inertia and every axis
+  // below dof k rotate with it (dS_j = S_k x S_j), so d(sum I V)/dq_k =
+  // S_k x* H_sub - I_sub (S_k x V_parent); see docs/kinematics.md.
+  for (int k = 0; k < model.nv; ++k) {
+    const int d = data.dof_body[k];
+    const int parent = model.bodies[d].parent;
+    const auto S = data.S_W.col(k);
+    Vector6d dH = ForceCross(S, data.subtree_momentum_W.col(d));
+    if (parent >= 0) {
+      dH.noalias() -= data.subtree_inertia_W[d] * MotionCross(S, data.V_W.col(parent));
+    }
+    const Eigen::Vector3d dP = dH.tail<3>();
+    data.dh_dq.col(k) << dP, dH.head<3>() - data.J_com.col(k).cross(P) - c.cross(dP);
+  }
+}
+
+}  // namespace wbp

@@ -1,0 +1,25 @@
+#pragma once
+/// @file
+/// Second-order kinematics for exact Lagrangian Hessians. Derivatives are taken in the local
+/// tangent chart q (+) delta at delta = 0 (the same (+) as Integrate, dt = 1), so the results are
+/// symmetric Hessians in delta, ready for an NLP whose step is a tangent vector. They are built
+/// from the world-frame axes S_W and the identity dS_i/dq_j = S_j x S_i (docs/kinematics.md).
+
+#include <Eigen/Core>
+
+#include "core/kinematics/kinematics_data.h"
+#include "core/model/model.h"
+
+namespace wbp {
+
+/// H = sum_c weights_W[c] d^2 p_WP[c] / d delta^2 (nv x nv, symmetric, m per unit delta^2),
+/// the weighted Hessian of the world position of point P (fixed on frame F at p_FP, m) with
+/// respect to the tangent delta of q (+) delta at delta = 0. `weights_W` are, e.g., Lagrange
+/// multipliers of a position constraint; choose a unit vector for one coordinate's Hessian.
+/// Costs O(depth^2) after an O(nv^2) zero fill. @pre ForwardKinematics was called.
+/// @throws std::invalid_argument if H is not nv x nv or the frame index is out of range.
+void PointPositionHessian(const Model& model, const KinematicsData& data, int frame_index,
+                          const Eigen::Vector3d& p_FP, const Eigen::Vector3d& weights_W,
+                          Eigen::Ref<Eigen::MatrixXd> H);
+
+}  // namespace wbp

@@ -1,0 +1,76 @@
+// Every kinematics hot path runs without heap allocation: under WBP_CHECK_NO_MALLOC (which
+// defines EIGEN_RUNTIME_NO_MALLOC) each call is fenced with set_is_malloc_allowed(false), and
+// Eigen aborts on any allocation. Without that option the test only checks that calls run.
+#include <gtest/gtest.h>
+
+#include "core/kinematics/configuration.h"
+#include "core/kinematics/kinematics.h"
+#include "core/kinematics/second_order.h"
+#include "tests/kinematics/test_models.h"
+
+namespace wbp {
+namespace {
+
+class MallocFence {
+ public:
+  MallocFence() {
+#ifdef EIGEN_RUNTIME_NO_MALLOC
+    Eigen::internal::set_is_malloc_allowed(false);
+#endif
+  }
+  ~MallocFence() {
+#ifdef EIGEN_RUNTIME_NO_MALLOC
+    Eigen::internal::set_is_malloc_allowed(true);
+#endif
+  }
+};
+
+void RunAll(const Model& model) {
+  KinematicsData data(model);
+  const Eigen::VectorXd q = RandomConfiguration(model, 51);
+  const Eigen::VectorXd v = testing::RandomVelocity(model, 52);
+  Eigen::VectorXd q_out(model.nq), v_out(model.nv);
+  Matrix6Xd J6(6, model.nv);
+  Eigen::Matrix3Xd J3(3, model.nv);
+  Eigen::MatrixXd J_a(model.nv, model.nv), J_b(model.nv, model.nv), G(model.nv, model.nq);
+  Eigen::MatrixXd H(model.nv, model.nv);
+  const Eigen::Vector3d p_FP(0.1, 0.0, -0.05), weights(0.3, -1.0, 2.0);
+  const int f = model.num_frames() - 1;
+  {
+    MallocFence fence;
+    ForwardKinematics(model, data, q);
+    FrameJacobian(model, data, f, JacobianFrame::kWorld, J6);
+    FrameJacobian(model, data, f, JacobianFrame::kLocal, J6);
+    PointJacobian(model, data, f, p_FP, J3);
+    CenterOfMass(model, data);
+    CentroidalMomentumMatrix(model, data);
+    CentroidalMomentumDerivatives(model, data, v);
+    PointPositionHessian(model, data, f, p_FP, weights, H);
+    Integrate(model, q, v, 0.01, q_out);
+    Difference(model, q, q_out, v_out);
+    IntegrateJacobians(model, q, v, 0.01, J_a, J_b);
+    DifferenceJacobians(model, q, q_out, J_a, J_b);
+    ConfigurationTangentMap(model, q, G);
+  }
+  EXPECT_TRUE(data.dh_dq.allFinite());
+  EXPECT_TRUE(H.allFinite());
+}
+
+TEST(NoMalloc, FloatingTree) { RunAll(testing::MakeFloatingTree()); }
+TEST(NoMalloc, FixedChain) { RunAll(testing::MakeFixedChain()); }
+
+#ifdef EIGEN_RUNTIME_NO_MALLOC
+TEST(NoMalloc, FenceIsActive) {
+  // Proves the fence works: an allocation inside it aborts.
+  EXPECT_DEATH(
+      {
+        MallocFence fence;
+        Eigen::VectorXd x(100);
+        x.setZero();
+      },
+      "");
+}
+#endif
+
+}  // namespace
+}  // namespace wbp

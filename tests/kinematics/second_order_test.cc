@@ -1,0 +1,70 @@
+// PointPositionHessian against second-order central differences of the point's world position
+// in the tangent chart, p_WP(q (+) delta), at random configurations.
+#include "core/kinematics/second_order.h"
+
+#include <gtest/gtest.h>
+
+#include "core/kinematics/configuration.h"
+#include "core/kinematics/kinematics.h"
+#include "tests/kinematics/test_models.h"
+
+namespace wbp {
+namespace {
+
+Eigen::Vector3d PointAt(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& delta,
+                        int f, const Eigen::Vector3d& p_FP) {
+  Eigen::VectorXd x(model.nq);
+  Integrate(model, q, delta, 1.0, x);
+  KinematicsData data(model);
+  ForwardKinematics(model, data, x);
+  return data.X_WF[f] * p_FP;
+}
+
+void CheckModel(const Model& model, unsigned seed) {
+  const Eigen::VectorXd q = RandomConfiguration(model, seed);
+  KinematicsData data(model);
+  ForwardKinematics(model, data, q);
+  const Eigen::Vector3d p_FP(0.04, -0.09, 0.05);
+  const double h = 1e-4;
+  for (int f : {model.num_frames() - 1, model.num_bodies() / 2}) {
+    // Full 3 x nv x nv Hessian by finite differences.
+    std::vector<Eigen::MatrixXd> H_fd(3, Eigen::MatrixXd(model.nv, model.nv));
+    for (int i = 0; i < model.nv; ++i) {
+      for (int j = 0; j < model.nv; ++j) {
+        const Eigen::VectorXd ei = Eigen::VectorXd::Unit(model.nv, i) * h;
+        const Eigen::VectorXd ej = Eigen::VectorXd::Unit(model.nv, j) * h;
+        const Eigen::Vector3d d2 =
+            (PointAt(model, q, ei + ej, f, p_FP) - PointAt(model, q, ei - ej, f, p_FP) -
+             PointAt(model, q, -ei + ej, f, p_FP) + PointAt(model, q, -ei - ej, f, p_FP)) /
+            (4 * h * h);
+        for (int c = 0; c < 3; ++c) H_fd[c](i, j) = d2[c];
+      }
+    }
+    Eigen::MatrixXd H(model.nv, model.nv);
+    for (int c = 0; c < 3; ++c) {
+      PointPositionHessian(model, data, f, p_FP, Eigen::Vector3d::Unit(c), H);
+      EXPECT_LT(testing::RelativeError(H, H_fd[c]), 1e-6)
+          << model.name << " frame " << model.frames[f].name << " coordinate " << c << "\n"
+          << H << "\n---\n"
+          << H_fd[c];
+    }
+    // Weights combine linearly.
+    const Eigen::Vector3d weights(0.5, -2.0, 1.5);
+    PointPositionHessian(model, data, f, p_FP, weights, H);
+    const Eigen::MatrixXd expected = 0.5 * H_fd[0] - 2.0 * H_fd[1] + 1.5 * H_fd[2];
+    EXPECT_LT(testing::RelativeError(H, expected), 1e-6);
+  }
+}
+
+TEST(PointPositionHessian, FloatingTree) {
+  const Model model = testing::MakeFloatingTree();
+  for (unsigned seed : {61u, 62u}) CheckModel(model, seed);
+}
+
+TEST(PointPositionHessian, FixedChain) {
+  const Model model = testing::MakeFixedChain();
+  for (unsigned seed : {63u, 64u}) CheckModel(model, seed);
+}
+
+}  // namespace
+}  // namespace wbp
