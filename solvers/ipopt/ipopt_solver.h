@@ -1,0 +1,50 @@
+#pragma once
+/// @file
+/// The IPOPT interior-point backend (COIN-OR IPOPT 3.11, MUMPS linear solver). IPOPT headers
+/// stay inside ipopt_solver.cc; this header only needs wbp types.
+
+#include <string>
+
+#include "solvers/solver.h"
+
+namespace wbp {
+
+/// Options of the IPOPT backend (on top of the common ones).
+struct IpoptOptions : CommonSolverOptions {
+  /// "exact" (the problem's Lagrangian Hessian; every term must provide it), "limited-memory"
+  /// (IPOPT's L-BFGS approximation) or "auto" (exact when problem.has_exact_hessian()).
+  std::string hessian = "auto";
+  /// IPOPT's linear_solver option. Debian's IPOPT is built with MUMPS only.
+  std::string linear_solver = "mumps";
+  /// IPOPT's print_level, 0 (silent, the default) to 12.
+  int print_level = 0;
+  /// IPOPT's mu_strategy: "monotone" or "adaptive".
+  std::string mu_strategy = "monotone";
+  /// Memory of the limited-memory Hessian approximation (IPOPT's limited_memory_max_history).
+  int limited_memory_history = 6;
+  /// Bounds with |value| >= this are infinite for IPOPT (its nlp_lower/upper_bound_inf).
+  double infinite_bound = 1e19;
+
+  /// Fills `error` and returns false if an option (common or IPOPT's) is out of range.
+  bool Validate(std::string* error) const;
+};
+
+/// Solves a Problem with IPOPT. One IpoptApplication is created per Solve, so one IpoptSolver
+/// may be reused, and two instances may solve in two threads at once (the MUMPS factorisation
+/// is serialised by a process-wide mutex, see docs/solvers.md). Unit quaternions of the
+/// problem get an extra equality row |q|^2 = 1 (with its exact Hessian).
+class IpoptSolver : public Solver {
+ public:
+  /// With default options.
+  IpoptSolver();
+  explicit IpoptSolver(IpoptOptions options);
+  std::string name() const override { return "ipopt"; }
+  const IpoptOptions& options() const { return options_; }
+  IpoptOptions& mutable_options() { return options_; }
+  SolveResult Solve(Problem& problem, const Eigen::VectorXd& x0 = Eigen::VectorXd()) override;
+
+ private:
+  IpoptOptions options_;
+};
+
+}  // namespace wbp

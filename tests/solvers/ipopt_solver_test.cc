@@ -1,0 +1,155 @@
+#include "solvers/ipopt/ipopt_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+#include "tests/solvers/solver_test_problems.h"
+
+namespace wbp {
+namespace {
+
+using solvers_testing::kHs71Optimum;
+
+TEST(IpoptSolverTest, SolvesHs71WithExactHessian) {
+  Problem problem = solvers_testing::MakeHs71Problem(true);
+  IpoptOptions options;
+  options.hessian = "exact";
+  IpoptSolver solver(options);
+  const SolveResult result = solver.Solve(problem);
+  ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
+  EXPECT_NEAR(result.cost, kHs71Optimum, 1e-6);
+  EXPECT_NEAR(result.x[1], 4.7429994, 1e-5);
+  EXPECT_NEAR(result.x[2], 3.8211503, 1e-5);
+  EXPECT_NEAR(result.x[3], 1.3794082, 1e-5);
+  EXPECT_LE(result.max_violation, options.feasibility_tolerance);
+  EXPECT_GT(result.iterations, 0);
+  EXPECT_EQ(result.solver, "ipopt");
+}
+
+TEST(IpoptSolverTest, SolvesHs71WithLimitedMemoryHessian) {
+  Problem problem = solvers_testing::MakeHs71Problem(false);
+  IpoptSolver solver;  // "auto": no Hessians in this problem -> limited-memory.
+  const SolveResult result = solver.Solve(problem);
+  ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
+  EXPECT_NEAR(result.cost, kHs71Optimum, 1e-6);
+}
+
+TEST(IpoptSolverTest, ExactHessianRequestedWithoutHessiansIsInvalid) {
+  Problem problem = solvers_testing::MakeHs71Problem(false);
+  IpoptOptions options;
+  options.hessian = "exact";
+  const SolveResult result = IpoptSolver(options).Solve(problem);
+  EXPECT_EQ(result.status, SolveStatus::kInvalidProblem);
+  EXPECT_NE(result.message.find("Hessian"), std::string::npos) << result.message;
+}
+
+TEST(IpoptSolverTest, ExactHessianNeedsFewerIterationsThanLimitedMemory) {
+  IpoptOptions exact_options;
+  exact_options.hessian = "exact";
+  IpoptOptions lbfgs_options;
+  lbfgs_options.hessian = "limited-memory";
+  Problem exact_problem = solvers_testing::MakeConstrainedRosenbrockProblem(20);
+  Problem lbfgs_problem = solvers_testing::MakeConstrainedRosenbrockProblem(20);
+  const SolveResult exact = IpoptSolver(exact_options).Solve(exact_problem);
+  const SolveResult lbfgs = IpoptSolver(lbfgs_options).Solve(lbfgs_problem);
+  ASSERT_EQ(exact.status, SolveStatus::kSolved) << exact.message;
+  ASSERT_EQ(lbfgs.status, SolveStatus::kSolved) << lbfgs.message;
+  EXPECT_NEAR(exact.cost, lbfgs.cost, 1e-5);
+  // A clear difference, not a close call: at least twice as many quasi-Newton iterations.
+  EXPECT_LT(2 * exact.iterations, lbfgs.iterations)
+      << "exact " << exact.iterations << " vs limited-memory " << lbfgs.iterations;
+}
+
+TEST(IpoptSolverTest, UnitQuaternionStaysUnit) {
+  Problem problem = solvers_testing::MakeQuaternionProblem();
+  const SolveResult result = IpoptSolver().Solve(problem);
+  ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
+  EXPECT_NEAR(result.x.head<4>().norm(), 1.0, 1e-6);
+  EXPECT_NEAR(result.x[0], std::sqrt(0.75), 1e-5);
+  EXPECT_NEAR(result.x[1], 0.5, 1e-5);
+  EXPECT_NEAR(result.cost, solvers_testing::kQuaternionOptimum, 1e-6);
+}
+
+TEST(IpoptSolverTest, InfeasibleProblemIsReportedInfeasible) {
+  Problem problem = solvers_testing::MakeInfeasibleProblem();
+  const SolveResult result = IpoptSolver().Solve(problem);
+  EXPECT_EQ(result.status, SolveStatus::kInfeasible) << result.message;
+  EXPECT_GT(result.max_violation, 0.1);
+  // The message names a violated row.
+  EXPECT_TRUE(result.message.find("disc") != std::string::npos ||
+              result.message.find("far_half_plane") != std::string::npos)
+      << result.message;
+}
+
+TEST(IpoptSolverTest, IterationLimit) {
+  Problem problem = solvers_testing::MakeConstrainedRosenbrockProblem(20);
+  IpoptOptions options;
+  options.max_iterations = 3;
+  const SolveResult result = IpoptSolver(options).Solve(problem);
+  EXPECT_EQ(result.status, SolveStatus::kIterationLimit) << result.message;
+  EXPECT_EQ(result.iterations, 3);
+}
+
+TEST(IpoptSolverTest, NanIsNumericalError) {
+  Problem problem = solvers_testing::MakeNanProblem();
+  const SolveResult result = IpoptSolver().Solve(problem);
+  EXPECT_EQ(result.status, SolveStatus::kNumericalError) << result.message;
+  EXPECT_NE(result.message.find("log_x"), std::string::npos) << result.message;
+}
+
+TEST(IpoptSolverTest, CallbackCancels) {
+  Problem problem = solvers_testing::MakeConstrainedRosenbrockProblem(20);
+  IpoptOptions options;
+  int calls = 0;
+  options.callback = [&calls](const IterationInfo& info) { return ++calls < 2; };
+  const SolveResult result = IpoptSolver(options).Solve(problem);
+  EXPECT_EQ(result.status, SolveStatus::kCancelled) << result.message;
+  EXPECT_EQ(calls, 2);
+}
+
+TEST(IpoptSolverTest, WrongInitialSizeIsInvalid) {
+  Problem problem = solvers_testing::MakeHs71Problem();
+  const SolveResult result = IpoptSolver().Solve(problem, Eigen::VectorXd::Zero(3));
+  EXPECT_EQ(result.status, SolveStatus::kInvalidProblem);
+  EXPECT_NE(result.message.find("size 3"), std::string::npos) << result.message;
+}
+
+TEST(IpoptSolverTest, OptionsValidate) {
+  std::string error;
+  IpoptOptions options;
+  EXPECT_TRUE(options.Validate(&error)) << error;
+  options.hessian = "newton";
+  EXPECT_FALSE(options.Validate(&error));
+  EXPECT_NE(error.find("hessian"), std::string::npos);
+  options = IpoptOptions();
+  options.print_level = 13;
+  EXPECT_FALSE(options.Validate(&error));
+  options = IpoptOptions();
+  options.max_iterations = 0;
+  EXPECT_FALSE(options.Validate(&error));
+  const SolveResult result = [&] {
+    Problem problem = solvers_testing::MakeHs71Problem();
+    return IpoptSolver(options).Solve(problem);
+  }();
+  EXPECT_EQ(result.status, SolveStatus::kInvalidProblem);
+}
+
+TEST(IpoptSolverTest, TwoSolvesInTwoThreads) {
+  SolveResult results[2];
+  std::thread threads[2];
+  for (int t = 0; t < 2; ++t)
+    threads[t] = std::thread([t, &results] {
+      Problem problem = t == 0 ? solvers_testing::MakeHs71Problem()
+                               : solvers_testing::MakeConstrainedRosenbrockProblem(20);
+      results[t] = IpoptSolver().Solve(problem);
+    });
+  for (std::thread& thread : threads) thread.join();
+  ASSERT_EQ(results[0].status, SolveStatus::kSolved) << results[0].message;
+  ASSERT_EQ(results[1].status, SolveStatus::kSolved) << results[1].message;
+  EXPECT_NEAR(results[0].cost, kHs71Optimum, 1e-6);
+}
+
+}  // namespace
+}  // namespace wbp

@@ -1,0 +1,33 @@
+#pragma once
+/// @file
+/// Small problems with known answers for the solver backend tests, built from the lambda
+/// terms (the solvers helper's own, alongside the shared problems of tests/nlp).
+
+#include "core/nlp/problem.h"
+
+namespace wbp::solvers_testing {
+
+/// Hock-Schittkowski 71: min x0 x3 (x0 + x1 + x2) + x2 s.t. x0 x1 x2 x3 >= 25,
+/// |x|^2 = 40, 1 <= x <= 5, from (1, 5, 5, 1). Optimum 17.0140173 at
+/// (1, 4.7429994, 3.8211503, 1.3794082). With `exact_hessian` every term has its Hessian.
+Problem MakeHs71Problem(bool exact_hessian = true);
+constexpr double kHs71Optimum = 17.0140173;
+
+/// Chained Rosenbrock in n variables, min sum 100 (x_{i+1} - x_i^2)^2 + (1 - x_i)^2, with the
+/// equality sum_i x_i = n - 1 (so the optimum is not the all-ones point) and bounds [-2, 2],
+/// from x_i = -1.2. Exact Hessians.
+Problem MakeConstrainedRosenbrockProblem(int n);
+
+/// x0^2 + x1^2 <= 1 and x0 + x1 >= 3: no point satisfies both.
+Problem MakeInfeasibleProblem();
+
+/// A constraint log(x0) = 1 evaluated from x0 = -1 with x free: NaN at the initial point.
+Problem MakeNanProblem();
+
+/// A unit quaternion q (w, x, y, z) as one block: min |q - (2, 1, 0, 0)|^2 s.t. q_x >= 0.5.
+/// Optimum q = (sqrt(0.75), 0.5, 0, 0) with cost kQuaternionOptimum. Starts at the non-unit
+/// (1, 0, 0, 1).
+Problem MakeQuaternionProblem();
+extern const double kQuaternionOptimum;
+
+}  // namespace wbp::solvers_testing
