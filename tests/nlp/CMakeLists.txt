@@ -12,3 +12,5 @@ add_library(wbp_test_problems STATIC test_problems.cc)
 target_link_libraries(wbp_test_problems PUBLIC wbp_core PRIVATE wbp_options)
 wbp_add_test(nlp_derivative_checker_test SOURCES derivative_checker_test.cc
   LIBS wbp_nlp_hand_problem wbp_core)
+wbp_add_test(nlp_violation_report_test SOURCES violation_report_test.cc
+  LIBS wbp_nlp_hand_problem wbp_core)
