@@ -23,3 +23,7 @@ if(WBP_CHECK_NO_MALLOC)
     WBP_CHECK_NO_MALLOC)
 endif()
 wbp_add_test(kinematics_no_malloc_test SOURCES no_malloc_test.cc LIBS wbp_kinematics_checked)
+
+# Pinocchio reference values on the shared robot models (skips if ../shared is absent).
+wbp_add_test(kinematics_reference_test SOURCES reference_test.cc
+  LIBS wbp_kinematics_test_models wbp::core nlohmann_json::nlohmann_json)
