@@ -14,3 +14,4 @@ wbp_add_test(nlp_derivative_checker_test SOURCES derivative_checker_test.cc
   LIBS wbp_nlp_hand_problem wbp_core)
 wbp_add_test(nlp_violation_report_test SOURCES violation_report_test.cc
   LIBS wbp_nlp_hand_problem wbp_core)
+wbp_add_test(nlp_test_problems_test SOURCES test_problems_test.cc LIBS wbp_test_problems wbp_core)
