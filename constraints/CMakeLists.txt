@@ -8,7 +8,24 @@ target_include_directories(wbp_constraints PUBLIC
 target_link_libraries(wbp_constraints
   PUBLIC wbp_core yaml-cpp
   PRIVATE $<BUILD_INTERFACE:wbp_options> ${CMAKE_DL_LIBS})
-target_sources(wbp_constraints PRIVATE posture_kinematics.cc posture_constraint.cc)
+target_sources(wbp_constraints PRIVATE
+  posture_kinematics.cc
+  tangent_jacobian_map.cc
+  posture_constraint.cc
+  two_posture_constraint.cc
+  spec_reader.cc
+  constraint_registry.cc
+  builtin_constraints.cc
+  position_constraint.cc
+  orientation_constraint.cc
+  gaze_direction_constraint.cc
+  gaze_target_constraint.cc
+  com_constraint.cc
+  quasi_static_constraint.cc
+  joint_bounds_constraint.cc
+  point_distance_constraint.cc
+  fixed_position_constraint.cc
+  fixed_orientation_constraint.cc)
 
 add_subdirectory(collision)
 

@@ -1,58 +1,73 @@
 #include "constraints/posture_constraint.h"
 
-#include <algorithm>
-#include <set>
 #include <stdexcept>
 
 namespace wbp {
+namespace {
+
+const PostureKinematics& CheckedKinematics(const std::shared_ptr<const PostureKinematics>& k,
+                                           const std::string& name) {
+  if (!k) throw std::invalid_argument(name + ": null PostureKinematics");
+  return *k;
+}
+
+}  // namespace
 
 PostureConstraint::PostureConstraint(std::string name,
                                      std::shared_ptr<const PostureKinematics> kinematics,
                                      int num_rows, std::vector<int> tangent_dependencies)
-    : ConstraintBlock(std::move(name)), kinematics_(std::move(kinematics)), num_rows_(num_rows) {
-  if (!kinematics_) throw std::invalid_argument(this->name() + ": null PostureKinematics");
-  const Model& m = kinematics_->model();
-  if (tangent_dependencies.empty()) {
-    for (int i = 0; i < m.nv; ++i) tangent_dependencies.push_back(i);
+    : ConstraintBlock(std::move(name)),
+      kinematics_(std::move(kinematics)),
+      num_rows_(num_rows),
+      jacobian_map_(CheckedKinematics(kinematics_, this->name()).model(), num_rows,
+                    std::move(tangent_dependencies), this->name()) {
+  J_tangent_ = Eigen::MatrixXd::Zero(num_rows_, kinematics_->model().nv);
+  lower_ = upper_ = Eigen::VectorXd::Zero(num_rows_);
+}
+
+void PostureConstraint::SetRowBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  if (lower.size() != num_rows_ || upper.size() != num_rows_) {
+    throw std::invalid_argument(name() + ": bounds must have " + std::to_string(num_rows_) +
+                                " rows");
   }
-  std::set<int> columns;
-  const bool floating = m.floating_base;
-  for (int dof : tangent_dependencies) {
-    if (dof < 0 || dof >= m.nv) {
-      throw std::invalid_argument(this->name() + ": velocity coordinate " + std::to_string(dof) +
-                                  " out of range");
-    }
-    if (floating && dof < 6) {
-      depends_on_base_ = true;
-    } else {
-      columns.insert(floating ? dof + 1 : dof);
-    }
+  if ((lower.array() > upper.array()).any()) {
+    throw std::invalid_argument(name() + ": a lower bound exceeds its upper bound");
   }
-  if (depends_on_base_) {
-    for (int c = 0; c < 7; ++c) columns.insert(c);
+  lower_ = lower;
+  upper_ = upper;
+}
+
+void PostureConstraint::SetRowNames(std::vector<std::string> names) {
+  if (static_cast<int>(names.size()) != num_rows_) {
+    throw std::invalid_argument(name() + ": expected " + std::to_string(num_rows_) + " row names");
   }
-  raw_columns_.assign(columns.begin(), columns.end());
-  J_tangent_ = Eigen::MatrixXd::Zero(num_rows_, m.nv);
-  J_raw_base_ = Eigen::MatrixXd::Zero(num_rows_, 7);
+  row_names_ = std::move(names);
+}
+
+std::string PostureConstraint::row_name(int row) const {
+  if (row >= 0 && row < static_cast<int>(row_names_.size())) return row_names_[row];
+  return ConstraintBlock::row_name(row);
 }
 
 std::vector<int> PostureConstraint::FrameDependencies(const Model& model, int frame_index) {
-  std::vector<int> dofs;
-  for (int b = model.frames.at(frame_index).body; b >= 0; b = model.bodies[b].parent) {
-    const Body& body = model.bodies[b];
-    const int count = body.joint_type == JointType::kFloating ? 6 : (body.idx_v >= 0 ? 1 : 0);
-    for (int i = 0; i < count; ++i) dofs.push_back(body.idx_v + i);
-  }
-  std::sort(dofs.begin(), dofs.end());
-  return dofs;
+  return TangentJacobianMap::FrameDependencies(model, frame_index);
+}
+
+const Model& PostureConstraint::ModelOf(const std::shared_ptr<const PostureKinematics>& kinematics,
+                                        const std::string& owner) {
+  return CheckedKinematics(kinematics, owner).model();
+}
+
+void PostureConstraint::CheckFrameIndex(const Model& model, int frame, bool allow_world,
+                                        const std::string& owner) {
+  if ((allow_world && frame == -1) || (frame >= 0 && frame < model.num_frames())) return;
+  throw std::invalid_argument(owner + ": frame index " + std::to_string(frame) +
+                              " out of range (model '" + model.name + "' has " +
+                              std::to_string(model.num_frames()) + " frames)");
 }
 
 std::vector<SparsityPattern> PostureConstraint::jacobian_structure() const {
-  SparsityPattern pattern;
-  for (int r = 0; r < num_rows_; ++r) {
-    for (int c : raw_columns_) pattern.Add(r, c);
-  }
-  return {pattern};
+  return {jacobian_map_.Pattern()};
 }
 
 void PostureConstraint::Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
@@ -63,20 +78,7 @@ void PostureConstraint::Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorX
   }
   J_tangent_.setZero();
   EvaluateTangent(*kinematics_, g, &J_tangent_);
-  const Eigen::MatrixXd& G = kinematics_->tangent_map();
-  const bool floating = kinematics_->model().floating_base;
-  if (depends_on_base_) J_raw_base_.noalias() = J_tangent_.leftCols<6>() * G.topLeftCorner<6, 7>();
-  Eigen::Map<Eigen::VectorXd> values = (*jacobian)[0];
-  int k = 0;
-  for (int r = 0; r < num_rows_; ++r) {
-    for (int c : raw_columns_) {
-      if (floating && c < 7) {
-        values[k++] = J_raw_base_(r, c);
-      } else {
-        values[k++] = J_tangent_(r, floating ? c - 1 : c);
-      }
-    }
-  }
+  jacobian_map_.Convert(J_tangent_, kinematics_->tangent_map(), (*jacobian)[0]);
 }
 
 }  // namespace wbp

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "constraints/posture_kinematics.h"
+#include "constraints/tangent_jacobian_map.h"
 #include "core/nlp/constraint_block.h"
 
 namespace wbp {
@@ -30,13 +31,33 @@ class PostureConstraint : public ConstraintBlock {
   void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const final;
 
+  /// Row bounds set by SetRowBounds (default: g = 0 on every row).
+  Eigen::VectorXd lower_bounds() const override { return lower_; }
+  Eigen::VectorXd upper_bounds() const override { return upper_; }
+  /// The name set by SetRowNames, or "<name>[<row>]".
+  std::string row_name(int row) const override;
+
   const PostureKinematics& kinematics() const { return *kinematics_; }
+  const std::shared_ptr<const PostureKinematics>& kinematics_ptr() const { return kinematics_; }
   const Model& model() const { return kinematics_->model(); }
 
   /// The velocity coordinates a frame's pose depends on: its body's and all ancestors' dofs.
   static std::vector<int> FrameDependencies(const Model& model, int frame_index);
+  /// The model of `kinematics`. @throws std::invalid_argument (naming `owner`) if null.
+  static const Model& ModelOf(const std::shared_ptr<const PostureKinematics>& kinematics,
+                              const std::string& owner);
+  /// @throws std::invalid_argument (naming `owner`) unless 0 <= frame < num_frames, or
+  /// frame == -1 (world) when `allow_world`.
+  static void CheckFrameIndex(const Model& model, int frame, bool allow_world,
+                              const std::string& owner);
 
  protected:
+  /// Sets the bounds of the rows. @throws std::invalid_argument on a size mismatch or
+  /// lower > upper.
+  void SetRowBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
+  /// Sets the names of the rows (size num_rows), e.g. "<name>.p_W[x]".
+  void SetRowNames(std::vector<std::string> names);
+
   /// Writes g (num_rows) and, if J_tangent is non-null, dg/dq along the tangent
   /// (num_rows x nv; columns outside the declared dependencies are ignored). The shared
   /// kinematics are up to date for the current q.
@@ -46,10 +67,11 @@ class PostureConstraint : public ConstraintBlock {
  private:
   std::shared_ptr<const PostureKinematics> kinematics_;
   int num_rows_;
-  std::vector<int> raw_columns_;  // raw q columns in the structure, ascending
-  bool depends_on_base_ = false;
+  TangentJacobianMap jacobian_map_;
+  Eigen::VectorXd lower_;
+  Eigen::VectorXd upper_;
+  std::vector<std::string> row_names_;
   mutable Eigen::MatrixXd J_tangent_;  // workspace, num_rows x nv
-  mutable Eigen::MatrixXd J_raw_base_;  // workspace, num_rows x 7
 };
 
 }  // namespace wbp

@@ -10,8 +10,7 @@ namespace wbp {
 /// A spec (YAML) error. what() reads "<file>:<line>: <field>: <what is wrong/expected>".
 class SpecError : public std::runtime_error {
  public:
-  SpecError(const std::string& file, int line, const std::string& field,
-            const std::string& message)
+  SpecError(const std::string& file, int line, const std::string& field, const std::string& message)
       : std::runtime_error(file + ":" + std::to_string(line) + ": " +
                            (field.empty() ? "" : field + ": ") + message),
         file_(file),

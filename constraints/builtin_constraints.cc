@@ -1,0 +1,34 @@
+// RegisterBuiltinConstraints: the one explicit list of built-in constraint types (no static
+// self-registration, which linkers drop from static libraries).
+
+#include "constraints/com_constraint.h"
+#include "constraints/constraint_registry.h"
+#include "constraints/fixed_orientation_constraint.h"
+#include "constraints/fixed_position_constraint.h"
+#include "constraints/gaze_direction_constraint.h"
+#include "constraints/gaze_target_constraint.h"
+#include "constraints/joint_bounds_constraint.h"
+#include "constraints/orientation_constraint.h"
+#include "constraints/point_distance_constraint.h"
+#include "constraints/position_constraint.h"
+#include "constraints/quasi_static_constraint.h"
+// ---- Collision avoidance (helper "ik", constraints/collision/): add its #include here. ----
+
+namespace wbp {
+
+void RegisterBuiltinConstraints(ConstraintRegistry& registry) {
+  registry.Register(PositionConstraintType());
+  registry.Register(OrientationConstraintType());
+  registry.Register(GazeDirectionConstraintType());
+  registry.Register(GazeTargetConstraintType());
+  registry.Register(ComConstraintType());
+  registry.Register(QuasiStaticConstraintType());
+  registry.Register(PostureBoundsConstraintType());
+  registry.Register(JointLimitsConstraintType());
+  registry.Register(PointDistanceConstraintType());
+  registry.Register(FixedPositionConstraintType());
+  registry.Register(FixedOrientationConstraintType());
+  // ---- Collision avoidance (helper "ik"): register its type on the next line. ----
+}
+
+}  // namespace wbp

@@ -1,0 +1,45 @@
+#include "constraints/com_constraint.h"
+
+#include "constraints/factory_support.h"
+#include "constraints/spec_reader.h"
+
+namespace wbp {
+
+ComConstraint::ComConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
+                             const Eigen::Vector3d& lower, const Eigen::Vector3d& upper)
+    : PostureConstraint(std::move(name), std::move(kinematics), 3) {
+  SetRowBounds(lower, upper);
+  SetRowNames({this->name() + ".p_WCm[x]", this->name() + ".p_WCm[y]", this->name() + ".p_WCm[z]"});
+}
+
+void ComConstraint::EvaluateTangent(const PostureKinematics& kinematics,
+                                    Eigen::Ref<Eigen::VectorXd> g,
+                                    Eigen::MatrixXd* J_tangent) const {
+  g = kinematics.data().p_WCm;
+  if (J_tangent) *J_tangent = kinematics.data().J_com;
+}
+
+ConstraintType ComConstraintType() {
+  ConstraintType type;
+  type.name = "com";
+  type.summary = "the centre of mass lies in a world box";
+  type.example_yaml = R"(type: com
+name: com_box
+lower: [-0.1, -0.1, 0.7]
+upper: [0.1, 0.1, null]
+)";
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+                    Problem& problem) {
+    SpecReader reader(node, context);
+    const RowBounds bounds = reader.OptionalBounds("lower", "upper", 3);
+    reader.CheckNoUnknownFields();
+    AddForEachPosture(reader.entry_name(), postures, problem,
+                      [&](const std::string& name, std::shared_ptr<PostureKinematics> k) {
+                        return std::make_shared<ComConstraint>(name, k, bounds.lower.head<3>(),
+                                                               bounds.upper.head<3>());
+                      });
+  };
+  return type;
+}
+
+}  // namespace wbp

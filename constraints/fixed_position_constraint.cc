@@ -1,0 +1,58 @@
+#include "constraints/fixed_position_constraint.h"
+
+#include "constraints/factory_support.h"
+#include "constraints/spec_reader.h"
+#include "core/kinematics/kinematics.h"
+
+namespace wbp {
+
+FixedPositionConstraint::FixedPositionConstraint(std::string name,
+                                                 std::shared_ptr<const PostureKinematics> a,
+                                                 std::shared_ptr<const PostureKinematics> b,
+                                                 int frame, const Eigen::Vector3d& p_FP)
+    : TwoPostureConstraint(name, a, b, 3, CheckedFrameDependencies(a, name, {frame}),
+                           CheckedFrameDependencies(b, name, {frame})),
+      frame_(frame),
+      p_FP_(p_FP) {
+  SetRowNames({this->name() + ".dp_W[x]", this->name() + ".dp_W[y]", this->name() + ".dp_W[z]"});
+  J_P_ = Eigen::Matrix3Xd::Zero(3, model().nv);
+}
+
+void FixedPositionConstraint::EvaluateTangent(const PostureKinematics& a,
+                                              const PostureKinematics& b,
+                                              Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* J_a,
+                                              Eigen::MatrixXd* J_b) const {
+  g = b.data().X_WF[frame_] * p_FP_ - a.data().X_WF[frame_] * p_FP_;
+  if (!J_a) return;
+  PointJacobian(a.model(), a.data(), frame_, p_FP_, J_P_);
+  *J_a = -J_P_;
+  PointJacobian(b.model(), b.data(), frame_, p_FP_, J_P_);
+  *J_b = J_P_;
+}
+
+ConstraintType FixedPositionConstraintType() {
+  ConstraintType type;
+  type.name = "fixed_position";
+  type.summary = "a point on a frame keeps its world position across the time span";
+  type.example_yaml = R"(type: fixed_position
+name: left_foot_stance
+frame: l_foot_sole
+point: [0, 0, 0]
+)";
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+                    Problem& problem) {
+    SpecReader reader(node, context);
+    const int frame = reader.RequiredFrame("frame");
+    const Eigen::Vector3d point = reader.OptionalVector3("point", Eigen::Vector3d::Zero());
+    reader.CheckNoUnknownFields();
+    AddForEachLaterPosture(reader, postures, problem,
+                           [&](const std::string& name, std::shared_ptr<PostureKinematics> a,
+                               std::shared_ptr<PostureKinematics> b) {
+                             return std::make_shared<FixedPositionConstraint>(name, a, b, frame,
+                                                                              point);
+                           });
+  };
+  return type;
+}
+
+}  // namespace wbp

@@ -1,0 +1,187 @@
+#include "constraints/joint_bounds_constraint.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "constraints/factory_support.h"
+#include "constraints/spec_reader.h"
+
+namespace wbp {
+namespace {
+
+bool IsOneDof(const Body& body) {
+  return body.joint_type == JointType::kRevolute || body.joint_type == JointType::kPrismatic;
+}
+
+std::vector<int> JointDependencies(const std::shared_ptr<const PostureKinematics>& kinematics,
+                                   const std::string& owner, const std::vector<int>& bodies) {
+  const Model& model = PostureConstraint::ModelOf(kinematics, owner);
+  std::vector<int> deps;
+  for (int b : bodies) {
+    if (b < 0 || b >= model.num_bodies() || !IsOneDof(model.bodies[b])) {
+      throw std::invalid_argument(owner + ": body " + std::to_string(b) +
+                                  " has no revolute or prismatic joint");
+    }
+    deps.push_back(model.bodies[b].idx_v);
+  }
+  std::sort(deps.begin(), deps.end());
+  return deps;
+}
+
+}  // namespace
+
+JointBoundsConstraint::JointBoundsConstraint(std::string name,
+                                             std::shared_ptr<const PostureKinematics> kinematics,
+                                             std::vector<int> joint_bodies,
+                                             const Eigen::VectorXd& lower,
+                                             const Eigen::VectorXd& upper)
+    : PostureConstraint(name, kinematics, static_cast<int>(joint_bodies.size()),
+                        JointDependencies(kinematics, name, joint_bodies)) {
+  if (joint_bodies.empty()) throw std::invalid_argument(this->name() + ": no joints");
+  std::vector<std::string> names;
+  for (int b : joint_bodies) {
+    const Body& body = model().bodies[b];
+    idx_q_.push_back(body.idx_q);
+    idx_v_.push_back(body.idx_v);
+    names.push_back(this->name() + "." + body.joint_name);
+  }
+  SetRowBounds(lower, upper);
+  SetRowNames(std::move(names));
+}
+
+std::shared_ptr<JointBoundsConstraint> JointBoundsConstraint::UrdfLimits(
+    std::string name, std::shared_ptr<const PostureKinematics> kinematics) {
+  const Model& model = ModelOf(kinematics, name);
+  std::vector<int> bodies;
+  std::vector<double> lower, upper;
+  for (int b = 0; b < model.num_bodies(); ++b) {
+    const Body& body = model.bodies[b];
+    if (!IsOneDof(body)) continue;
+    if (!std::isfinite(body.limits.lower) && !std::isfinite(body.limits.upper)) continue;
+    bodies.push_back(b);
+    lower.push_back(body.limits.lower);
+    upper.push_back(body.limits.upper);
+  }
+  if (bodies.empty()) return nullptr;
+  return std::make_shared<JointBoundsConstraint>(
+      std::move(name), std::move(kinematics), std::move(bodies),
+      Eigen::Map<const Eigen::VectorXd>(lower.data(), static_cast<int>(lower.size())),
+      Eigen::Map<const Eigen::VectorXd>(upper.data(), static_cast<int>(upper.size())));
+}
+
+void JointBoundsConstraint::EvaluateTangent(const PostureKinematics& kinematics,
+                                            Eigen::Ref<Eigen::VectorXd> g,
+                                            Eigen::MatrixXd* J_tangent) const {
+  const Eigen::VectorXd& q = kinematics.q();
+  for (size_t i = 0; i < idx_q_.size(); ++i) {
+    g[i] = q[idx_q_[i]];
+    if (J_tangent) (*J_tangent)(i, idx_v_[i]) = 1.0;
+  }
+}
+
+ConstraintType PostureBoundsConstraintType() {
+  ConstraintType type;
+  type.name = "posture";
+  type.summary = "per-joint position bounds, intersected with the URDF limits";
+  type.example_yaml = R"(type: posture
+name: knees_bent
+joints_deg:
+  l_leg_kny: [20, 90]
+  r_leg_kny: [20, null]
+joints:
+  back_bky: [-0.1, 0.1]
+)";
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+                    Problem& problem) {
+    SpecReader reader(node, context);
+    const Model& model = reader.model();
+    // body index -> [lower, upper], in SI.
+    std::map<int, std::pair<double, double>> bounds;
+    for (const char* key : {"joints", "joints_deg"}) {
+      const bool degrees = std::string(key) == "joints_deg";
+      const YAML::Node map = reader.Get(key);
+      if (!map.IsDefined() || map.IsNull()) continue;
+      if (!map.IsMap()) {
+        throw reader.Error(map, key, "expected a map joint name -> [lower, upper]");
+      }
+      for (const auto& entry : map) {
+        const std::string joint = entry.first.Scalar();
+        const std::string field = std::string(key) + "." + joint;
+        const auto body_index = model.FindJoint(joint);
+        if (!body_index) {
+          std::ostringstream names;
+          for (const Body& body : model.bodies) {
+            if (IsOneDof(body)) names << " " << body.joint_name;
+          }
+          throw reader.Error(entry.first, field,
+                             "model '" + model.name + "' has no revolute or prismatic joint '" +
+                                 joint + "'; joints:" + names.str());
+        }
+        const Body& body = model.bodies[*body_index];
+        if (degrees && body.joint_type != JointType::kRevolute) {
+          throw reader.Error(entry.first, field,
+                             "joints_deg is for revolute joints; give prismatic joints in m "
+                             "under 'joints'");
+        }
+        if (bounds.count(*body_index)) {
+          throw reader.Error(entry.first, field, "joint given twice");
+        }
+        const YAML::Node range = entry.second;
+        if (!range.IsSequence() || range.size() != 2) {
+          throw reader.Error(range, field, "expected [lower, upper] (null = URDF limit)");
+        }
+        const double scale = degrees ? M_PI / 180.0 : 1.0;
+        double lo = body.limits.lower, up = body.limits.upper;
+        if (!range[0].IsNull()) lo = std::max(lo, scale * reader.ReadDouble(range[0], field));
+        if (!range[1].IsNull()) up = std::min(up, scale * reader.ReadDouble(range[1], field));
+        if (lo > up) {
+          std::ostringstream message;
+          message << "bounds [" << lo << ", " << up
+                  << "] (SI) are empty after intersection with the URDF limits ["
+                  << body.limits.lower << ", " << body.limits.upper << "]";
+          throw reader.Error(range, field, message.str());
+        }
+        bounds[*body_index] = {lo, up};
+      }
+    }
+    if (bounds.empty()) {
+      throw reader.Error(node, "joints", "give at least one joint under 'joints' or 'joints_deg'");
+    }
+    reader.CheckNoUnknownFields();
+    std::vector<int> bodies;
+    Eigen::VectorXd lower(bounds.size()), upper(bounds.size());
+    for (const auto& [body, range] : bounds) {
+      lower[bodies.size()] = range.first;
+      upper[bodies.size()] = range.second;
+      bodies.push_back(body);
+    }
+    AddForEachPosture(reader.entry_name(), postures, problem,
+                      [&](const std::string& name, std::shared_ptr<PostureKinematics> k) {
+                        return std::make_shared<JointBoundsConstraint>(name, k, bodies, lower,
+                                                                       upper);
+                      });
+  };
+  return type;
+}
+
+ConstraintType JointLimitsConstraintType() {
+  ConstraintType type;
+  type.name = "joint_limits";
+  type.summary = "every joint within its URDF limits";
+  type.example_yaml = "type: joint_limits\n";
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+                    Problem& problem) {
+    SpecReader reader(node, context);
+    reader.CheckNoUnknownFields();
+    AddForEachPosture(reader.entry_name(), postures, problem,
+                      [&](const std::string& name, std::shared_ptr<PostureKinematics> k) {
+                        return JointBoundsConstraint::UrdfLimits(name, k);
+                      });
+  };
+  return type;
+}
+
+}  // namespace wbp

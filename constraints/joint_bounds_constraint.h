@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// `posture` and `joint_limits`: bounds on joint positions. (The file is not named after the
+/// `posture` type because posture_constraint.h is the base class of all posture constraints.)
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "constraints/constraint_registry.h"
+#include "constraints/posture_constraint.h"
+
+namespace wbp {
+
+/// lower_i <= q_j(i) <= upper_i for 1-dof joints j(i) (body indices of revolute or prismatic
+/// joints; rad or m). Linear: the Jacobian has a single 1 per row. Rows "<name>.<joint>".
+class JointBoundsConstraint : public PostureConstraint {
+ public:
+  /// @throws std::invalid_argument if a body has no 1-dof joint or sizes differ.
+  JointBoundsConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
+                        std::vector<int> joint_bodies, const Eigen::VectorXd& lower,
+                        const Eigen::VectorXd& upper);
+
+  /// All 1-dof joints with at least one finite URDF limit, with those limits (the `joint_limits`
+  /// type). Returns null if no joint has a limit.
+  static std::shared_ptr<JointBoundsConstraint> UrdfLimits(
+      std::string name, std::shared_ptr<const PostureKinematics> kinematics);
+
+ protected:
+  void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
+                       Eigen::MatrixXd* J_tangent) const override;
+
+ private:
+  std::vector<int> idx_q_;
+  std::vector<int> idx_v_;
+};
+
+/// The registry entry of `posture`. Fields: joints (map joint name -> [lower, upper] in the
+/// joint's SI unit, rad or m) and/or joints_deg (map revolute joint name -> [lower, upper] in
+/// deg); each bound may be null (= the URDF limit). Bounds are intersected with the URDF
+/// limits; an empty intersection is an error.
+ConstraintType PostureBoundsConstraintType();
+
+/// The registry entry of `joint_limits`: every joint within its URDF limits (no fields).
+ConstraintType JointLimitsConstraintType();
+
+}  // namespace wbp

@@ -1,0 +1,102 @@
+#include "constraints/position_constraint.h"
+
+#include "constraints/factory_support.h"
+#include "constraints/rotation_math.h"
+#include "constraints/spec_reader.h"
+#include "core/kinematics/kinematics.h"
+
+namespace wbp {
+PositionConstraint::PositionConstraint(std::string name,
+                                       std::shared_ptr<const PostureKinematics> kinematics,
+                                       int frame, std::vector<Eigen::Vector3d> p_FP,
+                                       int relative_to, const Eigen::Vector3d& lower,
+                                       const Eigen::Vector3d& upper)
+    : PostureConstraint(name, kinematics, 3 * static_cast<int>(p_FP.size()),
+                        CheckedFrameDependencies(kinematics, name, {frame}, {relative_to})),
+      frame_(frame),
+      p_FP_(std::move(p_FP)),
+      relative_to_(relative_to) {
+  if (p_FP_.empty()) throw std::invalid_argument(this->name() + ": no points");
+  const Model& m = model();
+  const int n = static_cast<int>(p_FP_.size());
+  const std::string in = relative_to_ >= 0 ? m.frames[relative_to_].name : "W";
+  Eigen::VectorXd lo(3 * n), up(3 * n);
+  std::vector<std::string> names;
+  for (int i = 0; i < n; ++i) {
+    lo.segment<3>(3 * i) = lower;
+    up.segment<3>(3 * i) = upper;
+    for (int a = 0; a < 3; ++a) {
+      names.push_back(this->name() + (n > 1 ? ".p" + std::to_string(i) : "") + ".p_" + in + "[" +
+                      AxisName(a) + "]");
+    }
+  }
+  SetRowBounds(lo, up);
+  SetRowNames(std::move(names));
+  J_P_ = Eigen::Matrix3Xd::Zero(3, m.nv);
+  J_work_ = Eigen::Matrix3Xd::Zero(3, m.nv);
+  J_R_ = Matrix6Xd::Zero(6, m.nv);
+}
+
+void PositionConstraint::EvaluateTangent(const PostureKinematics& kinematics,
+                                         Eigen::Ref<Eigen::VectorXd> g,
+                                         Eigen::MatrixXd* J_tangent) const {
+  const Model& m = kinematics.model();
+  const KinematicsData& data = kinematics.data();
+  const Eigen::Isometry3d& X_WF = data.X_WF[frame_];
+  if (relative_to_ >= 0 && J_tangent) {
+    FrameJacobian(m, data, relative_to_, JacobianFrame::kWorld, J_R_);
+  }
+  for (size_t i = 0; i < p_FP_.size(); ++i) {
+    const Eigen::Vector3d p_WP = X_WF * p_FP_[i];
+    const int row = 3 * static_cast<int>(i);
+    if (relative_to_ < 0) {
+      g.segment<3>(row) = p_WP;
+      if (J_tangent) {
+        PointJacobian(m, data, frame_, p_FP_[i], J_P_);
+        J_tangent->middleRows<3>(row) = J_P_;
+      }
+      continue;
+    }
+    const Eigen::Isometry3d& X_WR = data.X_WF[relative_to_];
+    const Eigen::Vector3d p_RP_W = p_WP - X_WR.translation();
+    g.segment<3>(row) = X_WR.linear().transpose() * p_RP_W;
+    if (J_tangent) {
+      PointJacobian(m, data, frame_, p_FP_[i], J_P_);
+      J_work_ = J_P_ - J_R_.bottomRows<3>();
+      J_work_.noalias() += CrossMatrix(p_RP_W) * J_R_.topRows<3>();
+      J_tangent->middleRows<3>(row).noalias() = X_WR.linear().transpose() * J_work_;
+    }
+  }
+}
+
+ConstraintType PositionConstraintType() {
+  ConstraintType type;
+  type.name = "position";
+  type.summary = "points fixed on a frame lie in a box, in world or in another frame";
+  type.example_yaml = R"(type: position
+name: left_hand_box
+frame: l_hand_grasp
+points: [[0, 0, 0]]
+lower: [0.2, null, 0.9]
+upper: [0.6, 0.5, 1.3]
+)";
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+                    Problem& problem) {
+    SpecReader reader(node, context);
+    const int frame = reader.RequiredFrame("frame");
+    const std::vector<Eigen::Vector3d> points =
+        reader.OptionalPoints("points", {Eigen::Vector3d::Zero()});
+    const int relative_to = reader.OptionalFrameOrWorld("relative_to");
+    const RowBounds bounds = reader.OptionalBounds("lower", "upper", 3);
+    reader.CheckNoUnknownFields();
+    AddForEachPosture(reader.entry_name(), postures, problem,
+                      [&](const std::string& name, std::shared_ptr<PostureKinematics> k) {
+                        return std::make_shared<PositionConstraint>(
+                            name, k, frame, points, relative_to, bounds.lower.head<3>(),
+                            bounds.upper.head<3>());
+                      });
+  };
+  return type;
+}
+
+}  // namespace wbp

@@ -1,0 +1,169 @@
+#include "constraints/quasi_static_constraint.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "constraints/factory_support.h"
+#include "constraints/spec_reader.h"
+#include "core/kinematics/kinematics.h"
+
+namespace wbp {
+namespace {
+
+const Model& CheckedModel(const std::shared_ptr<const PostureKinematics>& kinematics,
+                          const std::string& name) {
+  if (!kinematics) throw std::invalid_argument(name + ": null PostureKinematics");
+  return kinematics->model();
+}
+
+}  // namespace
+
+QuasiStaticConstraint::QuasiStaticConstraint(std::string name,
+                                             std::shared_ptr<const PostureKinematics> kinematics,
+                                             std::vector<std::pair<int, Eigen::Vector3d>> contacts,
+                                             double shrink_factor)
+    : ConstraintBlock(std::move(name)),
+      kinematics_(std::move(kinematics)),
+      contacts_(std::move(contacts)),
+      shrink_(shrink_factor),
+      q_map_(CheckedModel(kinematics_, this->name()), 2, {}, this->name()) {
+  const Model& model = kinematics_->model();
+  if (contacts_.empty()) throw std::invalid_argument(this->name() + ": no contact points");
+  if (!(shrink_ > 0.0 && shrink_ <= 1.0)) {
+    throw std::invalid_argument(this->name() + ": shrink factor must be in (0, 1]");
+  }
+  for (const auto& contact : contacts_) {
+    if (contact.first < 0 || contact.first >= model.num_frames()) {
+      throw std::invalid_argument(this->name() + ": contact frame index out of range");
+    }
+  }
+  J_C_ = Eigen::Matrix3Xd::Zero(3, model.nv);
+  J_tangent_ = Eigen::MatrixXd::Zero(2, model.nv);
+  p_C_ = Eigen::Matrix2Xd::Zero(2, num_contacts());
+}
+
+std::vector<int> QuasiStaticConstraint::block_sizes() const {
+  return {kinematics_->model().nq, num_contacts()};
+}
+
+std::string QuasiStaticConstraint::row_name(int row) const {
+  static const char* suffix[] = {".com_xy[x]", ".com_xy[y]", ".sum_weights"};
+  return row >= 0 && row < 3 ? name() + suffix[row] : ConstraintBlock::row_name(row);
+}
+
+std::vector<SparsityPattern> QuasiStaticConstraint::jacobian_structure() const {
+  return {q_map_.Pattern(), SparsityPattern::Dense(3, num_contacts())};
+}
+
+VariableBlock QuasiStaticConstraint::MakeWeightBlock(const std::string& block_name) const {
+  const int n = num_contacts();
+  return VariableBlock::Bounded(block_name, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n),
+                                Eigen::VectorXd::Constant(n, 1.0 / n));
+}
+
+void QuasiStaticConstraint::Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+                                     const BlockOutputs* jacobian) const {
+  const Model& model = kinematics_->model();
+  const KinematicsData& data = kinematics_->data();
+  const Eigen::Map<const Eigen::VectorXd> w = x[1];
+  const int n = num_contacts();
+  for (int i = 0; i < n; ++i) {
+    p_C_.col(i) = (data.X_WF[contacts_[i].first] * contacts_[i].second).head<2>();
+  }
+  const Eigen::Vector2d c = p_C_.rowwise().mean();
+  const double sum_w = w.sum();
+  // com_xy - c - s sum_i w_i (p_i - c) = com_xy - (1 - s sum w) c - s P w.
+  g.head<2>() = data.p_WCm.head<2>() - (1.0 - shrink_ * sum_w) * c;
+  g.head<2>().noalias() -= shrink_ * p_C_ * w;
+  g[2] = sum_w - 1.0;
+  if (!jacobian) return;
+  J_tangent_ = data.J_com.topRows<2>();
+  for (int i = 0; i < n; ++i) {
+    PointJacobian(model, data, contacts_[i].first, contacts_[i].second, J_C_);
+    const double factor = (1.0 - shrink_ * sum_w) / n + shrink_ * w[i];
+    J_tangent_ -= factor * J_C_.topRows<2>();
+  }
+  q_map_.Convert(J_tangent_, kinematics_->tangent_map(), (*jacobian)[0]);
+  auto J_w = jacobian->Dense(1, 3, n);
+  for (int i = 0; i < n; ++i) {
+    J_w.block<2, 1>(0, i) = -shrink_ * (p_C_.col(i) - c);
+    J_w(2, i) = 1.0;
+  }
+}
+
+ConstraintType QuasiStaticConstraintType() {
+  ConstraintType type;
+  type.name = "quasi_static";
+  type.summary = "CoM ground projection in the shrunk convex hull of the contact points";
+  type.example_yaml = R"(type: quasi_static
+name: balance
+contacts: [l_foot_toe_left, l_foot_toe_right, l_foot_heel_left, l_foot_heel_right,
+           r_foot_toe_left, r_foot_toe_right, r_foot_heel_left, r_foot_heel_right]
+shrink_factor: 0.9
+)";
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+                    Problem& problem) {
+    SpecReader reader(node, context);
+    const YAML::Node list = reader.Get("contacts");
+    if (!list.IsDefined() || list.IsNull()) {
+      throw reader.Error("contacts",
+                         "required list of contact frames (or {frame, points}) is "
+                         "missing");
+    }
+    if (!list.IsSequence() || list.size() == 0) {
+      throw reader.Error(list, "contacts",
+                         "expected a non-empty list of frame names or "
+                         "{frame: name, points: [[x, y, z], ...]} maps");
+    }
+    std::vector<std::pair<int, Eigen::Vector3d>> contacts;
+    for (size_t i = 0; i < list.size(); ++i) {
+      const YAML::Node item = list[i];
+      const std::string field = "contacts[" + std::to_string(i) + "]";
+      if (item.IsScalar()) {
+        contacts.emplace_back(reader.ReadFrame(item, field), Eigen::Vector3d::Zero());
+        continue;
+      }
+      if (!item.IsMap()) {
+        throw reader.Error(item, field, "expected a frame name or {frame, points}");
+      }
+      for (const auto& key : item) {
+        const std::string k = key.first.Scalar();
+        if (k != "frame" && k != "points") {
+          throw reader.Error(key.first, field + "." + k,
+                             "unknown field; accepted fields: frame points");
+        }
+      }
+      const int frame = reader.ReadFrame(item["frame"], field + ".frame");
+      const YAML::Node points = item["points"];
+      if (!points.IsDefined() || points.IsNull()) {
+        contacts.emplace_back(frame, Eigen::Vector3d::Zero());
+        continue;
+      }
+      if (!points.IsSequence() || points.size() == 0) {
+        throw reader.Error(points, field + ".points", "expected a list of [x, y, z] (m)");
+      }
+      for (size_t j = 0; j < points.size(); ++j) {
+        contacts.emplace_back(
+            frame, reader.ReadVector3(points[j], field + ".points[" + std::to_string(j) + "]"));
+      }
+    }
+    const double shrink = reader.OptionalDouble("shrink_factor", 0.9);
+    if (!(shrink > 0.0 && shrink <= 1.0)) {
+      std::ostringstream message;
+      message << "expected a number in (0, 1], got " << shrink;
+      throw reader.Error("shrink_factor", message.str());
+    }
+    reader.CheckNoUnknownFields();
+    for (int i = 0; i < postures.size(); ++i) {
+      const std::string name = PostureEntryName(reader.entry_name(), postures, i);
+      auto constraint =
+          std::make_shared<QuasiStaticConstraint>(name, postures.kinematics[i], contacts, shrink);
+      const BlockId weights =
+          problem.AddVariableBlock(constraint->MakeWeightBlock(name + ".weights"));
+      problem.AddConstraint(constraint, {postures.q_blocks[i], weights});
+    }
+  };
+  return type;
+}
+
+}  // namespace wbp
