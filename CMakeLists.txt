@@ -65,6 +65,7 @@ set(WBP_INCLUDE_INSTALL_DIR ${CMAKE_INSTALL_INCLUDEDIR}/wbp)
 add_subdirectory(core)
 add_subdirectory(constraints)
 add_subdirectory(solvers)
+add_subdirectory(planning)
 add_subdirectory(tools)
 
 if(WBP_BUILD_TESTS)

@@ -1,0 +1,97 @@
+#pragma once
+/// @file
+/// Collision avoidance on one posture: every checked pair of collision shapes (on two bodies,
+/// or a body and the environment) stays at least `min_distance` apart.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "constraints/collision/collision_shapes.h"
+#include "constraints/posture_constraint.h"
+
+namespace wbp {
+
+/// One checked pair of shapes (indices into CollisionShapes; `b` may be an environment shape).
+struct CollisionPair {
+  int a = 0;
+  int b = 0;
+};
+
+/// Which pairs are checked and how.
+struct CollisionAvoidanceOptions {
+  /// Smallest allowed signed distance between two shapes (m).
+  double min_distance = 0.01;
+  /// Pairs farther apart than this (m) contribute nothing; must exceed min_distance.
+  double influence_distance = 0.06;
+  /// Check pairs of shapes on two bodies of the robot.
+  bool self_collision = true;
+  /// Skip pairs whose bodies are adjacent in the collision tree: one body is the nearest
+  /// ancestor with collision geometry of the other (parent-child, skipping geometry-less links
+  /// such as the small links between the axes of a multi-axis hip).
+  bool exclude_adjacent = true;
+  /// Body index pairs never checked (either order).
+  std::vector<std::pair<int, int>> excluded_body_pairs;
+  /// One row per pair (true) or one row for the sum of all pairs' penalties (false).
+  bool one_row_per_pair = true;
+};
+
+/// The pairs CollisionAvoidanceConstraint checks: robot-robot pairs on two different bodies
+/// (if self_collision) that are neither adjacent (if exclude_adjacent) nor excluded, and every
+/// robot-environment pair whose robot body can move. Ordered by (a, b).
+std::vector<CollisionPair> SelectCollisionPairs(const Model& model, const CollisionShapes& shapes,
+                                                const CollisionAvoidanceOptions& options);
+
+/// Collision avoidance as a smooth inequality of fixed structure. For each pair with signed
+/// distance d (FCL), the scaled penetration of the influence zone
+///   s = (d_influence - d) / (d_influence - d_min)
+/// (0 at the influence distance, 1 at the minimum distance) enters the C1 hinge penalty
+/// phi(s) = s^2 for s > 0, 0 otherwise, and the rows are phi <= 1 (one per pair), or
+/// sum phi <= 1 (one row). phi <= 1 is exactly d >= d_min; the sum row implies it for every
+/// pair and is more conservative when several pairs are near at once. Why this form: the set
+/// of rows never changes, a pair beyond the influence distance has value and gradient exactly 0
+/// (so its FCL query is skipped after a bounding-sphere test), and phi is C1 at the influence
+/// boundary, which SQP line searches need.
+/// Gradient from the witness points: dd/dv = n' (J_A(p_A) - J_B(p_B)) with
+/// n = (p_A - p_B) / d, J_X(p) the Jacobian of the world point p fixed on X's body.
+/// FCL allocates internally, so this constraint's evaluation is not allocation-free.
+class CollisionAvoidanceConstraint : public PostureConstraint {
+ public:
+  /// @throws std::invalid_argument if min_distance is not finite, influence_distance is not
+  /// greater than it, or `pairs` is empty or indexes outside `shapes`.
+  CollisionAvoidanceConstraint(std::string name,
+                               std::shared_ptr<const PostureKinematics> kinematics,
+                               std::shared_ptr<const CollisionShapes> shapes,
+                               std::vector<CollisionPair> pairs,
+                               const CollisionAvoidanceOptions& options);
+
+  const CollisionShapes& shapes() const { return *shapes_; }
+  const std::vector<CollisionPair>& pairs() const { return pairs_; }
+  const CollisionAvoidanceOptions& options() const { return options_; }
+
+  /// World pose of shape i at the kinematics' current configuration.
+  Eigen::Isometry3d ShapePose(const KinematicsData& data, int shape) const;
+  /// Exact signed distance of every pair (m) at the kinematics of `data` (no influence-zone
+  /// shortcut; allocates; for reports and tests).
+  std::vector<double> PairDistances(const KinematicsData& data) const;
+  /// "<shape a>|<shape b>" for pair i.
+  std::string PairName(int i) const;
+
+ protected:
+  void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
+                       Eigen::MatrixXd* J_tangent) const override;
+
+ private:
+  static std::vector<int> Dependencies(const Model& model, const CollisionShapes& shapes,
+                                       const std::vector<CollisionPair>& pairs);
+
+  std::shared_ptr<const CollisionShapes> shapes_;
+  std::vector<CollisionPair> pairs_;
+  CollisionAvoidanceOptions options_;
+  mutable Eigen::Matrix3Xd J_a_;  // workspaces, 3 x nv
+  mutable Eigen::Matrix3Xd J_b_;
+};
+
+}  // namespace wbp

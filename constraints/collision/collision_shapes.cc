@@ -1,0 +1,163 @@
+#include "constraints/collision/collision_shapes.h"
+
+#include <fcl/fcl.h>
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <tuple>
+#include <utility>
+
+#include "constraints/collision/convex_hull.h"
+#include "constraints/collision/mesh_vertices.h"
+
+namespace wbp {
+namespace {
+
+using FclGeometry = std::shared_ptr<fcl::CollisionGeometryd>;
+
+struct MeshKey {
+  std::string path;
+  double sx, sy, sz;
+  bool operator<(const MeshKey& o) const {
+    return std::tie(path, sx, sy, sz) < std::tie(o.path, o.sx, o.sy, o.sz);
+  }
+};
+
+std::string Describe(const CollisionGeometry& geometry, int body, const Model& model) {
+  const std::string owner = body >= 0 ? "body '" + model.bodies[body].name + "'" : "environment";
+  return owner + ": collision geometry '" + geometry.name + "'";
+}
+
+void RequirePositive(double value, const char* field, const std::string& where) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw std::runtime_error(where + ": " + field + " must be positive and finite, got " +
+                             std::to_string(value));
+  }
+}
+
+}  // namespace
+
+struct CollisionShapes::Impl {
+  std::vector<FclGeometry> geometries;
+  struct CachedHull {
+    FclGeometry convex;
+    Eigen::Vector3d p_GC = Eigen::Vector3d::Zero();
+    double radius = 0.0;
+  };
+  std::map<MeshKey, CachedHull> hulls;  // one hull per distinct mesh file and scale
+  fcl::DistanceRequestd request;
+
+  Impl() {
+    request.enable_nearest_points = true;
+    request.enable_signed_distance = true;
+    request.distance_tolerance = 1e-10;
+    request.gjk_solver_type = fcl::GST_LIBCCD;
+  }
+
+  // Builds the FCL object of one geometry and fills its bounding sphere.
+  FclGeometry Make(const CollisionGeometry& g, const std::string& where, CollisionShapeInfo& info) {
+    using Type = CollisionGeometry::Type;
+    switch (g.type) {
+      case Type::kBox:
+        for (int k = 0; k < 3; ++k) RequirePositive(g.box_size[k], "box size", where);
+        info.bounding_radius = 0.5 * g.box_size.norm();
+        return std::make_shared<fcl::Boxd>(g.box_size);
+      case Type::kSphere:
+        RequirePositive(g.radius, "radius", where);
+        info.bounding_radius = g.radius;
+        return std::make_shared<fcl::Sphered>(g.radius);
+      case Type::kCylinder:
+        RequirePositive(g.radius, "radius", where);
+        RequirePositive(g.length, "length", where);
+        info.bounding_radius = std::hypot(g.radius, 0.5 * g.length);
+        return std::make_shared<fcl::Cylinderd>(g.radius, g.length);
+      case Type::kCapsule:
+        RequirePositive(g.radius, "radius", where);
+        if (!(g.length >= 0.0) || !std::isfinite(g.length)) {
+          throw std::runtime_error(where + ": capsule length must be >= 0 and finite");
+        }
+        info.bounding_radius = g.radius + 0.5 * g.length;
+        return std::make_shared<fcl::Capsuled>(g.radius, g.length);
+      case Type::kMesh:
+        return MakeHull(g, where, info);
+    }
+    throw std::runtime_error(where + ": unknown geometry type");
+  }
+
+  FclGeometry MakeHull(const CollisionGeometry& g, const std::string& where,
+                       CollisionShapeInfo& info) {
+    for (int k = 0; k < 3; ++k) RequirePositive(g.mesh_scale[k], "mesh scale", where);
+    const MeshKey key{g.mesh_path, g.mesh_scale.x(), g.mesh_scale.y(), g.mesh_scale.z()};
+    auto found = hulls.find(key);
+    if (found == hulls.end()) found = hulls.emplace(key, BuildHull(g, where)).first;
+    info.p_GC = found->second.p_GC;
+    info.bounding_radius = found->second.radius;
+    return found->second.convex;
+  }
+
+  static CachedHull BuildHull(const CollisionGeometry& g, const std::string& where) {
+    ConvexHull hull;
+    try {
+      hull = ComputeConvexHull(LoadMeshVertices(g.mesh_path, g.mesh_scale));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(where + ": mesh '" + g.mesh_path + "': " + e.what());
+    }
+    CachedHull cached;
+    Eigen::Vector3d lo = hull.vertices[0], hi = hull.vertices[0];
+    for (const Eigen::Vector3d& v : hull.vertices) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    cached.p_GC = 0.5 * (lo + hi);
+    for (const Eigen::Vector3d& v : hull.vertices) {
+      cached.radius = std::max(cached.radius, (v - cached.p_GC).norm());
+    }
+    auto vertices =
+        std::make_shared<std::vector<fcl::Vector3d>>(hull.vertices.begin(), hull.vertices.end());
+    auto faces = std::make_shared<std::vector<int>>();
+    faces->reserve(4 * hull.triangles.size());
+    for (const auto& t : hull.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+    cached.convex =
+        std::make_shared<fcl::Convexd>(vertices, static_cast<int>(hull.triangles.size()), faces);
+    return cached;
+  }
+};
+
+CollisionShapes::CollisionShapes(const Model& model,
+                                 const std::vector<CollisionGeometry>& environment)
+    : impl_(std::make_unique<Impl>()) {
+  auto add = [&](const CollisionGeometry& g, int body) {
+    CollisionShapeInfo info;
+    info.name = g.name;
+    info.body = body;
+    info.X_BG = g.X_BG;
+    impl_->geometries.push_back(impl_->Make(g, Describe(g, body, model), info));
+    impl_->geometries.back()->computeLocalAABB();
+    info_.push_back(info);
+  };
+  for (int b = 0; b < model.num_bodies(); ++b) {
+    for (const CollisionGeometry& g : model.bodies[b].collisions) add(g, b);
+  }
+  num_model_shapes_ = size();
+  for (const CollisionGeometry& g : environment) add(g, -1);
+}
+
+CollisionShapes::~CollisionShapes() = default;
+
+ShapeDistance CollisionShapes::Distance(int a, const Eigen::Isometry3d& X_WGa, int b,
+                                        const Eigen::Isometry3d& X_WGb) const {
+  fcl::Transform3d X_a, X_b;
+  X_a.matrix() = X_WGa.matrix();
+  X_b.matrix() = X_WGb.matrix();
+  fcl::DistanceResultd result;
+  fcl::distance(impl_->geometries[a].get(), X_a, impl_->geometries[b].get(), X_b, impl_->request,
+                result);
+  ShapeDistance out;
+  out.distance = result.min_distance;
+  out.p_WA = result.nearest_points[0];
+  out.p_WB = result.nearest_points[1];
+  return out;
+}
+
+}  // namespace wbp

@@ -1,0 +1,133 @@
+#include "planning/ik_problem.h"
+
+#include <limits>
+#include <stdexcept>
+
+#include "constraints/spec_error.h"
+#include "planning/posture_cost.h"
+
+namespace wbp {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Bounds of a posture block: joint limits (if on), free base position, quaternion in [-1, 1].
+void PostureBounds(const Model& model, bool joint_limits, Eigen::VectorXd& lower,
+                   Eigen::VectorXd& upper) {
+  lower = Eigen::VectorXd::Constant(model.nq, -kInf);
+  upper = Eigen::VectorXd::Constant(model.nq, kInf);
+  for (const Body& body : model.bodies) {
+    if (body.joint_type == JointType::kFloating) {
+      lower.segment<4>(body.idx_q + 3).setConstant(-1.0);
+      upper.segment<4>(body.idx_q + 3).setConstant(1.0);
+    } else if (body.idx_q >= 0 && joint_limits) {
+      lower[body.idx_q] = body.limits.lower;
+      upper[body.idx_q] = body.limits.upper;
+    }
+  }
+}
+
+void CheckSize(const Eigen::VectorXd& v, int size, const std::string& what) {
+  if (v.size() != size) {
+    throw std::invalid_argument("IK problem: " + what + " has size " + std::to_string(v.size()) +
+                                ", expected " + std::to_string(size));
+  }
+  if (!v.allFinite()) throw std::invalid_argument("IK problem: " + what + " is not finite");
+}
+
+}  // namespace
+
+Eigen::VectorXd IkCost::UniformWeights(const Model& model, double base_position,
+                                       double base_orientation, double joint) {
+  Eigen::VectorXd w = Eigen::VectorXd::Constant(model.nq, joint);
+  if (model.floating_base) {
+    w.head<3>().setConstant(base_position);
+    w.segment<4>(3).setConstant(base_orientation);
+  }
+  return w;
+}
+
+IkProblem::IkProblem(std::shared_ptr<const Model> model, IkProblemOptions options)
+    : model_(std::move(model)), options_(std::move(options)) {
+  if (!model_) throw std::invalid_argument("IK problem: null model");
+  const Model& m = *model_;
+  CheckSize(options_.cost.q_nominal, m.nq, "nominal posture");
+  CheckSize(options_.cost.weights, m.nq, "cost weights");
+  if (options_.seed.size() == 0) options_.seed = options_.cost.q_nominal;
+  CheckSize(options_.seed, m.nq, "seed");
+  std::vector<int> quaternions;
+  if (m.floating_base) quaternions.push_back(3);
+
+  auto add_posture = [&](VariableBlock block, double time, int knot) {
+    block.unit_quaternions = quaternions;
+    const BlockId id = problem_.AddVariableBlock(std::move(block));
+    auto kinematics = std::make_shared<PostureKinematics>(model_);
+    problem_.AddSharedComputation(kinematics, {id});
+    postures_.q_blocks.push_back(id);
+    postures_.kinematics.push_back(kinematics);
+    postures_.times.push_back(time);
+    postures_.knots.push_back(knot);
+    return id;
+  };
+  for (const FixedPosture& fixed : options_.fixed) {
+    CheckSize(fixed.q, m.nq, "fixed posture " + std::to_string(fixed.knot));
+    const std::string name = "q@" + std::to_string(fixed.knot);
+    add_posture(VariableBlock::Bounded(name, fixed.q, fixed.q, fixed.q), fixed.time, fixed.knot);
+  }
+  num_fixed_ = static_cast<int>(options_.fixed.size());
+  Eigen::VectorXd lower, upper;
+  PostureBounds(m, options_.joint_limits, lower, upper);
+  const std::string name = num_fixed_ == 0 ? "q" : "q@" + std::to_string(options_.knot);
+  q_block_ = add_posture(VariableBlock::Bounded(name, lower, upper, options_.seed), options_.time,
+                         options_.knot);
+  problem_.AddCost(std::make_shared<const QuadraticPostureCost>(
+                       "posture_cost", options_.cost.q_nominal, options_.cost.weights),
+                   {q_block_});
+}
+
+void IkProblem::AddConstraints(const ConstraintRegistry& registry, const YAML::Node& entries,
+                               const SpecContext& context) {
+  if (!entries.IsDefined() || entries.IsNull()) return;
+  if (!entries.IsSequence()) {
+    throw SpecError(context.file, entries.Mark().line + 1, "constraints",
+                    "expected a list of constraint entries");
+  }
+  if (num_fixed_ == 0) {
+    for (const YAML::Node& entry : entries) registry.Build(entry, context, postures_, problem_);
+    return;
+  }
+  // Build into a scratch problem with the same blocks, then keep the blocks that involve a
+  // free variable (the free posture or an auxiliary block a factory added).
+  Problem scratch;
+  for (BlockId id = 0; id < problem_.num_blocks(); ++id) {
+    scratch.AddVariableBlock(problem_.block(id));
+  }
+  const int first_new_block = problem_.num_blocks();
+  for (const YAML::Node& entry : entries) registry.Build(entry, context, postures_, scratch);
+  for (BlockId id = first_new_block; id < scratch.num_blocks(); ++id) {
+    problem_.AddVariableBlock(scratch.block(id));
+  }
+  auto involves_free = [&](const std::vector<BlockId>& blocks) {
+    for (BlockId id : blocks) {
+      if (id >= num_fixed_) return true;
+    }
+    return false;
+  };
+  for (const Problem::ConstraintBinding& binding : scratch.constraints()) {
+    if (involves_free(binding.blocks)) problem_.AddConstraint(binding.constraint, binding.blocks);
+  }
+  for (const Problem::CostBinding& binding : scratch.costs()) {
+    if (involves_free(binding.blocks)) problem_.AddCost(binding.cost, binding.blocks);
+  }
+}
+
+Eigen::VectorXd IkProblem::ExtractPosture(const Eigen::VectorXd& x) const {
+  Eigen::VectorXd q = x.segment(problem_.block_offset(q_block_), model_->nq);
+  if (model_->floating_base) {
+    const double norm = q.segment<4>(3).norm();
+    if (norm > 0.0) q.segment<4>(3) /= norm;
+  }
+  return q;
+}
+
+}  // namespace wbp

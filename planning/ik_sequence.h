@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// Solving IK problems: one posture, or a sequence of postures (one per time sample of a
+/// spec), each seeded from the previous solution, earlier solutions kept as fixed blocks.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "constraints/constraint_registry.h"
+#include "planning/constraint_violations.h"
+#include "planning/ik_problem.h"
+#include "planning/ik_spec.h"
+#include "solvers/solver.h"
+
+namespace wbp {
+
+/// The outcome of one IK solve.
+struct IkSolution {
+  SolveResult result;  ///< The backend's result (status, time, iterations, x).
+  Eigen::VectorXd q;   ///< The posture (size nq, unit quaternion); the seed if no point.
+  /// Violation of each constraint block (and of the variable bounds) at the solution.
+  std::vector<ConstraintViolation> violations;
+  double time = 0.0;  ///< Sample time (s).
+  int knot = 0;
+  /// True if the backend reported success and every violation is within `tolerance`.
+  bool ok = false;
+  double tolerance = 0.0;
+};
+
+/// Solves `problem` with `solver`; a solution counts as ok when the backend reports success
+/// and every constraint is within `tolerance` (constraint units; default: the feasibility
+/// tolerance the caller gave the solver).
+IkSolution SolveIk(IkProblem& problem, Solver& solver, double tolerance);
+
+/// Solves the spec's postures in sample order. Sample k is seeded with the solution of k-1
+/// (the spec's seed for k = 0) and sees samples 0..k-1 as fixed postures. Stops at the first
+/// failed sample (its solution is the last entry). The registry must already hold the spec's
+/// plugins. @throws SpecError for a bad constraint entry.
+std::vector<IkSolution> SolveIkSequence(const IkSpec& spec, const ConstraintRegistry& registry,
+                                        Solver& solver);
+
+/// Builds the IK problem of sample k of a spec with the given fixed earlier postures and seed.
+/// @throws SpecError for a bad constraint entry.
+IkProblem BuildIkProblem(const IkSpec& spec, const ConstraintRegistry& registry, int sample,
+                         const std::vector<FixedPosture>& fixed, const Eigen::VectorXd& seed);
+
+}  // namespace wbp

@@ -1,0 +1,310 @@
+#include "planning/ik_spec.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "constraints/spec_error.h"
+#include "core/model/robot_state.h"
+#include "core/model/urdf_loader.h"
+#include "planning/ik_problem.h"
+
+namespace wbp {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Small checked accessors that name file, line and field in every error.
+class SpecFields {
+ public:
+  SpecFields(const std::string& file, const std::string& directory)
+      : file_(file), directory_(directory) {}
+
+  int Line(const YAML::Node& node) const {
+    return node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+  }
+  SpecError Error(const YAML::Node& node, const std::string& field,
+                  const std::string& message) const {
+    return SpecError(file_, Line(node), field, message);
+  }
+  void CheckKeys(const YAML::Node& map, const std::set<std::string>& allowed,
+                 const std::string& where) const {
+    for (const auto& item : map) {
+      const std::string key = item.first.Scalar();
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        throw Error(item.first, where.empty() ? key : where + "." + key,
+                    "unknown field; expected one of: " + list);
+      }
+    }
+  }
+  double Double(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) throw Error(node, field, "expected a number");
+    double value = 0.0;
+    try {
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+      throw Error(node, field, "expected a number, got '" + node.Scalar() + "'");
+    }
+    if (!std::isfinite(value)) throw Error(node, field, "expected a finite number");
+    return value;
+  }
+  double NonNegative(const YAML::Node& node, const std::string& field) const {
+    const double value = Double(node, field);
+    if (value < 0.0) throw Error(node, field, "must be >= 0");
+    return value;
+  }
+  bool Bool(const YAML::Node& node, const std::string& field) const {
+    try {
+      return node.as<bool>();
+    } catch (const YAML::Exception&) {
+      throw Error(node, field, "expected true or false");
+    }
+  }
+  std::string String(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar() || node.Scalar().empty()) throw Error(node, field, "expected a string");
+    return node.Scalar();
+  }
+  int PositiveInt(const YAML::Node& node, const std::string& field) const {
+    const double value = Double(node, field);
+    if (value != std::floor(value) || value < 1 || value > 1e9) {
+      throw Error(node, field, "expected a positive integer");
+    }
+    return static_cast<int>(value);
+  }
+  std::string Path(const YAML::Node& node, const std::string& field) const {
+    fs::path path = String(node, field);
+    if (path.is_relative()) path = fs::path(directory_) / path;
+    if (!fs::exists(path)) {
+      throw Error(node, field, "file '" + path.string() + "' does not exist");
+    }
+    return path.lexically_normal().string();
+  }
+  template <int N>
+  Eigen::Matrix<double, N, 1> Vector(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsSequence() || node.size() != N) {
+      throw Error(node, field, "expected a list of " + std::to_string(N) + " numbers");
+    }
+    Eigen::Matrix<double, N, 1> v;
+    for (int i = 0; i < N; ++i) v[i] = Double(node[i], field + "[" + std::to_string(i) + "]");
+    return v;
+  }
+
+  // A posture: "nominal" (if allowed), a state JSON file, or an inline map.
+  Eigen::VectorXd Posture(const YAML::Node& node, const std::string& field, const Model& model,
+                          const Eigen::VectorXd* nominal) const {
+    if (node.IsScalar()) {
+      if (nominal && node.Scalar() == "nominal") return *nominal;
+      const std::string path = Path(node, field);
+      std::ifstream in(path);
+      std::stringstream text;
+      text << in.rdbuf();
+      try {
+        return ParseRobotStateJson(model, text.str(), path).q;
+      } catch (const std::exception& e) {
+        throw Error(node, field, e.what());
+      }
+    }
+    if (!node.IsMap()) {
+      throw Error(node, field,
+                  std::string("expected a state JSON path") + (nominal ? ", 'nominal'" : "") +
+                      " or {base: {...}, joints: {...}}");
+    }
+    CheckKeys(node, {"base", "joints"}, field);
+    Eigen::VectorXd q = model.NeutralConfiguration();
+    if (const YAML::Node base = node["base"]) {
+      if (!model.floating_base) throw Error(base, field + ".base", "the model has a fixed base");
+      CheckKeys(base, {"position", "quaternion_wxyz"}, field + ".base");
+      if (base["position"]) q.head<3>() = Vector<3>(base["position"], field + ".base.position");
+      if (base["quaternion_wxyz"]) {
+        const Eigen::Vector4d wxyz =
+            Vector<4>(base["quaternion_wxyz"], field + ".base.quaternion_wxyz");
+        if (std::abs(wxyz.norm() - 1.0) > 1e-6) {
+          throw Error(base["quaternion_wxyz"], field + ".base.quaternion_wxyz",
+                      "expected a unit quaternion (norm " + std::to_string(wxyz.norm()) + ")");
+        }
+        q.segment<4>(3) = wxyz;
+      }
+    }
+    if (const YAML::Node joints = node["joints"]) {
+      if (!joints.IsMap()) throw Error(joints, field + ".joints", "expected {joint: value}");
+      for (const auto& item : joints) {
+        const std::string name = item.first.Scalar();
+        const auto body = model.FindJoint(name);
+        if (!body) {
+          throw Error(item.first, field + ".joints." + name,
+                      "model '" + model.name + "' has no joint of that name");
+        }
+        q[model.bodies[*body].idx_q] = Double(item.second, field + ".joints." + name);
+      }
+    }
+    return q;
+  }
+
+ private:
+  std::string file_;
+  std::string directory_;
+};
+
+}  // namespace
+
+SpecContext IkSpec::context() const {
+  SpecContext ctx;
+  ctx.model = model;
+  ctx.file = file;
+  ctx.directory = directory;
+  return ctx;
+}
+
+IkSpec LoadIkSpec(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open IK spec file");
+  std::stringstream text;
+  text << in.rdbuf();
+  fs::path directory = fs::path(path).parent_path();
+  if (directory.empty()) directory = ".";
+  return ParseIkSpec(text.str(), path, directory.string());
+}
+
+IkSpec ParseIkSpec(const std::string& yaml_text, const std::string& file,
+                   const std::string& directory) {
+  const SpecFields f(file, directory);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw SpecError(file, e.mark.line + 1, "", "malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw SpecError(file, 1, "", "an IK spec must be a YAML map");
+  f.CheckKeys(root,
+              {"model", "frames", "fixed_base", "plugins", "nominal", "seed", "cost",
+               "joint_limits", "constraints", "solver", "samples"},
+              "");
+  IkSpec spec;
+  spec.file = file;
+  spec.directory = directory;
+
+  if (!root["model"]) throw SpecError(file, 1, "model", "missing (path of the URDF)");
+  spec.model_path = f.Path(root["model"], "model");
+  UrdfLoadOptions load;
+  if (root["fixed_base"]) load.floating_base = !f.Bool(root["fixed_base"], "fixed_base");
+  if (root["frames"]) load.frames_file = f.Path(root["frames"], "frames");
+  try {
+    spec.model = std::make_shared<const Model>(LoadUrdfModel(spec.model_path, load));
+  } catch (const std::exception& e) {
+    throw f.Error(root["model"], "model", e.what());
+  }
+  const Model& model = *spec.model;
+
+  if (const YAML::Node plugins = root["plugins"]) {
+    if (!plugins.IsSequence()) throw f.Error(plugins, "plugins", "expected a list of paths");
+    for (std::size_t i = 0; i < plugins.size(); ++i) {
+      spec.plugins.push_back(f.Path(plugins[i], "plugins[" + std::to_string(i) + "]"));
+    }
+  }
+
+  spec.q_nominal = root["nominal"] ? f.Posture(root["nominal"], "nominal", model, nullptr)
+                                   : model.NeutralConfiguration();
+  spec.q_seed =
+      root["seed"] ? f.Posture(root["seed"], "seed", model, &spec.q_nominal) : spec.q_nominal;
+
+  double base_position = 10.0, base_orientation = 10.0, joints = 1.0;
+  const YAML::Node cost = root["cost"];
+  if (cost) {
+    if (!cost.IsMap()) throw f.Error(cost, "cost", "expected a map of weights");
+    f.CheckKeys(cost, {"base_position", "base_orientation", "joints", "joint_weights"}, "cost");
+    if (cost["base_position"])
+      base_position = f.NonNegative(cost["base_position"], "cost.base_position");
+    if (cost["base_orientation"]) {
+      base_orientation = f.NonNegative(cost["base_orientation"], "cost.base_orientation");
+    }
+    if (cost["joints"]) joints = f.NonNegative(cost["joints"], "cost.joints");
+  }
+  spec.cost_weights = IkCost::UniformWeights(model, base_position, base_orientation, joints);
+  if (cost && cost["joint_weights"]) {
+    const YAML::Node weights = cost["joint_weights"];
+    if (!weights.IsMap()) {
+      throw f.Error(weights, "cost.joint_weights", "expected {joint: weight}");
+    }
+    for (const auto& item : weights) {
+      const std::string name = item.first.Scalar();
+      const auto body = model.FindJoint(name);
+      if (!body) {
+        throw f.Error(item.first, "cost.joint_weights." + name,
+                      "model '" + model.name + "' has no joint of that name");
+      }
+      spec.cost_weights[model.bodies[*body].idx_q] =
+          f.NonNegative(item.second, "cost.joint_weights." + name);
+    }
+  }
+  if (root["joint_limits"]) spec.joint_limits = f.Bool(root["joint_limits"], "joint_limits");
+
+  spec.constraints = root["constraints"];
+  if (spec.constraints && !spec.constraints.IsSequence() && !spec.constraints.IsNull()) {
+    throw f.Error(spec.constraints, "constraints", "expected a list of constraint entries");
+  }
+
+  spec.solver_name = kDefaultIkSolver;
+  spec.solver_options.max_iterations = 500;
+  spec.solver_options.max_seconds = 10.0;
+  if (const YAML::Node solver = root["solver"]) {
+    if (solver.IsScalar()) {
+      spec.solver_name = f.String(solver, "solver");
+    } else {
+      if (!solver.IsMap()) throw f.Error(solver, "solver", "expected a name or {name: ..., ...}");
+      f.CheckKeys(solver,
+                  {"name", "max_iterations", "max_seconds", "feasibility_tolerance",
+                   "optimality_tolerance"},
+                  "solver");
+      if (solver["name"]) spec.solver_name = f.String(solver["name"], "solver.name");
+      CommonSolverOptions& o = spec.solver_options;
+      if (solver["max_iterations"]) {
+        o.max_iterations = f.PositiveInt(solver["max_iterations"], "solver.max_iterations");
+      }
+      if (solver["max_seconds"])
+        o.max_seconds = f.Double(solver["max_seconds"], "solver.max_seconds");
+      if (solver["feasibility_tolerance"]) {
+        o.feasibility_tolerance =
+            f.Double(solver["feasibility_tolerance"], "solver.feasibility_tolerance");
+      }
+      if (solver["optimality_tolerance"]) {
+        o.optimality_tolerance =
+            f.Double(solver["optimality_tolerance"], "solver.optimality_tolerance");
+      }
+      std::string error;
+      if (!o.Validate(&error)) throw f.Error(solver, "solver", error);
+    }
+    const auto available = AvailableSolvers();
+    bool known = false;
+    std::string list;
+    for (const std::string& name : available) {
+      known = known || name == spec.solver_name;
+      list += (list.empty() ? "" : ", ") + name;
+    }
+    if (!known) {
+      throw f.Error(solver.IsMap() && solver["name"] ? solver["name"] : solver, "solver.name",
+                    "unknown solver '" + spec.solver_name + "'; available: " + list);
+    }
+  }
+
+  if (const YAML::Node samples = root["samples"]) {
+    if (!samples.IsSequence() || samples.size() == 0) {
+      throw f.Error(samples, "samples", "expected a non-empty list of times in seconds");
+    }
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const double t = f.Double(samples[i], "samples[" + std::to_string(i) + "]");
+      if (!spec.samples.empty() && !(t > spec.samples.back())) {
+        throw f.Error(samples[i], "samples[" + std::to_string(i) + "]",
+                      "times must increase strictly");
+      }
+      spec.samples.push_back(t);
+    }
+  }
+  if (spec.samples.empty()) spec.samples.push_back(0.0);
+  return spec;
+}
+
+}  // namespace wbp
