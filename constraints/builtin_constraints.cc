@@ -13,6 +13,7 @@
 #include "constraints/position_constraint.h"
 #include "constraints/quasi_static_constraint.h"
 // ---- Collision avoidance (helper "ik", constraints/collision/): add its #include here. ----
+#include "constraints/collision/collision_avoidance_type.h"
 
 namespace wbp {
 
@@ -29,6 +30,7 @@ void RegisterBuiltinConstraints(ConstraintRegistry& registry) {
   registry.Register(FixedPositionConstraintType());
   registry.Register(FixedOrientationConstraintType());
   // ---- Collision avoidance (helper "ik"): register its type on the next line. ----
+  registry.Register(CollisionAvoidanceConstraintType());
 }
 
 }  // namespace wbp
