@@ -21,20 +21,20 @@
   <!-- ==== pelvis and back ================================================================= -->
   <link name="pelvis">
     <!-- Floating base: pelvis with hip actuators. -->
-    <!-- Solid box 0.22 x 0.32 x 0.18 m, 14 kg. -->
+    <!-- Solid box 0.22 x 0.32 x 0.14 m, 14 kg. -->
     <inertial>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <origin xyz="0 0 0.02" rpy="0 0 0"/>
       <mass value="14"/>
-      <inertia ixx="0.157266667" ixy="0" ixz="0" iyy="0.0942666667" iyz="0" izz="0.175933333"/>
+      <inertia ixx="0.142333333" ixy="0" ixz="0" iyy="0.0793333333" iyz="0" izz="0.175933333"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.22 0.32 0.18"/></geometry>
+      <origin xyz="0 0 0.02" rpy="0 0 0"/>
+      <geometry><box size="0.22 0.32 0.14"/></geometry>
       <material name="dark"/>
     </visual>
     <collision name="pelvis_collision">
-      <origin xyz="0 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.22 0.32 0.18"/></geometry>
+      <origin xyz="0 0 0.02" rpy="0 0 0"/>
+      <geometry><box size="0.22 0.32 0.14"/></geometry>
     </collision>
   </link>
   <!-- Back yaw, about +z -->
@@ -121,7 +121,7 @@
   <joint name="neck_ry" type="revolute">
     <parent link="utorso"/>
     <child link="head"/>
-    <origin xyz="0.16 0 0.5" rpy="0 0 0"/>
+    <origin xyz="0.16 0 0.46" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-0.602139" upper="1.14319" effort="25" velocity="6.28"/>
   </joint>
@@ -565,7 +565,7 @@
   <joint name="l_leg_hpz" type="revolute">
     <parent link="pelvis"/>
     <child link="l_uglut"/>
-    <origin xyz="0 0.09 -0.02" rpy="0 0 0"/>
+    <origin xyz="0 0.09 -0.05" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-0.174358" upper="0.786794" effort="275" velocity="12"/>
   </joint>
@@ -723,7 +723,7 @@
   <joint name="r_leg_hpz" type="revolute">
     <parent link="pelvis"/>
     <child link="r_uglut"/>
-    <origin xyz="0 -0.09 -0.02" rpy="0 0 0"/>
+    <origin xyz="0 -0.09 -0.05" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
     <limit lower="-0.786794" upper="0.174358" effort="275" velocity="12"/>
   </joint>

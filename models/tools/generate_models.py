@@ -364,7 +364,7 @@ def humanoid():
         "Inertias: solid primitives (the collision shapes) of uniform density.",
     ])
     r.section("pelvis and back")
-    r.link("pelvis", 14.0, Shape("box", [0, 0, 0], size=[0.22, 0.32, 0.18]),
+    r.link("pelvis", 14.0, Shape("box", [0, 0, 0.02], size=[0.22, 0.32, 0.14]),
            "Floating base: pelvis with hip actuators", color="dark")
     r.joint("back_bkz", "revolute", "pelvis", "ltorso", [-0.01, 0, 0.09], axis=[0, 0, 1],
             limits=(-0.663225, 0.663225, 106, 12), note="Back yaw, about +z")
@@ -378,7 +378,7 @@ def humanoid():
     r.link("utorso", 52.5, Shape("box", [-0.02, 0, 0.23], size=[0.30, 0.40, 0.45]),
            "Upper torso: chest, hydraulic pump and battery", color="orange")
     r.section("neck and head")
-    r.joint("neck_ry", "revolute", "utorso", "head", [0.16, 0, 0.50], axis=[0, 1, 0],
+    r.joint("neck_ry", "revolute", "utorso", "head", [0.16, 0, 0.46], axis=[0, 1, 0],
             limits=(-0.602139, 1.14319, 25, 6.28), note="Neck pitch, about +y (positive looks down)")
     r.link("head", 4.0, Shape("box", [0.04, 0, 0.09], size=[0.16, 0.16, 0.16]),
            "Head with stereo camera and lidar", color="dark")
@@ -433,7 +433,7 @@ def humanoid():
             return (lo, hi) if sy > 0 else (-hi, -lo)
         r.section(("left" if sy > 0 else "right") + " leg")
         p = side + "_leg_"
-        r.joint(p + "hpz", "revolute", "pelvis", side + "_uglut", [0, sy * 0.09, -0.02],
+        r.joint(p + "hpz", "revolute", "pelvis", side + "_uglut", [0, sy * 0.09, -0.05],
                 axis=[0, 0, 1], limits=mirror(-0.174358, 0.786794) + (275, 12),
                 note="Hip yaw, about +z")
         r.link(side + "_uglut", 2.0, Shape("cylinder", [0, 0, -0.02], radius=0.06, length=0.04),

@@ -1,6 +1,7 @@
 // Tests of wbp's bundled robot models (models/quadruped, models/humanoid): they load without a
 // single warning, have the documented sizes, masses, frames and physically valid inertias, and
 // their nominal postures stand on z = 0 with the centre of mass over the support polygon.
+#include <fcl/fcl.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <sstream>
@@ -135,6 +137,47 @@ double DistanceInside(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vec
   return distance;
 }
 
+/// Lowest world z (m) of a collision primitive placed at X_WG (boxes, spheres, cylinders).
+double LowestPointZ(const CollisionGeometry& geometry, const Eigen::Isometry3d& X_WG) {
+  const double center_z = X_WG.translation().z();
+  const Eigen::Vector3d z_G = X_WG.linear().row(2).transpose();  // world z in G's axes
+  switch (geometry.type) {
+    case CollisionGeometry::Type::kBox:
+      return center_z - 0.5 * geometry.box_size.cwiseProduct(z_G.cwiseAbs()).sum();
+    case CollisionGeometry::Type::kSphere:
+      return center_z - geometry.radius;
+    case CollisionGeometry::Type::kCylinder:
+      return center_z - 0.5 * geometry.length * std::abs(z_G.z()) -
+             geometry.radius * std::sqrt(std::max(0.0, 1.0 - z_G.z() * z_G.z()));
+    default:
+      ADD_FAILURE() << geometry.name << ": unexpected shape type";
+      return 0.0;
+  }
+}
+
+/// The primitive as an FCL collision object at X_WG.
+std::unique_ptr<fcl::CollisionObjectd> MakeFclObject(const CollisionGeometry& geometry,
+                                                     const Eigen::Isometry3d& X_WG) {
+  std::shared_ptr<fcl::CollisionGeometryd> shape;
+  switch (geometry.type) {
+    case CollisionGeometry::Type::kBox:
+      shape = std::make_shared<fcl::Boxd>(geometry.box_size);
+      break;
+    case CollisionGeometry::Type::kSphere:
+      shape = std::make_shared<fcl::Sphered>(geometry.radius);
+      break;
+    case CollisionGeometry::Type::kCylinder:
+      shape = std::make_shared<fcl::Cylinderd>(geometry.radius, geometry.length);
+      break;
+    default:
+      return nullptr;
+  }
+  fcl::Transform3d X = fcl::Transform3d::Identity();
+  X.linear() = X_WG.linear();
+  X.translation() = X_WG.translation();
+  return std::make_unique<fcl::CollisionObjectd>(shape, X);
+}
+
 class BundledModelTest : public ::testing::TestWithParam<BundledModelSpec> {
  protected:
   void SetUp() override {
@@ -237,6 +280,39 @@ TEST_P(BundledModelTest, NominalStateStandsOnTheGroundWithCenterOfMassOverSuppor
   // Left-right symmetric models in a symmetric posture: the CoM is on the sagittal plane.
   EXPECT_NEAR(data.p_WCm.y(), 0.0, 1e-9);
   EXPECT_GT(data.p_WCm.z(), 0.0);
+}
+
+TEST_P(BundledModelTest, NominalStateIsAboveGroundAndFreeOfSelfCollision) {
+  KinematicsData data(model_);
+  ForwardKinematics(model_, data, state_.q);
+  struct Placed {
+    int body;
+    std::string name;
+    std::unique_ptr<fcl::CollisionObjectd> object;
+  };
+  std::vector<Placed> placed;
+  for (int b = 0; b < model_.num_bodies(); ++b) {
+    for (const CollisionGeometry& geometry : model_.bodies[b].collisions) {
+      const Eigen::Isometry3d X_WG = data.X_WB[b] * geometry.X_BG;
+      // Nothing below the ground; only the feet touch it.
+      EXPECT_GT(LowestPointZ(geometry, X_WG), -1e-9) << geometry.name;
+      placed.push_back({b, geometry.name, MakeFclObject(geometry, X_WG)});
+      ASSERT_NE(placed.back().object, nullptr) << geometry.name;
+    }
+  }
+  // Shapes of bodies that are not parent and child (adjacent bodies overlap at their joint by
+  // design) keep at least 2 mm apart.
+  for (size_t i = 0; i < placed.size(); ++i) {
+    for (size_t j = i + 1; j < placed.size(); ++j) {
+      const int a = placed[i].body;
+      const int b = placed[j].body;
+      if (a == b || model_.bodies[a].parent == b || model_.bodies[b].parent == a) continue;
+      fcl::DistanceRequestd request;
+      fcl::DistanceResultd result;
+      fcl::distance(placed[i].object.get(), placed[j].object.get(), request, result);
+      EXPECT_GT(result.min_distance, 0.002) << placed[i].name << " vs " << placed[j].name;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, BundledModelTest,
