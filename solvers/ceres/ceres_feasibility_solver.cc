@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "solvers/solver_report.h"
+#include "core/nlp/violation_report.h"
 
 namespace wbp {
 namespace {
@@ -338,10 +338,16 @@ SolveResult CeresFeasibilitySolver::Solve(Problem& problem, const Eigen::VectorX
   for (const Segment& s : segments) {
     double* values = x.data() + s.offset;
     ceres_problem.AddParameterBlock(values, s.size, s.quaternion ? &quaternion_manifold : nullptr);
+    if (!s.quaternion && problem.x_lower()[s.offset] == problem.x_upper()[s.offset]) {
+      // A fixed variable: Ceres rejects equal bounds, so hold the block constant instead.
+      ceres_problem.SetParameterBlockConstant(values);
+      continue;
+    }
     for (int k = 0; k < s.size; ++k) {
       const double lo = problem.x_lower()[s.offset + k];
       const double hi = problem.x_upper()[s.offset + k];
       // The manifold keeps |q| = 1; bounds at or beyond +-1 on a quaternion say nothing.
+      if (s.quaternion && lo == hi) continue;  // cannot hold one coordinate on the manifold
       if (std::isfinite(lo) && !(s.quaternion && lo <= -1.0))
         ceres_problem.SetParameterLowerBound(values, k, lo);
       if (std::isfinite(hi) && !(s.quaternion && hi >= 1.0))
@@ -401,6 +407,16 @@ SolveResult CeresFeasibilitySolver::Solve(Problem& problem, const Eigen::VectorX
   solver_options.gradient_tolerance = options_.gradient_tolerance;
   solver_options.parameter_tolerance = options_.parameter_tolerance;
   solver_options.num_threads = 1;
+  if (options_.identity_damping) {
+    // Levenberg's lambda * I instead of Marquardt's lambda * diag(J'J): Ceres clamps the
+    // diagonal into [min, max]_lm_diagonal, so [1, 1] is the identity. With diag(J'J), a
+    // variable whose column is nearly zero (x1 = 0 in a constraint x1^2 + ... = c) gets almost
+    // no damping and takes huge steps; feasibility systems are underdetermined and full of
+    // such columns.
+    solver_options.jacobi_scaling = false;
+    solver_options.min_lm_diagonal = 1.0;
+    solver_options.max_lm_diagonal = 1.0;
+  }
   solver_options.update_state_every_iteration = true;
   solver_options.callbacks.push_back(&progress);
   solver_options.minimizer_progress_to_stdout = options_.verbose;
@@ -465,7 +481,7 @@ SolveResult CeresFeasibilitySolver::Solve(Problem& problem, const Eigen::VectorX
     return finish(SolveStatus::kNumericalError, message.str());
   }
   if (result.max_violation <= tolerance) return finish(SolveStatus::kSolved, message.str());
-  message << "; " << DescribeWorstViolations(problem, x, tolerance);
+  message << "; " << MakeViolationReport(problem, x, tolerance).Summary();
   if (stopped_by_limit) {
     const bool out_of_time = elapsed() >= options_.max_seconds;
     return finish(out_of_time ? SolveStatus::kTimeLimit : SolveStatus::kIterationLimit,

@@ -27,6 +27,9 @@ struct CeresFeasibilityOptions : CommonSolverOptions {
   /// The solve stops early once the worst violation is below
   /// stop_fraction * feasibility_tolerance (Gauss-Newton gains digits fast near the answer).
   double stop_fraction = 1e-2;
+  /// Levenberg damping lambda * I (true, the default) instead of Marquardt's
+  /// lambda * diag(J'J) (false): see docs/solvers.md for why feasibility needs it.
+  bool identity_damping = true;
   /// Print Ceres' per-iteration progress to stdout.
   bool verbose = false;
 

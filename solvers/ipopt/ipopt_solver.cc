@@ -17,7 +17,7 @@
 #include <sstream>
 #include <utility>
 
-#include "solvers/solver_report.h"
+#include "core/nlp/violation_report.h"
 
 namespace wbp {
 namespace {
@@ -448,7 +448,7 @@ SolveResult IpoptSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
   if (!tnlp->error().empty()) message << "; " << tnlp->error();
   if (!tnlp->non_finite().empty() && (status == Ipopt::Invalid_Number_Detected || !feasible))
     message << "; non-finite value in " << tnlp->non_finite();
-  if (!feasible) message << "; " << DescribeWorstViolations(problem, result.x, tolerance);
+  if (!feasible) message << "; " << MakeViolationReport(problem, result.x, tolerance).Summary();
 
   SolveStatus mapped = SolveStatus::kNumericalError;
   switch (status) {

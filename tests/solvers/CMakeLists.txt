@@ -15,3 +15,7 @@ if(WBP_WITH_CERES)
   wbp_add_test(solvers_ceres_feasibility_solver_test SOURCES ceres_feasibility_solver_test.cc
     LIBS wbp_solvers wbp_solver_test_problems)
 endif()
+if(TARGET wbp_test_problems)
+  wbp_add_test(solvers_shared_problems_test SOURCES shared_problems_test.cc
+    LIBS wbp_solvers wbp_test_problems)
+endif()
