@@ -1,5 +1,6 @@
 #include "core/kinematics/kinematics.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -63,6 +64,27 @@ void ComputeSubtreeMasses(const Model& model, KinematicsData& data) {
 
 double InverseOrZero(double x) { return x > 0.0 ? 1.0 / x : 0.0; }
 
+// R_out = R * Rot(axis, angle) for a unit axis, with a cheap path for the coordinate axes that
+// most URDF joints use (Rodrigues' formula otherwise).
+void RotateAboutAxis(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis, double angle,
+                     Eigen::Ref<Eigen::Matrix3d> R_out) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  for (int k = 0; k < 3; ++k) {
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    if (axis[a] == 0.0 && axis[b] == 0.0 && std::abs(axis[k]) == 1.0) {
+      const double sk = axis[k] * s;  // rotation about +e_k or -e_k
+      R_out.col(k) = R.col(k);
+      R_out.col(a) = c * R.col(a) + sk * R.col(b);
+      R_out.col(b) = c * R.col(b) - sk * R.col(a);
+      return;
+    }
+  }
+  Eigen::Matrix3d rotation = (1.0 - c) * axis * axis.transpose();
+  rotation.diagonal().array() += c;
+  rotation += s * Skew(axis);
+  R_out.noalias() = R * rotation;
+}
+
 }  // namespace
 
 void ForwardKinematics(const Model& model, KinematicsData& data,
@@ -96,8 +118,7 @@ void ForwardKinematics(const Model& model, KinematicsData& data,
         break;
       }
       case JointType::kRevolute: {
-        X_WB.linear().noalias() =
-            X_WJ.linear() * Eigen::AngleAxisd(q[body.idx_q], body.axis_B).toRotationMatrix();
+        RotateAboutAxis(X_WJ.linear(), body.axis_B, q[body.idx_q], X_WB.linear());
         X_WB.translation() = X_WJ.translation();
         const Eigen::Vector3d axis = X_WJ.linear() * body.axis_B;
         data.S_W.col(body.idx_v) << axis, X_WB.translation().cross(axis);
@@ -117,7 +138,11 @@ void ForwardKinematics(const Model& model, KinematicsData& data,
   }
   for (int f = 0; f < model.num_frames(); ++f) {
     const Frame& frame = model.frames[f];
-    data.X_WF[f] = data.X_WB[frame.body] * frame.X_BF;
+    if (frame.kind == Frame::Kind::kBody) {
+      data.X_WF[f] = data.X_WB[frame.body];  // X_BF is the identity
+    } else {
+      data.X_WF[f] = data.X_WB[frame.body] * frame.X_BF;
+    }
   }
 }
 

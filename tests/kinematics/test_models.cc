@@ -90,7 +90,7 @@ Model MakeFixedChain() {
   b.push_back(MakeBody("link1", 0, JointType::kRevolute, Pose(0.0, 0.0, 0.2, 0.0, 0.0, 0.0),
                        {0.0, 0.0, 1.0}, Inertia(2.0, {0.0, 0.0, 0.1}, 0.03, 0.03, 0.01, 0.2)));
   b.push_back(MakeBody("link2", 1, JointType::kRevolute, Pose(0.0, 0.05, 0.2, 1.57, 0.0, 0.0),
-                       {0.0, 0.0, 1.0}, Inertia(1.5, {0.1, 0.0, 0.0}, 0.01, 0.02, 0.02, 0.5)));
+                       {0.0, -1.0, 0.0}, Inertia(1.5, {0.1, 0.0, 0.0}, 0.01, 0.02, 0.02, 0.5)));
   b.push_back(MakeBody("link3", 2, JointType::kPrismatic, Pose(0.3, 0.0, 0.0, 0.0, 0.3, 0.0),
                        {1.0, 0.0, 0.0}, Inertia(1.0, {0.05, 0.0, 0.01}, 0.004, 0.01, 0.01, 0.1),
                        0.0, 0.2));

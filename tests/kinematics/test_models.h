@@ -16,7 +16,8 @@ namespace wbp::testing {
 Model MakeFloatingTree();
 
 /// A fixed-base chain: a welded root with mass (left out of mass and momentum) and five moving
-/// bodies (four revolute, one prismatic), plus a user frame "flange". nq = nv = 5.
+/// bodies (four revolute about +z, -y and tilted axes, one prismatic), plus a user frame
+/// "flange". nq = nv = 5.
 Model MakeFixedChain();
 
 /// Central finite difference of f along the configuration tangent:
