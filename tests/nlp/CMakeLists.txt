@@ -15,3 +15,7 @@ wbp_add_test(nlp_derivative_checker_test SOURCES derivative_checker_test.cc
 wbp_add_test(nlp_violation_report_test SOURCES violation_report_test.cc
   LIBS wbp_nlp_hand_problem wbp_core)
 wbp_add_test(nlp_test_problems_test SOURCES test_problems_test.cc LIBS wbp_test_problems wbp_core)
+if(WBP_WITH_NLOPT)
+  wbp_add_test(nlp_slsqp_solver_test SOURCES slsqp_solver_test.cc
+    LIBS wbp_test_problems wbp_solvers)
+endif()

@@ -759,6 +759,16 @@ TestProblem MakeTestProblem(const std::string& name) {
                               ")");
 }
 
+Eigen::VectorXd NormalizeQuaternions(const TestProblem& test, const Eigen::VectorXd& x) {
+  Eigen::VectorXd normalized = x;
+  for (BlockId id = 0; id < test.problem.num_blocks(); ++id)
+    for (int offset : test.problem.block(id).unit_quaternions) {
+      const int o = test.problem.block_offset(id) + offset;
+      if (o + 4 <= normalized.size()) normalized.segment<4>(o).normalize();
+    }
+  return normalized;
+}
+
 double DistanceToOptimum(const TestProblem& test, const Eigen::VectorXd& x) {
   if (x.size() != test.x_star.size())
     throw std::invalid_argument("DistanceToOptimum: x has size " + std::to_string(x.size()) +

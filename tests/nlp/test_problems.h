@@ -31,7 +31,8 @@ struct TestProblem {
   Eigen::VectorXd x_star;  ///< Published optimum (empty when unknown).
   double f_star = 0.0;     ///< Published optimal cost (valid for kOptimum).
   /// A solution is accepted when |x - x_star|_inf <= x_tolerance (quaternions up to sign, see
-  /// DistanceToOptimum) and |f - f_star| <= f_tolerance * max(1, |f_star|).
+  /// DistanceToOptimum) and |f - f_star| <= f_tolerance * max(1, |f_star|), with f evaluated
+  /// at NormalizeQuaternions(x).
   double x_tolerance = 1e-5;
   double f_tolerance = 1e-6;
 };
@@ -80,6 +81,11 @@ TestProblem MakePendulumSwingUp(int num_knots = 41, double duration = 2.0);
 std::vector<std::string> TestProblemNames();
 /// The problem with this name. @throws std::invalid_argument listing the names.
 TestProblem MakeTestProblem(const std::string& name);
+
+/// x with every unit quaternion of the problem normalized. Compare costs at this point: on
+/// Wahba's problem the raw cost scales with |q|^2, so a solver's |q|^2 - 1 of 1e-9 (well within
+/// any feasibility tolerance) moves the raw cost by ~2e-8.
+Eigen::VectorXd NormalizeQuaternions(const TestProblem& test, const Eigen::VectorXd& x);
 
 /// |x - x_star|_inf, taking each unit quaternion of the problem up to sign (q and -q are the
 /// same rotation). @pre x_star is known and x has its size.

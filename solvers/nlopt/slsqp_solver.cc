@@ -1,0 +1,431 @@
+#include "solvers/nlopt/slsqp_solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <nlopt.hpp>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "core/nlp/violation_report.h"
+
+namespace wbp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Why the solve was stopped from inside a callback.
+enum class StopReason { kNone, kNumericalError, kCancelled, kCallbackError };
+
+/// Everything one Solve needs; lives on the stack of Solve (one per solve, per thread).
+struct SlsqpContext {
+  SlsqpContext(Problem& p, const SlsqpOptions& o) : problem(p), options(o) {}
+
+  Problem& problem;
+  const SlsqpOptions& options;
+  int n = 0;
+  // Row maps: equality k is g[equality_rows[k]] - equality_values[k]; inequality k is
+  // inequality_signs[k] * (g[inequality_rows[k]] - inequality_bounds[k]) <= 0.
+  std::vector<int> equality_rows;
+  std::vector<double> equality_values;
+  std::vector<int> inequality_rows;
+  std::vector<double> inequality_signs;
+  std::vector<double> inequality_bounds;
+  std::vector<int> quaternion_offsets;
+  // Per Jacobian triplet: its equality index (or -1) and up to two inequality indices.
+  std::vector<int> triplet_equality;
+  std::vector<int> triplet_inequality_lower;
+  std::vector<int> triplet_inequality_upper;
+
+  // Evaluation caches: NLopt calls the objective and both constraint functions at the same x.
+  Eigen::VectorXd g, jacobian, gradient;
+  Eigen::VectorXd g_x, jacobian_x;
+  bool g_valid = false, jacobian_valid = false;
+
+  // Progress and stop state.
+  Clock::time_point start;
+  int evaluations = 0;
+  StopReason stop = StopReason::kNone;
+  std::string stop_message;
+
+  double Elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+  static bool Same(const Eigen::VectorXd& cached, const double* x, int n) {
+    for (int i = 0; i < n; ++i)
+      if (!(cached[i] == x[i])) return false;
+    return true;
+  }
+
+  /// g at x (and the Jacobian values if `with_jacobian`), evaluated once per x.
+  void Update(const double* x, bool with_jacobian) {
+    const Eigen::Map<const Eigen::VectorXd> xv(x, n);
+    if (!g_valid || !Same(g_x, x, n)) {
+      problem.EvaluateConstraints(xv, g);
+      g_x = xv;
+      g_valid = true;
+    }
+    if (with_jacobian && (!jacobian_valid || !Same(jacobian_x, x, n))) {
+      problem.EvaluateJacobian(xv, jacobian);
+      jacobian_x = xv;
+      jacobian_valid = true;
+    }
+  }
+
+  /// Records a non-finite evaluation at x and stops NLopt.
+  [[noreturn]] void FailNonFinite(const double* x, const char* what) {
+    stop = StopReason::kNumericalError;
+    std::string detail;
+    try {
+      detail = problem.DescribeNonFinite(Eigen::Map<const Eigen::VectorXd>(x, n));
+    } catch (const std::exception& error) {
+      detail = error.what();
+    }
+    if (detail.empty()) detail = std::string("a non-finite ") + what;
+    stop_message = "evaluation returned a non-finite value at evaluation " +
+                   std::to_string(evaluations) + ": " + detail;
+    throw nlopt::forced_stop();
+  }
+
+  static void CheckFinite(SlsqpContext* context, const double* values, size_t count,
+                          const double* x, const char* what) {
+    for (size_t i = 0; i < count; ++i)
+      if (!std::isfinite(values[i])) context->FailNonFinite(x, what);
+  }
+};
+
+double Objective(unsigned n, const double* x, double* grad, void* data) {
+  auto* context = static_cast<SlsqpContext*>(data);
+  const Eigen::Map<const Eigen::VectorXd> xv(x, n);
+  for (unsigned i = 0; i < n; ++i)
+    if (!std::isfinite(x[i])) context->FailNonFinite(x, "variable");
+  const double cost = context->problem.EvaluateCost(xv, grad ? &context->gradient : nullptr);
+  if (!std::isfinite(cost)) context->FailNonFinite(x, "cost");
+  if (grad) {
+    SlsqpContext::CheckFinite(context, context->gradient.data(), n, x, "cost gradient");
+    std::copy(context->gradient.data(), context->gradient.data() + n, grad);
+  }
+  ++context->evaluations;
+  const CommonSolverOptions& options = context->options;
+  if (options.callback) {
+    IterationInfo info;
+    info.iteration = context->evaluations;
+    info.cost = cost;
+    info.max_violation = context->problem.MaxViolation(xv);
+    info.elapsed_seconds = context->Elapsed();
+    bool keep_going = true;
+    try {
+      keep_going = options.callback(info);
+    } catch (const std::exception& error) {
+      context->stop = StopReason::kCallbackError;
+      context->stop_message = std::string("the iteration callback threw: ") + error.what();
+      throw nlopt::forced_stop();
+    }
+    if (!keep_going) {
+      context->stop = StopReason::kCancelled;
+      context->stop_message =
+          "the iteration callback asked to stop at iteration " + std::to_string(info.iteration);
+      throw nlopt::forced_stop();
+    }
+  }
+  return cost;
+}
+
+void EqualityConstraints(unsigned m, double* result, unsigned n, const double* x, double* grad,
+                         void* data) {
+  auto* context = static_cast<SlsqpContext*>(data);
+  context->Update(x, grad != nullptr);
+  const int num_rows = static_cast<int>(context->equality_rows.size());
+  for (int k = 0; k < num_rows; ++k)
+    result[k] = context->g[context->equality_rows[k]] - context->equality_values[k];
+  for (size_t q = 0; q < context->quaternion_offsets.size(); ++q) {
+    const double* quaternion = x + context->quaternion_offsets[q];
+    double norm2 = 0.0;
+    for (int i = 0; i < 4; ++i) norm2 += quaternion[i] * quaternion[i];
+    result[num_rows + q] = norm2 - 1.0;
+  }
+  SlsqpContext::CheckFinite(context, result, m, x, "equality constraint value");
+  if (!grad) return;
+  std::fill(grad, grad + static_cast<size_t>(m) * n, 0.0);
+  const std::vector<int>& cols = context->problem.jacobian_cols();
+  for (size_t t = 0; t < context->triplet_equality.size(); ++t) {
+    const int k = context->triplet_equality[t];
+    if (k >= 0) grad[static_cast<size_t>(k) * n + cols[t]] += context->jacobian[t];
+  }
+  for (size_t q = 0; q < context->quaternion_offsets.size(); ++q) {
+    const int offset = context->quaternion_offsets[q];
+    for (int i = 0; i < 4; ++i) grad[(num_rows + q) * n + offset + i] = 2.0 * x[offset + i];
+  }
+  SlsqpContext::CheckFinite(context, grad, static_cast<size_t>(m) * n, x, "Jacobian entry");
+}
+
+void InequalityConstraints(unsigned m, double* result, unsigned n, const double* x, double* grad,
+                           void* data) {
+  auto* context = static_cast<SlsqpContext*>(data);
+  context->Update(x, grad != nullptr);
+  for (unsigned k = 0; k < m; ++k)
+    result[k] = context->inequality_signs[k] *
+                (context->g[context->inequality_rows[k]] - context->inequality_bounds[k]);
+  SlsqpContext::CheckFinite(context, result, m, x, "inequality constraint value");
+  if (!grad) return;
+  std::fill(grad, grad + static_cast<size_t>(m) * n, 0.0);
+  const std::vector<int>& cols = context->problem.jacobian_cols();
+  for (size_t t = 0; t < context->triplet_inequality_lower.size(); ++t) {
+    const double value = context->jacobian[t];
+    if (const int k = context->triplet_inequality_lower[t]; k >= 0)
+      grad[static_cast<size_t>(k) * n + cols[t]] -= value;
+    if (const int k = context->triplet_inequality_upper[t]; k >= 0)
+      grad[static_cast<size_t>(k) * n + cols[t]] += value;
+  }
+  SlsqpContext::CheckFinite(context, grad, static_cast<size_t>(m) * n, x, "Jacobian entry");
+}
+
+/// Worst violation of the problem at x, including |q|^2 = 1 of the unit quaternions.
+double Violation(SlsqpContext& context, const Eigen::VectorXd& x, std::string* quaternion_note) {
+  double violation = context.problem.MaxViolation(x);
+  for (int offset : context.quaternion_offsets) {
+    const double error = std::abs(x.segment<4>(offset).squaredNorm() - 1.0);
+    if (error > violation && quaternion_note)
+      *quaternion_note =
+          context.problem.variable_name(offset) + " |q|^2 = 1 violated by " + std::to_string(error);
+    violation = std::max(violation, error);
+  }
+  return violation;
+}
+
+const char* NloptResultName(nlopt::result result) {
+  switch (result) {
+    case nlopt::SUCCESS:
+      return "NLOPT_SUCCESS";
+    case nlopt::STOPVAL_REACHED:
+      return "NLOPT_STOPVAL_REACHED";
+    case nlopt::FTOL_REACHED:
+      return "NLOPT_FTOL_REACHED";
+    case nlopt::XTOL_REACHED:
+      return "NLOPT_XTOL_REACHED";
+    case nlopt::MAXEVAL_REACHED:
+      return "NLOPT_MAXEVAL_REACHED";
+    case nlopt::MAXTIME_REACHED:
+      return "NLOPT_MAXTIME_REACHED";
+    case nlopt::ROUNDOFF_LIMITED:
+      return "NLOPT_ROUNDOFF_LIMITED";
+    case nlopt::FORCED_STOP:
+      return "NLOPT_FORCED_STOP";
+    case nlopt::FAILURE:
+      return "NLOPT_FAILURE";
+    case nlopt::INVALID_ARGS:
+      return "NLOPT_INVALID_ARGS";
+    case nlopt::OUT_OF_MEMORY:
+      return "NLOPT_OUT_OF_MEMORY";
+    default:
+      return "NLOPT_(unknown result)";
+  }
+}
+
+}  // namespace
+
+bool SlsqpOptions::Validate(std::string* error) const {
+  if (!CommonSolverOptions::Validate(error)) return false;
+  auto fail = [&](const std::string& message) {
+    if (error) *error = "SlsqpOptions: " + message;
+    return false;
+  };
+  if (!(ftol_absolute >= 0.0) || !std::isfinite(ftol_absolute))
+    return fail("ftol_absolute must be finite and >= 0");
+  if (!(xtol_relative >= 0.0) || !std::isfinite(xtol_relative))
+    return fail("xtol_relative must be finite and >= 0");
+  if (!(infinite_bound > 0.0)) return fail("infinite_bound must be positive");
+  return true;
+}
+
+SlsqpSolver::SlsqpSolver() = default;
+SlsqpSolver::SlsqpSolver(SlsqpOptions options) : options_(std::move(options)) {}
+
+SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
+  const Clock::time_point start = Clock::now();
+  SolveResult result;
+  result.solver = name();
+  auto finish = [&](SolveStatus status, std::string message) {
+    result.status = status;
+    result.message = std::move(message);
+    result.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return result;
+  };
+
+  std::string error;
+  if (!options_.Validate(&error)) return finish(SolveStatus::kInvalidProblem, error);
+  try {
+    if (!problem.finalized()) problem.Finalize();
+  } catch (const std::exception& e) {
+    return finish(SolveStatus::kInvalidProblem, std::string("Finalize failed: ") + e.what());
+  }
+  const int n = problem.num_variables(), m = problem.num_constraints();
+  if (n == 0) return finish(SolveStatus::kInvalidProblem, "the problem has no variables");
+  if (x0.size() != 0 && x0.size() != n)
+    return finish(SolveStatus::kInvalidProblem, "x0 has size " + std::to_string(x0.size()) +
+                                                    ", the problem has " + std::to_string(n) +
+                                                    " variables");
+
+  SlsqpContext context(problem, options_);
+  context.n = n;
+  context.start = start;
+  const double inf = options_.infinite_bound;
+  const Eigen::VectorXd& lower = problem.g_lower();
+  const Eigen::VectorXd& upper = problem.g_upper();
+  std::vector<int> row_equality(m, -1), row_lower(m, -1), row_upper(m, -1);
+  for (int r = 0; r < m; ++r) {
+    if (lower[r] == upper[r]) {
+      row_equality[r] = static_cast<int>(context.equality_rows.size());
+      context.equality_rows.push_back(r);
+      context.equality_values.push_back(lower[r]);
+      continue;
+    }
+    if (lower[r] > -inf) {
+      row_lower[r] = static_cast<int>(context.inequality_rows.size());
+      context.inequality_rows.push_back(r);
+      context.inequality_signs.push_back(-1.0);
+      context.inequality_bounds.push_back(lower[r]);
+    }
+    if (upper[r] < inf) {
+      row_upper[r] = static_cast<int>(context.inequality_rows.size());
+      context.inequality_rows.push_back(r);
+      context.inequality_signs.push_back(1.0);
+      context.inequality_bounds.push_back(upper[r]);
+    }
+  }
+  context.quaternion_offsets = problem.unit_quaternion_offsets();
+  const std::vector<int>& rows = problem.jacobian_rows();
+  for (int row : rows) {
+    context.triplet_equality.push_back(row_equality[row]);
+    context.triplet_inequality_lower.push_back(row_lower[row]);
+    context.triplet_inequality_upper.push_back(row_upper[row]);
+  }
+  context.g = Eigen::VectorXd::Zero(m);
+  context.jacobian = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rows.size()));
+  context.gradient = Eigen::VectorXd::Zero(n);
+  context.g_x = Eigen::VectorXd::Zero(n);
+  context.jacobian_x = Eigen::VectorXd::Zero(n);
+
+  // Bounds (+-inf past infinite_bound) and the start, clamped into them.
+  std::vector<double> x_lower(n), x_upper(n), x(n);
+  const Eigen::VectorXd& start_point = x0.size() == n ? x0 : problem.x_initial();
+  for (int i = 0; i < n; ++i) {
+    x_lower[i] = problem.x_lower()[i] <= -inf ? -HUGE_VAL : problem.x_lower()[i];
+    x_upper[i] = problem.x_upper()[i] >= inf ? HUGE_VAL : problem.x_upper()[i];
+    if (!std::isfinite(start_point[i]))
+      return finish(SolveStatus::kInvalidProblem,
+                    "start value of " + problem.variable_name(i) + " is not finite");
+    x[i] = std::min(std::max(start_point[i], x_lower[i]), x_upper[i]);
+  }
+
+  const int num_equalities =
+      static_cast<int>(context.equality_rows.size() + context.quaternion_offsets.size());
+  const int num_inequalities = static_cast<int>(context.inequality_rows.size());
+  double cost = 0.0;
+  nlopt::result nlopt_result = nlopt::FAILURE;
+  std::string nlopt_message;
+  try {
+    nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n));
+    opt.set_lower_bounds(x_lower);
+    opt.set_upper_bounds(x_upper);
+    opt.set_min_objective(Objective, &context);
+    if (num_equalities > 0)
+      opt.add_equality_mconstraint(
+          EqualityConstraints, &context,
+          std::vector<double>(num_equalities, options_.feasibility_tolerance));
+    if (num_inequalities > 0)
+      opt.add_inequality_mconstraint(
+          InequalityConstraints, &context,
+          std::vector<double>(num_inequalities, options_.feasibility_tolerance));
+    opt.set_ftol_rel(options_.optimality_tolerance);
+    if (options_.ftol_absolute > 0.0) opt.set_ftol_abs(options_.ftol_absolute);
+    if (options_.xtol_relative > 0.0) opt.set_xtol_rel(options_.xtol_relative);
+    opt.set_maxeval(options_.max_iterations);
+    opt.set_maxtime(options_.max_seconds);
+    try {
+      nlopt_result = opt.optimize(x, cost);
+    } catch (const nlopt::forced_stop&) {
+      nlopt_result = nlopt::FORCED_STOP;
+    } catch (const nlopt::roundoff_limited&) {
+      nlopt_result = nlopt::ROUNDOFF_LIMITED;
+    } catch (const std::invalid_argument& e) {
+      nlopt_result = nlopt::INVALID_ARGS;
+      nlopt_message = e.what();
+    } catch (const std::bad_alloc&) {
+      nlopt_result = nlopt::OUT_OF_MEMORY;
+    } catch (const std::runtime_error& e) {
+      nlopt_result = nlopt::FAILURE;
+      nlopt_message = e.what();
+    }
+  } catch (const std::exception& e) {
+    return finish(SolveStatus::kInvalidProblem, std::string("NLopt set-up failed: ") + e.what());
+  }
+
+  result.iterations = context.evaluations;
+  result.function_evaluations = context.evaluations;
+  result.x = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+  const std::string nlopt_name = NloptResultName(nlopt_result);
+  if (context.stop == StopReason::kNumericalError) {
+    // NLopt's x is its best point so far; report the cost there if it is finite.
+    if (result.x.allFinite()) {
+      result.cost = problem.EvaluateCost(result.x, nullptr);
+      result.max_violation = Violation(context, result.x, nullptr);
+    }
+    return finish(SolveStatus::kNumericalError, context.stop_message);
+  }
+  if (!result.x.allFinite())
+    return finish(SolveStatus::kNumericalError,
+                  nlopt_name + ": NLopt returned a non-finite point" +
+                      (nlopt_message.empty() ? "" : " (" + nlopt_message + ")"));
+  result.cost = problem.EvaluateCost(result.x, nullptr);
+  std::string quaternion_note;
+  result.max_violation = Violation(context, result.x, &quaternion_note);
+  const bool feasible = result.max_violation <= options_.feasibility_tolerance;
+  auto infeasibility = [&]() {
+    std::string text = "max violation " + std::to_string(result.max_violation) + " > " +
+                       std::to_string(options_.feasibility_tolerance) + ": ";
+    if (!quaternion_note.empty()) return text + quaternion_note;
+    return text + MakeViolationReport(problem, result.x, options_.feasibility_tolerance).Summary();
+  };
+  const std::string counts = " after " + std::to_string(result.iterations) + " evaluations";
+
+  switch (nlopt_result) {
+    case nlopt::FORCED_STOP:
+      if (context.stop == StopReason::kCancelled || context.stop == StopReason::kCallbackError)
+        return finish(SolveStatus::kCancelled, context.stop_message);
+      return finish(SolveStatus::kCancelled, nlopt_name + counts);
+    case nlopt::MAXEVAL_REACHED:
+      return finish(SolveStatus::kIterationLimit, nlopt_name + ": max_iterations (" +
+                                                      std::to_string(options_.max_iterations) +
+                                                      " objective evaluations) reached" +
+                                                      (feasible ? "" : "; " + infeasibility()));
+    case nlopt::MAXTIME_REACHED:
+      return finish(SolveStatus::kTimeLimit,
+                    nlopt_name + ": max_seconds (" + std::to_string(options_.max_seconds) +
+                        " s) reached" + counts + (feasible ? "" : "; " + infeasibility()));
+    case nlopt::INVALID_ARGS:
+      return finish(SolveStatus::kInvalidProblem, nlopt_name + ": " + nlopt_message);
+    case nlopt::OUT_OF_MEMORY:
+      return finish(SolveStatus::kNumericalError, nlopt_name + ": out of memory");
+    case nlopt::SUCCESS:
+    case nlopt::STOPVAL_REACHED:
+    case nlopt::FTOL_REACHED:
+    case nlopt::XTOL_REACHED:
+    case nlopt::ROUNDOFF_LIMITED:
+      if (feasible) return finish(SolveStatus::kSolved, nlopt_name + ": converged" + counts);
+      return finish(SolveStatus::kInfeasible, nlopt_name + ": converged to an infeasible point" +
+                                                  counts + "; " + infeasibility());
+    case nlopt::FAILURE:
+    default: {
+      const std::string what =
+          nlopt_name + (nlopt_message.empty() ? "" : " (" + nlopt_message + ")") + counts;
+      if (!feasible) return finish(SolveStatus::kInfeasible, what + "; " + infeasibility());
+      return finish(SolveStatus::kNumericalError,
+                    what + " at a feasible point (cost " + std::to_string(result.cost) + ")");
+    }
+  }
+}
+
+}  // namespace wbp

@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// The NLopt SLSQP backend (Kraft's sequential least-squares QP, NLopt 2.7, nlopt::LD_SLSQP).
+/// NLopt headers stay inside slsqp_solver.cc; this header only needs wbp types.
+///
+/// How the Problem is mapped:
+/// - equality rows (g_lower == g_upper) become one vector equality constraint g - lower = 0;
+/// - every finite side of the other rows becomes an inequality (lower - g <= 0, g - upper <= 0);
+/// - each unit quaternion q of the problem gets an extra equality row |q|^2 - 1 = 0 (SLSQP has
+///   no manifolds), named "<block>[i] |q|^2 = 1" in messages;
+/// - variable bounds are NLopt bounds; the start is clamped into them;
+/// - gradients are dense (n per row) filled from the sparse triplets: SLSQP is dense and its
+///   cost per iteration grows with n^3, so it suits problems up to a few hundred variables.
+/// Iterations: SLSQP evaluates the objective once per trial point (major iterations and
+/// line-search steps alike) and NLopt's only counter is the number of objective evaluations
+/// (maxeval). wbp counts one "iteration" per objective evaluation: max_iterations is NLopt's
+/// maxeval, the callback runs after every objective evaluation, and SolveResult::iterations ==
+/// function_evaluations.
+/// Status: converged and feasible -> kSolved; converged (or stopped by NLopt's failure /
+/// round-off) with violation > feasibility_tolerance -> kInfeasible, naming the worst rows;
+/// maxeval -> kIterationLimit; maxtime -> kTimeLimit; callback false -> kCancelled; a NaN or
+/// infinite value or derivative -> kNumericalError naming the term, row and variable.
+
+#include <string>
+
+#include "solvers/solver.h"
+
+namespace wbp {
+
+/// Options of the SLSQP backend (on top of the common ones; optimality_tolerance is NLopt's
+/// relative cost tolerance ftol_rel, feasibility_tolerance the constraint tolerance).
+struct SlsqpOptions : CommonSolverOptions {
+  /// NLopt's absolute cost tolerance ftol_abs (0: off).
+  double ftol_absolute = 0.0;
+  /// NLopt's relative step tolerance xtol_rel (0: off).
+  double xtol_relative = 0.0;
+  /// Bounds with |value| >= this are treated as infinite.
+  double infinite_bound = 1e19;
+
+  /// Fills `error` and returns false if an option (common or SLSQP's) is out of range.
+  bool Validate(std::string* error) const;
+};
+
+/// Solves a Problem with NLopt's SLSQP. Each Solve creates its own nlopt::opt and buffers, so
+/// one instance may be reused and two instances may solve two problems in two threads.
+class SlsqpSolver : public Solver {
+ public:
+  /// With default options.
+  SlsqpSolver();
+  explicit SlsqpSolver(SlsqpOptions options);
+  std::string name() const override { return "slsqp"; }
+  const SlsqpOptions& options() const { return options_; }
+  SlsqpOptions& mutable_options() { return options_; }
+  SolveResult Solve(Problem& problem, const Eigen::VectorXd& x0 = Eigen::VectorXd()) override;
+
+ private:
+  SlsqpOptions options_;
+};
+
+}  // namespace wbp
