@@ -324,3 +324,44 @@ TEST(Problem, UnitQuaternionOffsets) {
 
 }  // namespace
 }  // namespace wbp
+
+namespace wbp {
+namespace {
+
+/// One row sqrt(x0) over a block of size 1 (NaN for x0 < 0), without a Hessian.
+class SqrtRow : public ConstraintBlock {
+ public:
+  SqrtRow() : ConstraintBlock("sqrt_row") {}
+  int num_rows() const override { return 1; }
+  std::vector<int> block_sizes() const override { return {1}; }
+  Eigen::VectorXd lower_bounds() const override { return Eigen::VectorXd::Zero(1); }
+  Eigen::VectorXd upper_bounds() const override { return Eigen::VectorXd::Ones(1); }
+  std::vector<SparsityPattern> jacobian_structure() const override {
+    return {SparsityPattern::Dense(1, 1)};
+  }
+  void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+                const BlockOutputs* jacobian) const override {
+    g[0] = std::sqrt(x[0][0]);
+    if (jacobian) (*jacobian)[0][0] = 0.5 / std::sqrt(x[0][0]);
+  }
+};
+
+TEST(Problem, DescribeNonFiniteNamesTermRowAndVariable) {
+  Problem problem = testing::MakeHandProblem();
+  const BlockId s = problem.AddVariableBlock(VariableBlock::Free("s", 1));
+  problem.AddConstraint(std::make_shared<SqrtRow>(), {s});
+  problem.Finalize();
+  EXPECT_FALSE(problem.has_exact_hessian());  // SqrtRow has no Hessian.
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(6, 0.5);
+  EXPECT_EQ(problem.DescribeNonFinite(x), "");
+  x[5] = -1.0;
+  EXPECT_EQ(problem.DescribeNonFinite(x), "constraint 'sqrt_row' row 'sqrt_row[0]': value is nan");
+  x[5] = 0.0;  // sqrt(0) = 0 is finite, its derivative is not.
+  EXPECT_EQ(problem.DescribeNonFinite(x),
+            "constraint 'sqrt_row' row 'sqrt_row[0]': Jacobian entry for 's[0]' is infinite");
+  x[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(problem.DescribeNonFinite(x), "variable 'a[1]' is nan");
+}
+
+}  // namespace
+}  // namespace wbp
