@@ -262,6 +262,7 @@ bool CeresFeasibilityOptions::Validate(std::string* error) const {
   };
   if (!(pull_weight >= 0.0) || !std::isfinite(pull_weight))
     return fail("pull_weight must be >= 0 and finite");
+  if (!(pull_function_tolerance >= 0.0)) return fail("pull_function_tolerance must be >= 0");
   ceres::LinearSolverType type;
   if (!ParseLinearSolver(linear_solver, &type))
     return fail(
@@ -400,6 +401,17 @@ SolveResult CeresFeasibilitySolver::Solve(Problem& problem, const Eigen::VectorX
       ceres_problem.AddResidualBlock(new PullResidual(seed.data() + s.offset, s.size, &pull_weight),
                                      nullptr, x.data() + s.offset);
 
+  // A seed where the problem does not evaluate is a numerical error; catching it here also
+  // keeps Ceres from logging its own "evaluation failed" error through glog.
+  cache.PrepareForEvaluation(true, true);
+  if (!cache.ok()) {
+    result.x = x;
+    return finish(SolveStatus::kNumericalError,
+                  "the problem does not evaluate at the (clamped) initial point: " +
+                      (cache.non_finite().empty() ? cache.error()
+                                                  : "non-finite value in " + cache.non_finite()));
+  }
+
   ProgressCallback progress(problem, x.data(), options_, start);
   ceres::Solver::Options solver_options;
   ParseLinearSolver(options_.linear_solver, &solver_options.linear_solver_type);
@@ -444,6 +456,9 @@ SolveResult CeresFeasibilitySolver::Solve(Problem& problem, const Eigen::VectorX
       stopped_by_limit = true;
       break;
     }
+    solver_options.function_tolerance =
+        pull_weight > 0.0 ? std::max(options_.function_tolerance, options_.pull_function_tolerance)
+                          : options_.function_tolerance;
     solver_options.max_num_iterations = iterations_left;
     solver_options.max_solver_time_in_seconds = seconds_left;
     std::string invalid;

@@ -13,10 +13,14 @@ namespace wbp {
 /// Options of the Ceres feasibility backend (on top of the common ones; optimality_tolerance
 /// is not used).
 struct CeresFeasibilityOptions : CommonSolverOptions {
-  /// Weight w of the pull residuals w * (x - x0), which keep the answer near the seed when the
-  /// constraints leave freedom. 0 turns the pull off. With w > 0 a second, pull-free "polish"
-  /// stage removes the small violation the pull leaves.
-  double pull_weight = 1e-3;
+  /// Weight w of the optional pull residuals w * (x - x0), which keep the answer near the seed
+  /// when the constraints leave freedom. 0 (the default) turns the pull off: the
+  /// identity-damped Levenberg steps are already minimum-norm corrections, so the answer stays
+  /// near the seed anyway, and the pull's tiny curvature w^2 slows convergence. With w > 0 a
+  /// pull stage (stopped at a relative cost change of pull_function_tolerance) is followed by
+  /// a pull-free "polish" stage that removes the small violation the pull leaves.
+  double pull_weight = 0.0;
+  double pull_function_tolerance = 1e-6;
   /// Ceres' linear solver: "sparse_normal_cholesky" (SuiteSparse, the default), "dense_qr" or
   /// "dense_normal_cholesky" (small problems).
   std::string linear_solver = "sparse_normal_cholesky";

@@ -50,6 +50,19 @@ TEST(CeresFeasibilitySolverTest, PullKeepsTheAnswerNearTheSeed) {
   for (int i = 0; i < n; ++i) EXPECT_NEAR(result.x[i], expected, 1e-6) << i;
 }
 
+TEST(CeresFeasibilitySolverTest, WithoutPullTheStepsAreMinimumNorm) {
+  // Identity-damped Levenberg steps are minimum-norm corrections: on the linear constraint
+  // sum(x) = n - 1 the answer is the projection of the seed even without the pull.
+  const int n = 6;
+  Problem problem = solvers_testing::MakeConstrainedRosenbrockProblem(n);
+  CeresFeasibilityOptions options;
+  options.pull_weight = 0.0;
+  const SolveResult result = CeresFeasibilitySolver(options).Solve(problem);
+  ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
+  const double expected = -1.2 + (n - 1.0 + 1.2 * n) / n;
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(result.x[i], expected, 1e-6) << i;
+}
+
 TEST(CeresFeasibilitySolverTest, UnitQuaternionOnManifold) {
   Problem problem = solvers_testing::MakeQuaternionProblem();
   const SolveResult result = CeresFeasibilitySolver().Solve(problem);
