@@ -96,6 +96,20 @@ struct SlsqpContext {
   }
 };
 
+/// Worst violation of the problem at x, including |q|^2 = 1 of the unit quaternions.
+double Violation(SlsqpContext& context, const Eigen::Ref<const Eigen::VectorXd>& x,
+                 std::string* quaternion_note) {
+  double violation = context.problem.MaxViolation(x);
+  for (int offset : context.quaternion_offsets) {
+    const double error = std::abs(x.segment<4>(offset).squaredNorm() - 1.0);
+    if (error > violation && quaternion_note)
+      *quaternion_note =
+          context.problem.variable_name(offset) + " |q|^2 = 1 violated by " + std::to_string(error);
+    violation = std::max(violation, error);
+  }
+  return violation;
+}
+
 double Objective(unsigned n, const double* x, double* grad, void* data) {
   auto* context = static_cast<SlsqpContext*>(data);
   const Eigen::Map<const Eigen::VectorXd> xv(x, n);
@@ -113,7 +127,7 @@ double Objective(unsigned n, const double* x, double* grad, void* data) {
     IterationInfo info;
     info.iteration = context->evaluations;
     info.cost = cost;
-    info.max_violation = context->problem.MaxViolation(xv);
+    info.max_violation = Violation(*context, xv, nullptr);
     info.elapsed_seconds = context->Elapsed();
     bool keep_going = true;
     try {
@@ -180,19 +194,6 @@ void InequalityConstraints(unsigned m, double* result, unsigned n, const double*
       grad[static_cast<size_t>(k) * n + cols[t]] += value;
   }
   SlsqpContext::CheckFinite(context, grad, static_cast<size_t>(m) * n, x, "Jacobian entry");
-}
-
-/// Worst violation of the problem at x, including |q|^2 = 1 of the unit quaternions.
-double Violation(SlsqpContext& context, const Eigen::VectorXd& x, std::string* quaternion_note) {
-  double violation = context.problem.MaxViolation(x);
-  for (int offset : context.quaternion_offsets) {
-    const double error = std::abs(x.segment<4>(offset).squaredNorm() - 1.0);
-    if (error > violation && quaternion_note)
-      *quaternion_note =
-          context.problem.variable_name(offset) + " |q|^2 = 1 violated by " + std::to_string(error);
-    violation = std::max(violation, error);
-  }
-  return violation;
 }
 
 const char* NloptResultName(nlopt::result result) {
