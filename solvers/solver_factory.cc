@@ -6,10 +6,8 @@
 
 #include "solvers/pipeline_solver.h"
 #include "solvers/solver.h"
-// TODO(solvers): drop the __has_include once solvers/nlopt/slsqp_solver.h has landed.
-#if defined(WBP_HAVE_NLOPT) && __has_include("solvers/nlopt/slsqp_solver.h")
+#ifdef WBP_HAVE_NLOPT
 #include "solvers/nlopt/slsqp_solver.h"
-#define WBP_FACTORY_HAS_SLSQP 1
 #endif
 #ifdef WBP_HAVE_IPOPT
 #include "solvers/ipopt/ipopt_solver.h"
@@ -49,7 +47,7 @@ Options WithCommon(const CommonSolverOptions& common) {
 }
 
 std::unique_ptr<Solver> MakeSlsqp(const CommonSolverOptions& common) {
-#ifdef WBP_FACTORY_HAS_SLSQP
+#ifdef WBP_HAVE_NLOPT
   return std::make_unique<SlsqpSolver>(WithCommon<SlsqpOptions>(common));
 #else
   return std::make_unique<NotBuiltSolver>("slsqp", "WBP_WITH_NLOPT");
@@ -78,7 +76,7 @@ const char* const kKnownSolvers[] = {"slsqp", "ipopt", "ceres", "ceres+slsqp", "
 
 std::vector<std::string> AvailableSolvers() {
   std::vector<std::string> names;
-#ifdef WBP_FACTORY_HAS_SLSQP
+#ifdef WBP_HAVE_NLOPT
   names.push_back("slsqp");
 #endif
 #ifdef WBP_HAVE_IPOPT
@@ -86,7 +84,7 @@ std::vector<std::string> AvailableSolvers() {
 #endif
 #ifdef WBP_HAVE_CERES
   names.push_back("ceres");
-#if defined(WBP_FACTORY_HAS_SLSQP)
+#if defined(WBP_HAVE_NLOPT)
   names.push_back("ceres+slsqp");
 #endif
 #if defined(WBP_HAVE_IPOPT)

@@ -406,10 +406,15 @@ SolveResult CeresFeasibilitySolver::Solve(Problem& problem, const Eigen::VectorX
   cache.PrepareForEvaluation(true, true);
   if (!cache.ok()) {
     result.x = x;
+    std::string where = cache.non_finite();
+    try {
+      const std::string described = problem.DescribeNonFinite(x);
+      if (!described.empty()) where = described;
+    } catch (const std::exception&) {
+    }
     return finish(SolveStatus::kNumericalError,
                   "the problem does not evaluate at the (clamped) initial point: " +
-                      (cache.non_finite().empty() ? cache.error()
-                                                  : "non-finite value in " + cache.non_finite()));
+                      (where.empty() ? cache.error() : "non-finite value in " + where));
   }
 
   ProgressCallback progress(problem, x.data(), options_, start);

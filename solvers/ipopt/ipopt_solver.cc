@@ -107,14 +107,14 @@ class ProblemTnlp : public Ipopt::TNLP {
   }
 
   bool eval_f(Index n, const Number* x, bool new_x, Number& obj_value) override {
-    return Guard("cost", [&] {
+    return Guard("cost", x, n, [&] {
       obj_value = problem_.EvaluateCost(Eigen::Map<const Eigen::VectorXd>(x, n), nullptr);
       if (!std::isfinite(obj_value)) NoteNonFinite("the cost");
     });
   }
 
   bool eval_grad_f(Index n, const Number* x, bool new_x, Number* grad_f) override {
-    return Guard("cost gradient", [&] {
+    return Guard("cost gradient", x, n, [&] {
       problem_.EvaluateCost(Eigen::Map<const Eigen::VectorXd>(x, n), &gradient_);
       Eigen::Map<Eigen::VectorXd>(grad_f, n) = gradient_;
       if (!gradient_.allFinite()) {
@@ -128,7 +128,7 @@ class ProblemTnlp : public Ipopt::TNLP {
   }
 
   bool eval_g(Index n, const Number* x, bool new_x, Index m, Number* g) override {
-    return Guard("constraints", [&] {
+    return Guard("constraints", x, n, [&] {
       Eigen::Map<const Eigen::VectorXd> xv(x, n);
       problem_.EvaluateConstraints(xv, g_);
       Eigen::Map<Eigen::VectorXd>(g, num_problem_rows_) = g_;
@@ -160,7 +160,7 @@ class ProblemTnlp : public Ipopt::TNLP {
         }
       return true;
     }
-    return Guard("constraint Jacobian", [&] {
+    return Guard("constraint Jacobian", x, n, [&] {
       Eigen::Map<const Eigen::VectorXd> xv(x, n);
       problem_.EvaluateJacobian(xv, jacobian_values_);
       Eigen::Map<Eigen::VectorXd>(values, problem_nnz) = jacobian_values_;
@@ -190,7 +190,7 @@ class ProblemTnlp : public Ipopt::TNLP {
       }
       return true;
     }
-    return Guard("Lagrangian Hessian", [&] {
+    return Guard("Lagrangian Hessian", x, n, [&] {
       problem_lambda_ = Eigen::Map<const Eigen::VectorXd>(lambda, num_problem_rows_);
       problem_.EvaluateHessian(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor, problem_lambda_,
                                problem_hessian_values_);
@@ -247,13 +247,17 @@ class ProblemTnlp : public Ipopt::TNLP {
   const Eigen::VectorXd& x_final() const { return x_final_; }
   StopReason stop_reason() const { return stop_reason_; }
   const std::string& non_finite() const { return non_finite_; }
+  /// The point of the first non-finite evaluation (empty if none).
+  const Eigen::VectorXd& non_finite_x() const { return non_finite_x_; }
   const std::string& error() const { return error_; }
 
  private:
   // Runs an evaluation; an exception from a term becomes `false` (IPOPT then cuts the step or
   // stops) and is remembered for the result message.
   template <typename F>
-  bool Guard(const char* what, F&& evaluate) {
+  bool Guard(const char* what, const Number* x, Index n, F&& evaluate) {
+    current_x_ = x;
+    current_n_ = n;
     try {
       evaluate();
       return true;
@@ -262,8 +266,11 @@ class ProblemTnlp : public Ipopt::TNLP {
       return false;
     }
   }
+  // Remembers the first non-finite evaluation and its point (allocates, once, on error only).
   void NoteNonFinite(const std::string& where) {
-    if (non_finite_.empty()) non_finite_ = where;
+    if (!non_finite_.empty()) return;
+    non_finite_ = where;
+    non_finite_x_ = Eigen::Map<const Eigen::VectorXd>(current_x_, current_n_);
   }
 
   Problem& problem_;
@@ -279,6 +286,9 @@ class ProblemTnlp : public Ipopt::TNLP {
   Eigen::VectorXd x_final_;
   StopReason stop_reason_ = StopReason::kNone;
   std::string non_finite_;
+  Eigen::VectorXd non_finite_x_;
+  const Number* current_x_ = nullptr;
+  Index current_n_ = 0;
   std::string error_;
 };
 
@@ -446,8 +456,15 @@ SolveResult IpoptSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
   std::ostringstream message;
   message << IpoptStatusName(status) << " after " << result.iterations << " iterations";
   if (!tnlp->error().empty()) message << "; " << tnlp->error();
-  if (!tnlp->non_finite().empty() && (status == Ipopt::Invalid_Number_Detected || !feasible))
-    message << "; non-finite value in " << tnlp->non_finite();
+  if (!tnlp->non_finite().empty() && (status == Ipopt::Invalid_Number_Detected || !feasible)) {
+    std::string where = tnlp->non_finite();
+    try {
+      const std::string described = problem.DescribeNonFinite(tnlp->non_finite_x());
+      if (!described.empty()) where = described;
+    } catch (const std::exception&) {
+    }
+    message << "; non-finite value in " << where;
+  }
   if (!feasible) message << "; " << MakeViolationReport(problem, result.x, tolerance).Summary();
 
   SolveStatus mapped = SolveStatus::kNumericalError;
@@ -482,9 +499,9 @@ SolveResult IpoptSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
       mapped = SolveStatus::kNumericalError;
       break;
   }
-  if (!tnlp->non_finite().empty() && status != Ipopt::Solve_Succeeded &&
-      status != Ipopt::Solved_To_Acceptable_Level && mapped != SolveStatus::kCancelled &&
-      mapped != SolveStatus::kTimeLimit && mapped != SolveStatus::kIterationLimit)
+  // Restoration failing right after NaN trial points is a numerical failure, not a proof of
+  // infeasibility. (Other NaN-related ends map to kNumericalError above.)
+  if (!tnlp->non_finite().empty() && status == Ipopt::Restoration_Failed)
     mapped = SolveStatus::kNumericalError;
   return finish(mapped, message.str());
 }

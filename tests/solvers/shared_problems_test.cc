@@ -38,8 +38,11 @@ TEST_P(SharedProblemTest, ReachesTheKnownOutcome) {
         EXPECT_NEAR(result.x.segment<4>(offset).norm(), 1.0, 1e-6);
       if (test.expected == ExpectedOutcome::kOptimum && !feasibility_only) {
         EXPECT_LE(testing::DistanceToOptimum(test, result.x), test.x_tolerance);
-        EXPECT_NEAR(result.cost, test.f_star,
-                    test.f_tolerance * std::max(1.0, std::abs(test.f_star)));
+        // The published optimum is the cost of a rotation: compare the cost at the found
+        // quaternions normalised (solvers without manifolds meet |q| = 1 only to tolerance).
+        const double cost =
+            test.problem.EvaluateCost(testing::NormalizeQuaternions(test, result.x), nullptr);
+        EXPECT_NEAR(cost, test.f_star, test.f_tolerance * std::max(1.0, std::abs(test.f_star)));
       }
       break;
     case ExpectedOutcome::kInfeasible:
