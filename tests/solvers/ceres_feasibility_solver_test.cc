@@ -90,6 +90,14 @@ TEST(CeresFeasibilitySolverTest, IterationLimit) {
   EXPECT_EQ(result.iterations, 1);
 }
 
+TEST(CeresFeasibilitySolverTest, TimeLimit) {
+  Problem problem = solvers_testing::MakeHs71Problem();
+  CeresFeasibilityOptions options;
+  options.max_seconds = 1e-9;
+  const SolveResult result = CeresFeasibilitySolver(options).Solve(problem);
+  EXPECT_EQ(result.status, SolveStatus::kTimeLimit) << result.message;
+}
+
 TEST(CeresFeasibilitySolverTest, NanIsNumericalError) {
   Problem problem = solvers_testing::MakeNanProblem();
   const SolveResult result = CeresFeasibilitySolver().Solve(problem);

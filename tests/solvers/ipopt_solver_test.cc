@@ -92,6 +92,14 @@ TEST(IpoptSolverTest, IterationLimit) {
   EXPECT_EQ(result.iterations, 3);
 }
 
+TEST(IpoptSolverTest, TimeLimit) {
+  Problem problem = solvers_testing::MakeConstrainedRosenbrockProblem(20);
+  IpoptOptions options;
+  options.max_seconds = 1e-6;
+  const SolveResult result = IpoptSolver(options).Solve(problem);
+  EXPECT_EQ(result.status, SolveStatus::kTimeLimit) << result.message;
+}
+
 TEST(IpoptSolverTest, NanIsNumericalError) {
   Problem problem = solvers_testing::MakeNanProblem();
   const SolveResult result = IpoptSolver().Solve(problem);
