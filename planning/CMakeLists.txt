@@ -13,6 +13,7 @@ target_sources(wbp_planning PRIVATE
   ik_problem.cc
   ik_spec.cc
   constraint_violations.cc
+  ik_check.cc
   ik_sequence.cc)
 
 install(TARGETS wbp_planning EXPORT wbpTargets

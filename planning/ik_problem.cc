@@ -58,8 +58,9 @@ IkProblem::IkProblem(std::shared_ptr<const Model> model, IkProblemOptions option
   std::vector<int> quaternions;
   if (m.floating_base) quaternions.push_back(3);
 
-  auto add_posture = [&](VariableBlock block, double time, int knot) {
-    block.unit_quaternions = quaternions;
+  // Fixed postures are constants: no unit-quaternion row (they are unit already).
+  auto add_posture = [&](VariableBlock block, double time, int knot, bool free) {
+    if (free) block.unit_quaternions = quaternions;
     const BlockId id = problem_.AddVariableBlock(std::move(block));
     auto kinematics = std::make_shared<PostureKinematics>(model_);
     problem_.AddSharedComputation(kinematics, {id});
@@ -72,14 +73,15 @@ IkProblem::IkProblem(std::shared_ptr<const Model> model, IkProblemOptions option
   for (const FixedPosture& fixed : options_.fixed) {
     CheckSize(fixed.q, m.nq, "fixed posture " + std::to_string(fixed.knot));
     const std::string name = "q@" + std::to_string(fixed.knot);
-    add_posture(VariableBlock::Bounded(name, fixed.q, fixed.q, fixed.q), fixed.time, fixed.knot);
+    add_posture(VariableBlock::Bounded(name, fixed.q, fixed.q, fixed.q), fixed.time, fixed.knot,
+                false);
   }
   num_fixed_ = static_cast<int>(options_.fixed.size());
   Eigen::VectorXd lower, upper;
   PostureBounds(m, options_.joint_limits, lower, upper);
   const std::string name = num_fixed_ == 0 ? "q" : "q@" + std::to_string(options_.knot);
   q_block_ = add_posture(VariableBlock::Bounded(name, lower, upper, options_.seed), options_.time,
-                         options_.knot);
+                         options_.knot, true);
   problem_.AddCost(std::make_shared<const QuadraticPostureCost>(
                        "posture_cost", options_.cost.q_nominal, options_.cost.weights),
                    {q_block_});
@@ -96,28 +98,38 @@ void IkProblem::AddConstraints(const ConstraintRegistry& registry, const YAML::N
     for (const YAML::Node& entry : entries) registry.Build(entry, context, postures_, problem_);
     return;
   }
-  // Build into a scratch problem with the same blocks, then keep the blocks that involve a
-  // free variable (the free posture or an auxiliary block a factory added).
+  // Build into a scratch problem with the same blocks, then keep the terms that involve the
+  // free posture or only auxiliary blocks (a factory's extra variables), and the auxiliary
+  // blocks those terms use (renumbered in order).
   Problem scratch;
   for (BlockId id = 0; id < problem_.num_blocks(); ++id) {
     scratch.AddVariableBlock(problem_.block(id));
   }
-  const int first_new_block = problem_.num_blocks();
+  const int num_postures = problem_.num_blocks();
   for (const YAML::Node& entry : entries) registry.Build(entry, context, postures_, scratch);
-  for (BlockId id = first_new_block; id < scratch.num_blocks(); ++id) {
-    problem_.AddVariableBlock(scratch.block(id));
-  }
-  auto involves_free = [&](const std::vector<BlockId>& blocks) {
+  auto keep = [&](const std::vector<BlockId>& blocks) {
+    bool touches_fixed = false;
     for (BlockId id : blocks) {
-      if (id >= num_fixed_) return true;
+      if (id == q_block_) return true;
+      touches_fixed = touches_fixed || id < num_postures;
     }
-    return false;
+    return !touches_fixed;
+  };
+  std::vector<BlockId> new_id(scratch.num_blocks(), -1);
+  for (BlockId id = 0; id < num_postures; ++id) new_id[id] = id;
+  auto remap = [&](const std::vector<BlockId>& blocks) {
+    std::vector<BlockId> out;
+    for (BlockId id : blocks) {
+      if (new_id[id] < 0) new_id[id] = problem_.AddVariableBlock(scratch.block(id));
+      out.push_back(new_id[id]);
+    }
+    return out;
   };
   for (const Problem::ConstraintBinding& binding : scratch.constraints()) {
-    if (involves_free(binding.blocks)) problem_.AddConstraint(binding.constraint, binding.blocks);
+    if (keep(binding.blocks)) problem_.AddConstraint(binding.constraint, remap(binding.blocks));
   }
   for (const Problem::CostBinding& binding : scratch.costs()) {
-    if (involves_free(binding.blocks)) problem_.AddCost(binding.cost, binding.blocks);
+    if (keep(binding.blocks)) problem_.AddCost(binding.cost, remap(binding.blocks));
   }
 }
 

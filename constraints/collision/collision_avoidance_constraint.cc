@@ -99,6 +99,9 @@ CollisionAvoidanceConstraint::CollisionAvoidanceConstraint(
                                 ": influence_distance must be finite and greater than "
                                 "min_distance");
   }
+  if (!(options_.exponent >= 2.0) || !std::isfinite(options_.exponent)) {
+    throw std::invalid_argument(this->name() + ": exponent must be finite and >= 2");
+  }
   if (pairs_.empty()) {
     throw std::invalid_argument(this->name() + ": no pair of collision shapes to check");
   }
@@ -160,7 +163,8 @@ void CollisionAvoidanceConstraint::EvaluateTangent(const PostureKinematics& kine
     const ShapeDistance result = shapes_->Distance(pair.a, X_WGa, pair.b, X_WGb);
     const double s = (d_influence - result.distance) / width;
     if (s <= 0.0) continue;
-    g[row] += s * s;
+    const double s_k1 = std::pow(s, options_.exponent - 1.0);
+    g[row] += s_k1 * s;
     if (!J_tangent) continue;
     // n: direction in which moving A's witness point increases the distance.
     Eigen::Vector3d n = result.p_WA - result.p_WB;
@@ -171,7 +175,7 @@ void CollisionAvoidanceConstraint::EvaluateTangent(const PostureKinematics& kine
       n = c_a - c_b;  // touching: fall back to the direction between the bounding centres
       n = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
     }
-    const double dphi_dd = -2.0 * s / width;
+    const double dphi_dd = -options_.exponent * s_k1 / width;
     if (info_a.body >= 0) {
       const Eigen::Vector3d p_BA = data.X_WB[info_a.body].inverse() * result.p_WA;
       PointJacobian(m, data, info_a.body, p_BA, J_a_);

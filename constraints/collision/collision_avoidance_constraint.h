@@ -36,6 +36,8 @@ struct CollisionAvoidanceOptions {
   std::vector<std::pair<int, int>> excluded_body_pairs;
   /// One row per pair (true) or one row for the sum of all pairs' penalties (false).
   bool one_row_per_pair = true;
+  /// Exponent k >= 2 of the penalty phi(s) = s^k (see CollisionAvoidanceConstraint).
+  double exponent = 2.0;
 };
 
 /// The pairs CollisionAvoidanceConstraint checks: robot-robot pairs on two different bodies
@@ -47,20 +49,24 @@ std::vector<CollisionPair> SelectCollisionPairs(const Model& model, const Collis
 /// Collision avoidance as a smooth inequality of fixed structure. For each pair with signed
 /// distance d (FCL), the scaled penetration of the influence zone
 ///   s = (d_influence - d) / (d_influence - d_min)
-/// (0 at the influence distance, 1 at the minimum distance) enters the C1 hinge penalty
-/// phi(s) = s^2 for s > 0, 0 otherwise, and the rows are phi <= 1 (one per pair), or
-/// sum phi <= 1 (one row). phi <= 1 is exactly d >= d_min; the sum row implies it for every
-/// pair and is more conservative when several pairs are near at once. Why this form: the set
-/// of rows never changes, a pair beyond the influence distance has value and gradient exactly 0
-/// (so its FCL query is skipped after a bounding-sphere test), and phi is C1 at the influence
-/// boundary, which SQP line searches need.
+/// (0 at the influence distance, 1 at the minimum distance) enters the hinge penalty
+/// phi(s) = s^k for s > 0, 0 otherwise (k >= 2, so phi is C1 at the influence boundary), and
+/// the rows are either phi <= 1, one per pair (exactly d >= d_min), or sum phi <= 1, one row
+/// for all pairs. The sum implies d >= d_min for every pair and is conservative when several
+/// pairs are inside the influence zone at once: with m pairs at the same s it needs
+/// s <= m^(-1/k), so a large k (8) makes it close to the exact per-pair set (two pairs: each
+/// must stay 9% of (d_influence - d_min) above d_min) while k = 2 is the plain squared hinge.
+/// Why this form: the set of rows never changes; a pair beyond the influence distance has value
+/// and gradient exactly 0, so its FCL query is skipped after a bounding-sphere test; phi is C1,
+/// which SQP line searches need; and the one-row form keeps dense solvers (SLSQP) fast on
+/// models with hundreds of candidate pairs.
 /// Gradient from the witness points: dd/dv = n' (J_A(p_A) - J_B(p_B)) with
 /// n = (p_A - p_B) / d, J_X(p) the Jacobian of the world point p fixed on X's body.
 /// FCL allocates internally, so this constraint's evaluation is not allocation-free.
 class CollisionAvoidanceConstraint : public PostureConstraint {
  public:
   /// @throws std::invalid_argument if min_distance is not finite, influence_distance is not
-  /// greater than it, or `pairs` is empty or indexes outside `shapes`.
+  /// greater than it, exponent < 2, or `pairs` is empty or indexes outside `shapes`.
   CollisionAvoidanceConstraint(std::string name,
                                std::shared_ptr<const PostureKinematics> kinematics,
                                std::shared_ptr<const CollisionShapes> shapes,

@@ -107,6 +107,10 @@ void BuildCollisionAvoidance(const YAML::Node& node, const SpecContext& context,
     throw reader.Error("formulation", "expected 'per_pair' or 'sum', got '" + formulation + "'");
   }
   options.one_row_per_pair = formulation == "per_pair";
+  options.exponent = reader.OptionalDouble("exponent", options.one_row_per_pair ? 2.0 : 8.0);
+  if (!(options.exponent >= 2.0)) {
+    throw reader.Error("exponent", "must be >= 2 (the penalty s^k must be C1)");
+  }
 
   const YAML::Node exclude = reader.Get("exclude");
   if (exclude.IsDefined() && !exclude.IsNull()) {

@@ -11,6 +11,7 @@
 ///   exclude_adjacent: true         # skip parent-child pairs (collision tree), default true
 ///   exclude: [[l_uleg, r_uleg]]    # body/link/frame name pairs never checked
 ///   formulation: per_pair          # per_pair (one row per pair) or sum (one row)
+///   exponent: 2                    # penalty s^k; default 2 per_pair, 8 sum
 ///   environment:                   # shapes fixed in world
 ///     - {name: table, box: [0.6, 1.0, 0.05], xyz: [0.6, 0, 0.7], rpy_deg: [0, 0, 0]}
 ///     - {name: ball, sphere: 0.1, xyz: [0.5, 0.2, 1.0]}

@@ -1,5 +1,6 @@
 #include "constraints/collision/convex_hull.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <set>

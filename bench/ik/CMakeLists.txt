@@ -1,0 +1,2 @@
+# IK benchmark: humanoid reach over 100 seeded targets per backend (a CLI timing run).
+wbp_add_bench(ik_humanoid_reach_bench SOURCES ik_humanoid_reach_bench.cc LIBS wbp_planning)

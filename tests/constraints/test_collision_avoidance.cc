@@ -1,0 +1,306 @@
+// CollisionAvoidanceConstraint and its `collision_avoidance` spec entry: pair selection, values
+// recomputed from FCL called directly (not through the constraint's code path), derivatives
+// against central differences on the configuration manifold, and spec errors.
+
+#include <fcl/fcl.h>
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "constraints/collision/collision_avoidance_constraint.h"
+#include "constraints/collision/collision_shapes.h"
+#include "constraints/constraint_registry.h"
+#include "constraints/spec_error.h"
+#include "core/kinematics/configuration.h"
+#include "core/kinematics/kinematics.h"
+#include "core/nlp/derivative_checker.h"
+
+namespace wbp {
+namespace {
+
+CollisionGeometry Shape(CollisionGeometry::Type type, const std::string& name, double radius,
+                        double length, const Eigen::Vector3d& p_BG) {
+  CollisionGeometry g;
+  g.type = type;
+  g.name = name;
+  g.radius = radius;
+  g.length = length;
+  g.box_size = Eigen::Vector3d(0.3, 0.2, 0.4);
+  g.X_BG.translation() = p_BG;
+  return g;
+}
+
+Body MakeBody(const std::string& name, int parent, JointType type, const Eigen::Vector3d& p_PB,
+              const Eigen::Vector3d& axis, CollisionGeometry geometry) {
+  Body body;
+  body.name = name;
+  body.parent = parent;
+  body.joint_name = parent < 0 ? "" : name + "_joint";
+  body.joint_type = type;
+  body.X_PB0.translation() = p_PB;
+  body.axis_B = axis;
+  body.limits.lower = -2.0;
+  body.limits.upper = 2.0;
+  body.inertia.mass = 1.0;
+  body.inertia.I_Bcm = 0.01 * Eigen::Matrix3d::Identity();
+  body.collisions.push_back(geometry);
+  return body;
+}
+
+// A floating torso (box) with a two-link arm (capsule, sphere) and a leg (cylinder).
+std::shared_ptr<const Model> TestRobot() {
+  using T = CollisionGeometry::Type;
+  auto model = std::make_shared<Model>();
+  model->name = "collision_robot";
+  model->bodies.push_back(MakeBody("torso", -1, JointType::kFloating, Eigen::Vector3d::Zero(),
+                                   Eigen::Vector3d::UnitZ(),
+                                   Shape(T::kBox, "torso_box", 0, 0, Eigen::Vector3d::Zero())));
+  model->bodies.push_back(MakeBody("upper", 0, JointType::kRevolute, {0, 0.22, 0.1},
+                                   Eigen::Vector3d::UnitY(),
+                                   Shape(T::kCapsule, "upper_capsule", 0.04, 0.3, {0, 0, -0.2})));
+  model->bodies.push_back(MakeBody("lower", 1, JointType::kRevolute, {0, 0, -0.4},
+                                   Eigen::Vector3d::UnitX(),
+                                   Shape(T::kSphere, "lower_sphere", 0.05, 0, {0, 0, -0.15})));
+  model->bodies.push_back(MakeBody("leg", 0, JointType::kRevolute, {0, -0.05, -0.25},
+                                   Eigen::Vector3d::UnitX(),
+                                   Shape(T::kCylinder, "leg_cylinder", 0.05, 0.3, {0, 0, -0.2})));
+  model->Finalize();
+  return model;
+}
+
+std::vector<CollisionGeometry> Floor() {
+  CollisionGeometry floor;
+  floor.type = CollisionGeometry::Type::kBox;
+  floor.name = "floor";
+  floor.box_size = Eigen::Vector3d(4, 4, 0.1);
+  floor.X_BG.translation() = Eigen::Vector3d(0, 0, -0.9);
+  return {floor};
+}
+
+std::shared_ptr<fcl::CollisionGeometryd> DirectFclShape(const CollisionGeometry& g) {
+  switch (g.type) {
+    case CollisionGeometry::Type::kBox:
+      return std::make_shared<fcl::Boxd>(g.box_size);
+    case CollisionGeometry::Type::kSphere:
+      return std::make_shared<fcl::Sphered>(g.radius);
+    case CollisionGeometry::Type::kCylinder:
+      return std::make_shared<fcl::Cylinderd>(g.radius, g.length);
+    case CollisionGeometry::Type::kCapsule:
+      return std::make_shared<fcl::Capsuled>(g.radius, g.length);
+    default:
+      return nullptr;
+  }
+}
+
+// Signed distance of the shapes on bodies a and b (b = -1: the floor), from FCL directly.
+double DirectDistance(const Model& model, const KinematicsData& data, int body_a, int body_b) {
+  const CollisionGeometry& ga = model.bodies[body_a].collisions[0];
+  const CollisionGeometry gb = body_b >= 0 ? model.bodies[body_b].collisions[0] : Floor()[0];
+  const Eigen::Isometry3d X_a = data.X_WB[body_a] * ga.X_BG;
+  const Eigen::Isometry3d X_b = body_b >= 0 ? data.X_WB[body_b] * gb.X_BG : gb.X_BG;
+  fcl::Transform3d T_a, T_b;
+  T_a.matrix() = X_a.matrix();
+  T_b.matrix() = X_b.matrix();
+  fcl::DistanceRequestd request(true, true);
+  fcl::DistanceResultd result;
+  fcl::distance(DirectFclShape(ga).get(), T_a, DirectFclShape(gb).get(), T_b, request, result);
+  return result.min_distance;
+}
+
+// A configuration with the base near the origin, slightly rotated, and random joints.
+Eigen::VectorXd RandomPosture(const Model& model, unsigned seed) {
+  Eigen::VectorXd q = RandomConfiguration(model, seed);
+  q.head<3>() *= 0.05;
+  Eigen::Vector4d quaternion = q.segment<4>(3);
+  quaternion = Eigen::Vector4d(1, 0, 0, 0) + 0.3 * quaternion;
+  q.segment<4>(3) = quaternion.normalized();
+  return q;
+}
+
+TEST(CollisionPairs, AdjacentExcludedAndEnvironmentAdded) {
+  auto model = TestRobot();
+  const CollisionShapes shapes(*model, Floor());
+  CollisionAvoidanceOptions options;
+  std::vector<CollisionPair> pairs = SelectCollisionPairs(*model, shapes, options);
+  // Robot pairs: torso-lower, upper-leg, lower-leg; then each of the 4 shapes with the floor.
+  std::vector<std::pair<int, int>> got;
+  for (const CollisionPair& p : pairs) got.emplace_back(p.a, p.b);
+  const std::vector<std::pair<int, int>> expected = {{0, 2}, {0, 4}, {1, 3}, {1, 4},
+                                                     {2, 3}, {2, 4}, {3, 4}};
+  EXPECT_EQ(got, expected);
+  options.exclude_adjacent = false;
+  EXPECT_EQ(SelectCollisionPairs(*model, shapes, options).size(), 6u + 4u);
+  options.exclude_adjacent = true;
+  options.excluded_body_pairs = {{3, 2}};
+  EXPECT_EQ(SelectCollisionPairs(*model, shapes, options).size(), 6u);
+  options.self_collision = false;
+  EXPECT_EQ(SelectCollisionPairs(*model, shapes, options).size(), 4u);
+}
+
+TEST(CollisionAvoidance, ValuesMatchDistancesFromFclDirectly) {
+  auto model = TestRobot();
+  auto shapes = std::make_shared<const CollisionShapes>(*model, Floor());
+  auto kinematics = std::make_shared<PostureKinematics>(model);
+  CollisionAvoidanceOptions options;
+  options.min_distance = 0.02;
+  options.influence_distance = 0.3;
+  const auto pairs = SelectCollisionPairs(*model, *shapes, options);
+  CollisionAvoidanceConstraint per_pair("avoid", kinematics, shapes, pairs, options);
+  options.one_row_per_pair = false;
+  options.exponent = 8.0;
+  CollisionAvoidanceConstraint sum("avoid_sum", kinematics, shapes, pairs, options);
+  ASSERT_EQ(per_pair.num_rows(), 7);
+  ASSERT_EQ(sum.num_rows(), 1);
+  EXPECT_EQ(per_pair.upper_bounds(), Eigen::VectorXd::Ones(7));
+  EXPECT_EQ(per_pair.row_name(0), "avoid[torso_box|lower_sphere]");
+  int active = 0, overlapping = 0;
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+    const Eigen::VectorXd q = RandomPosture(*model, seed);
+    kinematics->UpdateFromConfiguration(q);
+    Eigen::VectorXd g(7), g_sum(1);
+    const int offsets[1] = {0};
+    const int sizes[1] = {model->nq};
+    const BlockValues x(q.data(), offsets, sizes, 1);
+    per_pair.Evaluate(x, g, nullptr);
+    sum.Evaluate(x, g_sum, nullptr);
+    const std::vector<double> reported = per_pair.PairDistances(kinematics->data());
+    double total = 0.0;
+    for (int i = 0; i < 7; ++i) {
+      const int body_a = shapes->info(pairs[i].a).body;
+      const int body_b = shapes->info(pairs[i].b).body;
+      const double d = DirectDistance(*model, kinematics->data(), body_a, body_b);
+      EXPECT_NEAR(reported[i], d, 1e-6) << per_pair.PairName(i);
+      const double s = (0.3 - d) / (0.3 - 0.02);
+      const double phi = s > 0.0 ? s * s : 0.0;
+      EXPECT_NEAR(g[i], phi, 1e-5) << per_pair.PairName(i) << " at d = " << d;
+      // phi <= 1 exactly when d >= min_distance.
+      EXPECT_EQ(g[i] <= 1.0 + 1e-9, d >= 0.02 - 1e-8) << per_pair.PairName(i) << " d = " << d;
+      total += s > 0.0 ? std::pow(s, 8) : 0.0;
+      active += phi > 0.0 ? 1 : 0;
+      overlapping += d < 0.0 ? 1 : 0;
+    }
+    EXPECT_NEAR(g_sum[0], total, 1e-5);
+  }
+  EXPECT_GT(active, 30);      // the test exercises the influence zone ...
+  EXPECT_GT(overlapping, 0);  // ... and overlapping shapes
+}
+
+TEST(CollisionAvoidance, JacobianMatchesCentralDifferencesOnTheManifold) {
+  auto model = TestRobot();
+  auto shapes = std::make_shared<const CollisionShapes>(*model, Floor());
+  auto kinematics = std::make_shared<PostureKinematics>(model);
+  CollisionAvoidanceOptions options;
+  options.min_distance = 0.01;
+  options.influence_distance = 0.5;
+  const auto pairs = SelectCollisionPairs(*model, *shapes, options);
+  // The constraint reads the shared kinematics, which the checker cannot update: wrap it in a
+  // problem whose shared computation is updated at every perturbed point.
+  for (bool per_pair : {true, false}) {
+    options.one_row_per_pair = per_pair;
+    options.exponent = per_pair ? 2.0 : 8.0;
+    int checked = 0;
+    for (unsigned seed = 100; seed < 112; ++seed) {
+      const Eigen::VectorXd q = RandomPosture(*model, seed);
+      kinematics->UpdateFromConfiguration(q);
+      // Check only separated configurations: FCL's penetration depth (EPA) is accurate to
+      // ~1e-6 only, too coarse for central differences.
+      const CollisionAvoidanceConstraint probe("probe", kinematics, shapes, pairs, options);
+      const std::vector<double> d = probe.PairDistances(kinematics->data());
+      if (*std::min_element(d.begin(), d.end()) < 0.005) continue;
+      Problem problem;
+      VariableBlock block = VariableBlock::Free("q", model->nq, q);
+      block.unit_quaternions = {3};
+      const BlockId id = problem.AddVariableBlock(block);
+      problem.AddSharedComputation(kinematics, {id});
+      problem.AddConstraint(
+          std::make_shared<CollisionAvoidanceConstraint>(per_pair ? "avoid" : "avoid_sum",
+                                                         kinematics, shapes, pairs, options),
+          {id});
+      DerivativeCheckOptions check;
+      check.step = 1e-6;
+      check.absolute_tolerance = 1e-6;
+      check.relative_tolerance = 1e-5;
+      const DerivativeCheckResult result = CheckProblemDerivatives(problem, q, check);
+      EXPECT_TRUE(result.passed) << "seed " << seed << "\n" << result.Report();
+      ++checked;
+    }
+    EXPECT_GE(checked, 4) << "too few separated random postures";
+  }
+}
+
+// Builds a collision_avoidance entry on the test robot through the registry.
+void BuildEntry(const std::string& yaml, Problem& problem) {
+  auto model = TestRobot();
+  ConstraintRegistry registry;
+  RegisterBuiltinConstraints(registry);
+  SpecContext context;
+  context.model = model;
+  context.file = "spec.yaml";
+  PostureSet postures;
+  VariableBlock block = VariableBlock::Free("q", model->nq, model->NeutralConfiguration());
+  block.unit_quaternions = {3};
+  postures.q_blocks.push_back(problem.AddVariableBlock(block));
+  postures.kinematics.push_back(std::make_shared<PostureKinematics>(model));
+  postures.times.push_back(0.0);
+  postures.knots.push_back(0);
+  problem.AddSharedComputation(postures.kinematics[0], {postures.q_blocks[0]});
+  registry.Build(YAML::Load(yaml), context, postures, problem);
+}
+
+TEST(CollisionAvoidanceSpec, GoodEntryBuildsOneBlock) {
+  Problem problem;
+  BuildEntry(R"(type: collision_avoidance
+name: avoid
+min_distance: 0.02
+influence_distance: 0.1
+exclude: [[lower, leg]]
+environment:
+  - {name: floor, box: [4, 4, 0.1], xyz: [0, 0, -0.9]}
+  - {name: post, cylinder: {radius: 0.05, length: 1}, xyz: [1, 0, 0], rpy_deg: [90, 0, 0]}
+)",
+             problem);
+  ASSERT_EQ(problem.constraints().size(), 1u);
+  const auto& c = *problem.constraints()[0].constraint;
+  EXPECT_EQ(c.name(), "avoid");
+  // torso-lower, upper-leg robot pairs + 4 shapes x 2 environment shapes.
+  EXPECT_EQ(c.num_rows(), 2 + 8);
+}
+
+void ExpectSpecError(const std::string& yaml, const std::string& field,
+                     const std::string& fragment) {
+  Problem problem;
+  try {
+    BuildEntry(yaml, problem);
+    FAIL() << "expected a SpecError for:\n" << yaml;
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.file(), "spec.yaml");
+    EXPECT_GT(e.line(), 0) << e.what();
+    EXPECT_EQ(e.field(), field) << e.what();
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(CollisionAvoidanceSpec, BadEntriesNameFileLineAndField) {
+  ExpectSpecError("type: collision_avoidance\nmin_distanse: 0.1\n", "min_distanse", "");
+  ExpectSpecError("type: collision_avoidance\nmin_distance: 0.1\ninfluence_distance: 0.05\n",
+                  "influence_distance", "greater than min_distance");
+  ExpectSpecError("type: collision_avoidance\nmin_distance: abc\n", "min_distance", "");
+  ExpectSpecError("type: collision_avoidance\nformulation: pairwise\n", "formulation", "per_pair");
+  ExpectSpecError("type: collision_avoidance\nexclude: [[torso, elbow]]\n", "exclude[0][1]",
+                  "elbow");
+  ExpectSpecError("type: collision_avoidance\nexclude: [torso, leg]\n", "exclude[0]",
+                  "[body, body]");
+  ExpectSpecError("type: collision_avoidance\nenvironment:\n  - {box: [1, 1, 1], sphere: 0.1}\n",
+                  "environment[0]", "exactly one of");
+  ExpectSpecError("type: collision_avoidance\nenvironment:\n  - {sphere: -0.1}\n",
+                  "environment[0].sphere", "positive");
+  ExpectSpecError("type: collision_avoidance\nenvironment:\n  - {mesh: no_such_rock.stl}\n", "mesh",
+                  "does not exist");
+  ExpectSpecError("type: collision_avoidance\nenvironment:\n  - {box: [1, 1, 1], colour: red}\n",
+                  "colour", "");
+  ExpectSpecError("type: collision_avoidance\nself_collision: false\n", "",
+                  "no pair of collision shapes");
+}
+
+}  // namespace
+}  // namespace wbp
