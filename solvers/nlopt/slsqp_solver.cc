@@ -18,7 +18,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 /// Why the solve was stopped from inside a callback.
-enum class StopReason { kNone, kNumericalError, kCancelled, kCallbackError };
+enum class StopReason { kNone, kNumericalError, kCancelled, kCallbackError, kIterationLimit };
 
 /// Everything one Solve needs; lives on the stack of Solve (one per solve, per thread).
 struct SlsqpContext {
@@ -47,7 +47,10 @@ struct SlsqpContext {
 
   // Progress and stop state.
   Clock::time_point start;
-  int evaluations = 0;
+  int evaluations = 0;        // Objective evaluations (NLopt's count).
+  int iterations = 0;         // Gradient evaluations at a new point: SLSQP's major iterations.
+  Eigen::VectorXd iterate_x;  // Where the last gradient was evaluated.
+  bool has_iterate = false;
   StopReason stop = StopReason::kNone;
   std::string stop_message;
 
@@ -115,6 +118,14 @@ double Objective(unsigned n, const double* x, double* grad, void* data) {
   const Eigen::Map<const Eigen::VectorXd> xv(x, n);
   for (unsigned i = 0; i < n; ++i)
     if (!std::isfinite(x[i])) context->FailNonFinite(x, "variable");
+  const CommonSolverOptions& options = context->options;
+  // SLSQP asks for the gradient at each new major iterate; line-search trials come without.
+  const bool new_iteration =
+      grad && !(context->has_iterate && SlsqpContext::Same(context->iterate_x, x, n));
+  if (new_iteration && context->iterations >= options.max_iterations) {
+    context->stop = StopReason::kIterationLimit;
+    throw nlopt::forced_stop();
+  }
   const double cost = context->problem.EvaluateCost(xv, grad ? &context->gradient : nullptr);
   if (!std::isfinite(cost)) context->FailNonFinite(x, "cost");
   if (grad) {
@@ -122,10 +133,13 @@ double Objective(unsigned n, const double* x, double* grad, void* data) {
     std::copy(context->gradient.data(), context->gradient.data() + n, grad);
   }
   ++context->evaluations;
-  const CommonSolverOptions& options = context->options;
+  if (!new_iteration) return cost;
+  ++context->iterations;
+  context->iterate_x = xv;
+  context->has_iterate = true;
   if (options.callback) {
     IterationInfo info;
-    info.iteration = context->evaluations;
+    info.iteration = context->iterations;
     info.cost = cost;
     info.max_violation = Violation(*context, xv, nullptr);
     info.elapsed_seconds = context->Elapsed();
@@ -238,6 +252,7 @@ bool SlsqpOptions::Validate(std::string* error) const {
   if (!(xtol_relative >= 0.0) || !std::isfinite(xtol_relative))
     return fail("xtol_relative must be finite and >= 0");
   if (!(infinite_bound > 0.0)) return fail("infinite_bound must be positive");
+  if (max_evaluations < 0) return fail("max_evaluations must be >= 0 (0: no limit)");
   return true;
 }
 
@@ -308,6 +323,7 @@ SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
   context.gradient = Eigen::VectorXd::Zero(n);
   context.g_x = Eigen::VectorXd::Zero(n);
   context.jacobian_x = Eigen::VectorXd::Zero(n);
+  context.iterate_x = Eigen::VectorXd::Zero(n);
 
   // Bounds (+-inf past infinite_bound) and the start, clamped into them.
   std::vector<double> x_lower(n), x_upper(n), x(n);
@@ -343,7 +359,7 @@ SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
     opt.set_ftol_rel(options_.optimality_tolerance);
     if (options_.ftol_absolute > 0.0) opt.set_ftol_abs(options_.ftol_absolute);
     if (options_.xtol_relative > 0.0) opt.set_xtol_rel(options_.xtol_relative);
-    opt.set_maxeval(options_.max_iterations);
+    if (options_.max_evaluations > 0) opt.set_maxeval(options_.max_evaluations);
     opt.set_maxtime(options_.max_seconds);
     try {
       nlopt_result = opt.optimize(x, cost);
@@ -364,7 +380,7 @@ SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
     return finish(SolveStatus::kInvalidProblem, std::string("NLopt set-up failed: ") + e.what());
   }
 
-  result.iterations = context.evaluations;
+  result.iterations = context.iterations;
   result.function_evaluations = context.evaluations;
   result.x = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
   const std::string nlopt_name = NloptResultName(nlopt_result);
@@ -390,17 +406,23 @@ SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
     if (!quaternion_note.empty()) return text + quaternion_note;
     return text + MakeViolationReport(problem, result.x, options_.feasibility_tolerance).Summary();
   };
-  const std::string counts = " after " + std::to_string(result.iterations) + " evaluations";
+  const std::string counts = " after " + std::to_string(result.iterations) + " iterations (" +
+                             std::to_string(result.function_evaluations) + " evaluations)";
 
   switch (nlopt_result) {
     case nlopt::FORCED_STOP:
+      if (context.stop == StopReason::kIterationLimit)
+        return finish(SolveStatus::kIterationLimit, "max_iterations (" +
+                                                        std::to_string(options_.max_iterations) +
+                                                        " SLSQP iterations) reached" + counts +
+                                                        (feasible ? "" : "; " + infeasibility()));
       if (context.stop == StopReason::kCancelled || context.stop == StopReason::kCallbackError)
         return finish(SolveStatus::kCancelled, context.stop_message);
       return finish(SolveStatus::kCancelled, nlopt_name + counts);
     case nlopt::MAXEVAL_REACHED:
-      return finish(SolveStatus::kIterationLimit, nlopt_name + ": max_iterations (" +
-                                                      std::to_string(options_.max_iterations) +
-                                                      " objective evaluations) reached" +
+      return finish(SolveStatus::kIterationLimit, nlopt_name + ": max_evaluations (" +
+                                                      std::to_string(options_.max_evaluations) +
+                                                      " objective evaluations) reached" + counts +
                                                       (feasible ? "" : "; " + infeasibility()));
     case nlopt::MAXTIME_REACHED:
       return finish(SolveStatus::kTimeLimit,

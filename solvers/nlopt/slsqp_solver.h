@@ -11,15 +11,17 @@
 /// - variable bounds are NLopt bounds; the start is clamped into them;
 /// - gradients are dense (n per row) filled from the sparse triplets: SLSQP is dense and its
 ///   cost per iteration grows with n^3, so it suits problems up to a few hundred variables.
-/// Iterations: SLSQP evaluates the objective once per trial point (major iterations and
-/// line-search steps alike) and NLopt's only counter is the number of objective evaluations
-/// (maxeval). wbp counts one "iteration" per objective evaluation: max_iterations is NLopt's
-/// maxeval, the callback runs after every objective evaluation, and SolveResult::iterations ==
-/// function_evaluations.
+/// Iterations: SLSQP evaluates the objective at every trial point, with the gradient at each new
+/// major iterate and without it at line-search trials. wbp counts one iteration per gradient
+/// evaluation at a new point (= one SLSQP major iteration): the callback runs once per
+/// iteration, max_iterations stops the solve (kIterationLimit) before iteration
+/// max_iterations + 1 starts, and SolveResult::function_evaluations counts every objective
+/// evaluation (bounded by SlsqpOptions::max_evaluations, NLopt's maxeval).
 /// Status: converged and feasible -> kSolved; converged (or stopped by NLopt's failure /
 /// round-off) with violation > feasibility_tolerance -> kInfeasible, naming the worst rows;
-/// maxeval -> kIterationLimit; maxtime -> kTimeLimit; callback false -> kCancelled; a NaN or
-/// infinite value or derivative -> kNumericalError naming the term, row and variable.
+/// max_iterations or maxeval -> kIterationLimit; maxtime -> kTimeLimit; callback false ->
+/// kCancelled; a NaN or infinite value or derivative -> kNumericalError naming the term, row and
+/// variable.
 
 #include <string>
 
@@ -34,6 +36,8 @@ struct SlsqpOptions : CommonSolverOptions {
   double ftol_absolute = 0.0;
   /// NLopt's relative step tolerance xtol_rel (0: off).
   double xtol_relative = 0.0;
+  /// NLopt's maxeval: limit on objective evaluations, line-search trials included (0: none).
+  int max_evaluations = 0;
   /// Bounds with |value| >= this are treated as infinite.
   double infinite_bound = 1e19;
 

@@ -48,7 +48,7 @@ TEST_P(SlsqpOnTestProblem, ReachesPublishedOptimum) {
   EXPECT_LE(result.max_violation, options.feasibility_tolerance);
   EXPECT_EQ(result.solver, "slsqp");
   EXPECT_GT(result.iterations, 0);
-  EXPECT_EQ(result.iterations, result.function_evaluations);
+  EXPECT_GE(result.function_evaluations, result.iterations);
 }
 
 INSTANTIATE_TEST_SUITE_P(PublishedOptima, SlsqpOnTestProblem,
@@ -80,6 +80,34 @@ TEST(SlsqpSolver, ReportsIterationLimit) {
   EXPECT_EQ(result.status, SolveStatus::kIterationLimit) << result.message;
   EXPECT_EQ(result.iterations, 3);
   EXPECT_EQ(result.x.size(), 4);
+  EXPECT_NE(result.message.find("max_iterations (3"), std::string::npos) << result.message;
+}
+
+TEST(SlsqpSolver, ReportsEvaluationLimit) {
+  // The disk Rosenbrock needs line-search trials: 5 evaluations are fewer than its iterations.
+  TestProblem test = testing::MakeDiskRosenbrock();
+  SlsqpOptions options;
+  options.max_evaluations = 5;
+  const SolveResult result = SlsqpSolver(options).Solve(test.problem);
+  EXPECT_EQ(result.status, SolveStatus::kIterationLimit) << result.message;
+  EXPECT_EQ(result.function_evaluations, 5);
+  EXPECT_LE(result.iterations, 5);
+  EXPECT_NE(result.message.find("max_evaluations (5"), std::string::npos) << result.message;
+}
+
+TEST(SlsqpSolver, CountsMajorIterationsNotLineSearchTrials) {
+  TestProblem test = testing::MakeDiskRosenbrock();
+  int callbacks = 0;
+  SlsqpOptions options;
+  options.callback = [&callbacks](const IterationInfo& info) {
+    EXPECT_EQ(info.iteration, ++callbacks);
+    return true;
+  };
+  const SolveResult result = SlsqpSolver(options).Solve(test.problem);
+  ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
+  EXPECT_EQ(callbacks, result.iterations);
+  // SLSQP backtracks on this problem: some evaluations are line-search trials.
+  EXPECT_GT(result.function_evaluations, result.iterations);
 }
 
 TEST(SlsqpSolver, ReportsTimeLimit) {
@@ -127,7 +155,6 @@ TEST(SlsqpSolver, RejectsWrongStartSize) {
 TEST(SlsqpSolver, SolvesPendulumSwingUp) {
   TestProblem test = testing::MakePendulumSwingUp(21, 2.0);
   SlsqpOptions options;
-  options.max_iterations = 2000;
   const SolveResult result = SlsqpSolver(options).Solve(test.problem);
   ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
   EXPECT_LE(result.max_violation, options.feasibility_tolerance);
