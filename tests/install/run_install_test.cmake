@@ -41,6 +41,7 @@ set(model "${prefix}/share/wbp/models/humanoid/humanoid.urdf")
 if(NOT EXISTS "${model}")
   message(FATAL_ERROR "install test: ${model} was not installed")
 endif()
+run_step(run_all "${consumer_build}/wbp_consumer_all" "${model}")
 run_step(run "${consumer_build}/wbp_consumer" "${model}")
 message(STATUS "wbp_consumer: ${step_output}")
 # 7 + 30 coordinates, frames beyond the 31 bodies (merged hands and the frames YAML), no warning.
