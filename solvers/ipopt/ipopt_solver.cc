@@ -405,7 +405,9 @@ SolveResult IpoptSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
   if (options_.hessian == "limited-memory") exact_hessian = false;
 
   Ipopt::SmartPtr<ProblemTnlp> tnlp = new ProblemTnlp(problem, start_x, options_, exact_hessian);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+  // A console journal only when output is wanted (print_level 0 prints nothing anyway).
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app =
+      new Ipopt::IpoptApplication(options_.print_level > 0);
   app->RethrowNonIpoptException(false);
   Ipopt::SmartPtr<Ipopt::OptionsList> opts = app->Options();
   bool options_ok = true;
