@@ -29,8 +29,8 @@ void ValidateOriginOf(const XMLElement& element, const UrdfXmlReader& reader) {
   reader.Origin(element);  // throws on bad numbers
 }
 
-void ValidateInertial(const XMLElement& link, const std::string& link_name,
-                      const UrdfXmlReader& reader, std::vector<std::string>& warnings) {
+void ValidateInertial(const XMLElement& link, const UrdfXmlReader& reader,
+                      std::vector<std::string>& warnings) {
   const XMLElement* inertial = link.FirstChildElement("inertial");
   if (inertial == nullptr) return;
   ValidateOriginOf(*inertial, reader);
@@ -66,22 +66,21 @@ void ValidateInertial(const XMLElement& link, const std::string& link_name,
                                                moments_text +
                                                "); expected non-negative principal moments");
     case InertiaProblem::kZeroEigenvalue:
-      warnings.push_back(reader.Warning(
-          *inertia_element,
-          "link '" + link_name + "' has a singular inertia (" + moments_text + "); kept as given"));
+      warnings.push_back(reader.Warning(*inertia_element,
+                                        "singular inertia (" + moments_text + "); kept as given"));
       break;
     case InertiaProblem::kTriangleInequality:
-      warnings.push_back(reader.Warning(
-          *inertia_element, "link '" + link_name + "' has an inertia that violates the triangle " +
-                                "inequality I1 + I2 >= I3 (" + moments_text + "); kept as given"));
+      warnings.push_back(reader.Warning(*inertia_element,
+                                        "inertia violates the triangle "
+                                        "inequality I1 + I2 >= I3 (" +
+                                            moments_text + "); kept as given"));
       break;
     case InertiaProblem::kNone:
       break;
   }
   if (mass > 0.0 && mass < 1e-5) {
-    warnings.push_back(reader.Warning(*mass_element, "link '" + link_name + "' has a tiny mass " +
-                                                         Number(mass) +
-                                                         " kg (< 1e-5 kg); kept as given"));
+    warnings.push_back(reader.Warning(
+        *mass_element, "tiny mass " + Number(mass) + " kg (< 1e-5 kg); kept as given"));
   }
 }
 
@@ -263,7 +262,7 @@ void ValidateUrdfDocument(const XMLElement& robot, const UrdfXmlReader& reader,
     if (!links.emplace(name, link).second) {
       throw reader.Error(*link, "duplicate link name '" + name + "'; expected unique names");
     }
-    ValidateInertial(*link, name, reader, warnings);
+    ValidateInertial(*link, reader, warnings);
     for (const XMLElement* collision = link->FirstChildElement("collision"); collision != nullptr;
          collision = collision->NextSiblingElement("collision")) {
       ValidateCollision(*collision, reader);

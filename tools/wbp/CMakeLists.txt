@@ -1,3 +1,8 @@
-add_executable(wbp main.cc)
+# The `wbp` command. One source file per subcommand (<name>_command.cc), registered in main.cc.
+add_executable(wbp
+  main.cc
+  model_arguments.cc
+  model_info_command.cc
+  kinematics_command.cc)
 target_link_libraries(wbp PRIVATE wbp_core wbp_options CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS wbp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

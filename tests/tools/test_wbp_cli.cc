@@ -1,0 +1,310 @@
+// Runs the `wbp` binary (WBP_EXE): help, model-info, kinematics (against hand computations and
+// the Pinocchio reference of the shared models), and one-line errors for bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <Eigen/Geometry>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kData = std::string(WBP_SOURCE_DIR) + "/tests/model/data/";
+const std::string kUrdf = kData + "merged_links.urdf";
+
+struct Result {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+class WbpCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("wbp_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static std::string ReadAll(const fs::path& path) {
+    std::ifstream file(path);
+    std::stringstream text;
+    text << file.rdbuf();
+    return text.str();
+  }
+
+  // Runs `wbp <arguments>` (already shell-quoted where needed).
+  Result Run(const std::string& arguments) {
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+    const std::string command = std::string("'") + WBP_EXE + "' " + arguments + " > '" +
+                                out.string() + "' 2> '" + err.string() + "'";
+    const int status = std::system(command.c_str());
+    Result result;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = ReadAll(out);
+    result.err = ReadAll(err);
+    return result;
+  }
+
+  std::string WriteFile(const std::string& name, const std::string& text) {
+    const fs::path path = dir_ / name;
+    std::ofstream(path) << text;
+    return path.string();
+  }
+
+  // Expects a failure with exactly one stderr line "wbp: error: ..." containing `parts`.
+  void ExpectOneLineError(const Result& result, const std::vector<std::string>& parts) {
+    EXPECT_NE(result.exit_code, 0);
+    EXPECT_EQ(result.err.rfind("wbp: error: ", 0), 0u) << result.err;
+    ASSERT_FALSE(result.err.empty());
+    EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << "more than one line: " << result.err;
+    for (const std::string& part : parts) {
+      EXPECT_NE(result.err.find(part), std::string::npos)
+          << "'" << part << "' not in " << result.err;
+    }
+  }
+
+  fs::path dir_;
+};
+
+Eigen::Vector3d Vec(const json& value) {
+  return Eigen::Vector3d(value[0].get<double>(), value[1].get<double>(), value[2].get<double>());
+}
+
+Eigen::Matrix3d Mat(const json& rows) {
+  Eigen::Matrix3d R;
+  for (int i = 0; i < 3; ++i) R.row(i) = Vec(rows[i]).transpose();
+  return R;
+}
+
+const std::string kJointsAtZero =
+    R"("shoulder": {"position": 0}, "wrist": {"position": 0}, "slider": {"position": 0})";
+
+std::string State(const std::string& quaternion, const std::string& base_extra,
+                  const std::string& joints = kJointsAtZero) {
+  return R"({"base": {"position": [1, 2, 3], "quaternion_wxyz": )" + quaternion + base_extra +
+         R"(}, "joints": {)" + joints + "}}";
+}
+
+TEST_F(WbpCli, Help) {
+  Result top = Run("--help");
+  EXPECT_EQ(top.exit_code, 0);
+  EXPECT_NE(top.out.find("model-info"), std::string::npos);
+  EXPECT_NE(top.out.find("kinematics"), std::string::npos);
+  for (const std::string command : {"model-info", "kinematics"}) {
+    Result help = Run(command + " --help");
+    EXPECT_EQ(help.exit_code, 0) << command;
+    EXPECT_NE(help.out.find("--fixed-base"), std::string::npos) << help.out;
+    EXPECT_NE(help.out.find("--package-path"), std::string::npos) << help.out;
+  }
+}
+
+TEST_F(WbpCli, UsageErrorsAreOneLine) {
+  ExpectOneLineError(Run(""), {"subcommand"});
+  ExpectOneLineError(Run("model-info"), {"MODEL"});
+  ExpectOneLineError(Run("model-info --no-such-option '" + kUrdf + "'"), {"--no-such-option"});
+}
+
+TEST_F(WbpCli, ModelInfoText) {
+  const Result result = Run("model-info '" + kUrdf + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  for (const std::string part :
+       {"floating base, nq = 10, nv = 9, total mass = 4.05 kg", "shoulder  revolute -> arm",
+        "limits [-1.5, 2.5], velocity 4, effort 30", "wrist  continuous -> hand",
+        "limits [-inf, inf]", "slider  prismatic -> carriage", "sensor  on base (merged link)",
+        "tool_tip  on arm (frames file)", "warnings (1)", "package://wbp_missing_package"}) {
+    EXPECT_NE(result.out.find(part), std::string::npos) << "'" << part << "' not in\n"
+                                                        << result.out;
+  }
+}
+
+TEST_F(WbpCli, ModelInfoJsonAndOptions) {
+  const std::string frames = WriteFile("f.yaml", "frames:\n  - name: extra\n    parent: hand\n");
+  const Result result = Run("model-info --json --fixed-base --frames '" + frames + "' '" + kUrdf +
+                            "' --package-path /nonexistent --package-path '" + kData + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const json info = json::parse(result.out);
+  EXPECT_EQ(info["floating_base"], false);
+  EXPECT_EQ(info["nq"], 3);
+  EXPECT_NEAR(info["total_mass"].get<double>(), 1.05, 1e-12);
+  ASSERT_EQ(info["joints"].size(), 3u);
+  EXPECT_EQ(info["joints"][1]["name"], "wrist");
+  EXPECT_TRUE(info["joints"][1]["lower"].is_null());  // infinite
+  bool extra = false, tool_tip = false;
+  for (const json& frame : info["frames"]) {
+    if (frame["name"] == "extra") extra = frame["body"] == "hand";
+    if (frame["name"] == "tool_tip") tool_tip = true;
+  }
+  EXPECT_TRUE(extra);
+  EXPECT_FALSE(tool_tip);  // --frames replaces the default frames file
+  EXPECT_EQ(info["warnings"].size(), 1u);
+}
+
+TEST_F(WbpCli, KinematicsAtRestMatchesHandComputation) {
+  const std::string state = WriteFile("s.json", State("[1, 0, 0, 0]", ""));
+  const Result result = Run("kinematics '" + kUrdf + "' '" + state + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const json out = json::parse(result.out);
+  EXPECT_NEAR(out["mass"].get<double>(), 4.05, 1e-12);
+  // Body CoMs in world: base+sensor 3 kg at (1 + 0.2/3, 2.1, 3), arm 0.5 kg at (1, 2.3, 3),
+  // hand 0.25 kg at (1, 2.3, 3.4), carriage 0.3 kg at (0.8, 2, 3).
+  const Eigen::Vector3d com =
+      (3.0 * Eigen::Vector3d(1 + 0.2 / 3, 2.1, 3) + 0.5 * Eigen::Vector3d(1, 2.3, 3) +
+       0.25 * Eigen::Vector3d(1, 2.3, 3.4) + 0.3 * Eigen::Vector3d(0.8, 2, 3)) /
+      4.05;
+  EXPECT_TRUE(Vec(out["com_world"]).isApprox(com, 1e-12)) << out["com_world"];
+  EXPECT_TRUE(Vec(out["com_velocity_world"]).isZero(1e-15));
+  EXPECT_TRUE(Vec(out["centroidal_momentum"]["linear_world"]).isZero(1e-15));
+  const json& frames = out["frames"];
+  EXPECT_TRUE(Vec(frames["base"]["position_world"]).isApprox(Eigen::Vector3d(1, 2, 3)));
+  EXPECT_TRUE(Vec(frames["sensor"]["position_world"]).isApprox(Eigen::Vector3d(1, 2.2, 3)));
+  EXPECT_TRUE(Vec(frames["tool_tip"]["position_world"]).isApprox(Eigen::Vector3d(1, 2.3, 3.25)));
+  EXPECT_EQ(frames["tool_tip"]["body"], "arm");
+  Eigen::Matrix3d Rz90;
+  Rz90 << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  EXPECT_TRUE(Mat(frames["arm"]["rotation_world"]).isApprox(Rz90, 1e-12));
+  EXPECT_EQ(frames.size(), 4u + 2u + 3u);  // bodies, merged links, frames file
+}
+
+TEST_F(WbpCli, KinematicsVelocitiesInWorldAxes) {
+  const double c = std::sqrt(0.5);
+  const std::string q_yaw90 = "[" + std::to_string(c) + ", 0, 0, " + std::to_string(c) + "]";
+  // Translation along world x with the base yawed: CoM moves along world x.
+  std::string state =
+      WriteFile("t.json", State(q_yaw90, R"(, "linear_velocity_world": [1, 0, 0])"));
+  Result result = Run("kinematics '" + kUrdf + "' '" + state + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  json out = json::parse(result.out);
+  EXPECT_TRUE(Vec(out["com_velocity_world"]).isApprox(Eigen::Vector3d(1, 0, 0), 1e-12));
+  EXPECT_TRUE(
+      Vec(out["centroidal_momentum"]["linear_world"]).isApprox(Eigen::Vector3d(4.05, 0, 0), 1e-12));
+  EXPECT_TRUE(Vec(out["centroidal_momentum"]["angular_about_com_world"]).isZero(1e-12));
+
+  // Spin about world z through the base origin: CoM velocity = w x (p_com - p_base).
+  state = WriteFile("w.json", State("[1, 0, 0, 0]", R"(, "angular_velocity_world": [0, 0, 1])"));
+  result = Run("kinematics '" + kUrdf + "' '" + state + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  out = json::parse(result.out);
+  const Eigen::Vector3d r = Vec(out["com_world"]) - Eigen::Vector3d(1, 2, 3);
+  EXPECT_TRUE(Vec(out["com_velocity_world"]).isApprox(Eigen::Vector3d::UnitZ().cross(r), 1e-12));
+  EXPECT_TRUE(Vec(out["centroidal_momentum"]["linear_world"])
+                  .isApprox(4.05 * Eigen::Vector3d::UnitZ().cross(r), 1e-12));
+
+  // The slider moves the 0.3 kg carriage along base y.
+  state = WriteFile("j.json", State("[1, 0, 0, 0]", "",
+                                    R"("shoulder": {"position": 0}, "wrist": {"position": 0},
+                                       "slider": {"position": 0, "velocity": 0.2})"));
+  result = Run("kinematics '" + kUrdf + "' '" + state + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  out = json::parse(result.out);
+  EXPECT_TRUE(
+      Vec(out["com_velocity_world"]).isApprox(Eigen::Vector3d(0, 0.3 * 0.2 / 4.05, 0), 1e-12));
+}
+
+TEST_F(WbpCli, KinematicsFixedBaseFromState) {
+  const std::string state =
+      WriteFile("s.json", R"({"joints": {)" + kJointsAtZero + R"(}, "fixed_base": true})");
+  const Result result = Run("kinematics '" + kUrdf + "' '" + state + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const json out = json::parse(result.out);
+  EXPECT_NEAR(out["mass"].get<double>(), 1.05, 1e-12);
+  EXPECT_TRUE(Vec(out["frames"]["base"]["position_world"]).isZero());
+  // Same with --fixed-base and no "fixed_base" in the state.
+  const std::string bare = WriteFile("b.json", R"({"joints": {)" + kJointsAtZero + "}}");
+  EXPECT_EQ(Run("kinematics --fixed-base '" + kUrdf + "' '" + bare + "'").exit_code, 0);
+}
+
+TEST_F(WbpCli, KinematicsErrors) {
+  const std::string good = WriteFile("good.json", State("[1, 0, 0, 0]", ""));
+  ExpectOneLineError(Run("kinematics /nonexistent/robot.urdf '" + good + "'"),
+                     {"/nonexistent/robot.urdf"});
+  ExpectOneLineError(Run("kinematics '" + kUrdf + "' /nonexistent/state.json"),
+                     {"/nonexistent/state.json"});
+  const std::string unknown = WriteFile(
+      "unknown.json", State("[1, 0, 0, 0]", "", kJointsAtZero + R"(, "elbow": {"position": 1})"));
+  ExpectOneLineError(Run("kinematics '" + kUrdf + "' '" + unknown + "'"),
+                     {"unknown.json", "joints.elbow"});
+  const std::string missing = WriteFile(
+      "missing.json",
+      State("[1, 0, 0, 0]", "", R"("shoulder": {"position": 0}, "wrist": {"position": 0})"));
+  ExpectOneLineError(Run("kinematics '" + kUrdf + "' '" + missing + "'"),
+                     {"missing.json", "joints.slider", "missing"});
+  const std::string malformed = WriteFile("malformed.json", R"({"base": {"position": [1, 2)");
+  ExpectOneLineError(Run("kinematics '" + kUrdf + "' '" + malformed + "'"),
+                     {"malformed.json", "malformed JSON"});
+  const std::string nan =
+      WriteFile("nan.json", State("[1, 0, 0, 0]", "",
+                                  R"("shoulder": {"position": NaN}, "wrist": {"position": 0},
+                           "slider": {"position": 0})"));
+  ExpectOneLineError(Run("kinematics '" + kUrdf + "' '" + nan + "'"), {"nan.json"});
+  const std::string wrong_base = WriteFile("fixed.json", State("[1, 0, 0, 0]", "") + "");
+  ExpectOneLineError(Run("kinematics --fixed-base '" + kUrdf + "' '" + wrong_base + "'"),
+                     {"fixed.json", "base"});
+  const std::string nan_urdf =
+      WriteFile("nan.urdf",
+                "<robot name=\"r\"><link name=\"a\"><inertial><mass value=\"nan\"/>"
+                "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/>"
+                "</inertial></link></robot>");
+  ExpectOneLineError(Run("model-info '" + nan_urdf + "'"), {"nan.urdf", "link 'a'", "mass"});
+}
+
+// End to end against the Pinocchio reference: state JSON from the reference q, v; CoM, frames
+// and centroidal momentum to 1e-9.
+TEST_F(WbpCli, Solo12MatchesReference) {
+  const fs::path shared = WBP_SHARED_DIR;
+  if (!fs::is_directory(shared / "models")) {
+    GTEST_SKIP() << "WBP_SHARED_DIR " << shared << " has no models/; skipped";
+  }
+  std::ifstream file(shared / "reference" / "solo12_kinematics.json");
+  const json reference = json::parse(file);
+  for (const json& configuration : reference["configurations"]) {
+    const std::vector<double> q = configuration["q"].get<std::vector<double>>();
+    const std::vector<double> v = configuration["v"].get<std::vector<double>>();
+    // Reference: quaternion x y z w; v = [v_B, w_B, joint rates].
+    const Eigen::Quaterniond quaternion(q[6], q[3], q[4], q[5]);
+    const Eigen::Matrix3d R_WB = quaternion.normalized().toRotationMatrix();
+    const Eigen::Vector3d v_W = R_WB * Eigen::Vector3d(v[0], v[1], v[2]);
+    const Eigen::Vector3d w_W = R_WB * Eigen::Vector3d(v[3], v[4], v[5]);
+    json state;
+    state["base"] = {{"position", {q[0], q[1], q[2]}},
+                     {"quaternion_wxyz", {q[6], q[3], q[4], q[5]}},
+                     {"linear_velocity_world", {v_W[0], v_W[1], v_W[2]}},
+                     {"angular_velocity_world", {w_W[0], w_W[1], w_W[2]}}};
+    const auto& names = reference["joint_names"];
+    for (size_t i = 0; i < names.size(); ++i) {
+      state["joints"][names[i].get<std::string>()] = {{"position", q[7 + i]},
+                                                      {"velocity", v[6 + i]}};
+    }
+    const std::string path = WriteFile("solo.json", state.dump(1));
+    const Result result =
+        Run("kinematics '" + (shared / "models/solo12/robots/solo12.urdf").string() + "' '" + path +
+            "'");
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    const json out = json::parse(result.out);
+    EXPECT_NEAR(out["mass"].get<double>(), reference["total_mass"].get<double>(), 1e-9);
+    EXPECT_TRUE(Vec(out["com_world"]).isApprox(Vec(configuration["com"]), 1e-9));
+    const json& h = configuration["h_pinocchio"];
+    const Eigen::Vector3d linear(h[0].get<double>(), h[1].get<double>(), h[2].get<double>());
+    const Eigen::Vector3d angular(h[3].get<double>(), h[4].get<double>(), h[5].get<double>());
+    EXPECT_LT((Vec(out["centroidal_momentum"]["linear_world"]) - linear).norm(), 1e-9);
+    EXPECT_LT((Vec(out["centroidal_momentum"]["angular_about_com_world"]) - angular).norm(), 1e-9);
+    for (const auto& item : configuration["frames"].items()) {
+      const json& frame = out["frames"][item.key()];
+      EXPECT_LT((Vec(frame["position_world"]) - Vec(item.value()["p_W"])).norm(), 1e-9)
+          << item.key();
+      EXPECT_LT((Mat(frame["rotation_world"]) - Mat(item.value()["R_W"])).norm(), 1e-9)
+          << item.key();
+    }
+  }
+}
+
+}  // namespace

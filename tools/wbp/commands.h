@@ -1,0 +1,18 @@
+#pragma once
+/// @file
+/// The subcommands of `wbp`. Each lives in its own <name>_command.cc and registers itself on the
+/// top-level app through one function, called from main.cc.
+
+namespace CLI {
+class App;
+}  // namespace CLI
+
+namespace wbp::cli {
+
+/// `wbp model-info MODEL.urdf`: bodies, joints, frames, sizes, mass and loader warnings.
+void AddModelInfoCommand(CLI::App& app);
+
+/// `wbp kinematics MODEL.urdf STATE.json`: CoM, centroidal momentum and frame poses as JSON.
+void AddKinematicsCommand(CLI::App& app);
+
+}  // namespace wbp::cli
