@@ -5,6 +5,8 @@ Writes, for the quadruped (LittleDog-class) and the humanoid (Atlas-class):
   models/<robot>/<robot>.urdf          the model (the source of truth users read)
   models/<robot>/<robot>.frames.yaml   extra named frames (feet contact points, soles, ...)
   models/<robot>/nominal_state.json    the nominal standing posture
+  tests/models/<robot>_kinematics_reference.json   this script's own forward kinematics of the
+                                       model (nominal and random states), for wbp's tests
 
 Every link's inertia is computed from one solid primitive (box, cylinder or sphere) of
 uniform density with the link's mass; that primitive is also the link's visual and collision
@@ -19,6 +21,7 @@ Pure Python 3 (no numpy). Check the output with: python3 models/tools/generate_m
 import json
 import math
 import os
+import random
 import sys
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
@@ -228,9 +231,9 @@ class Robot:
         ]
 
     # -- Kinematics of the tables (for the nominal base height and checks) ---------------------
-    def link_poses(self, base_xyz, joint_positions):
-        """World pose (R, p) of every link frame for a base at base_xyz (identity orientation)."""
-        poses = {self.links[0].name: (IDENTITY, list(base_xyz))}
+    def link_poses(self, base_xyz, joint_positions, R_WB=IDENTITY):
+        """World pose (R, p) of every link frame for a base at base_xyz with orientation R_WB."""
+        poses = {self.links[0].name: (R_WB, list(base_xyz))}
         for j in self.joints:  # joints are listed parent-first
             R_WP, p_WP = poses[j.parent]
             R_PJ = rpy_matrix(j.rpy)
@@ -249,21 +252,26 @@ class Robot:
         return c
 
 
-def frame_position(poses, frames_by_name, name):
-    """World position of a frames-YAML frame (whose parent is a link or another frame)."""
-    f = frames_by_name[name]
-    if f["parent"] in frames_by_name:
-        R, p = frame_pose(poses, frames_by_name, f["parent"])
-    else:
-        R, p = poses[f["parent"]]
-    return add(p, mat_vec(R, f.get("xyz", [0, 0, 0])))
-
-
 def frame_pose(poses, frames_by_name, name):
+    """World pose (R, p) of a link or of a frames-YAML frame (parent: a link or another frame)."""
+    if name in poses:
+        return poses[name]
     f = frames_by_name[name]
-    R_P, p_P = poses[f["parent"]]
+    R_P, p_P = frame_pose(poses, frames_by_name, f["parent"])
     return (mat_mul(R_P, rpy_matrix(f.get("rpy", [0, 0, 0]))),
             add(p_P, mat_vec(R_P, f.get("xyz", [0, 0, 0]))))
+
+
+def frame_position(poses, frames_by_name, name):
+    return frame_pose(poses, frames_by_name, name)[1]
+
+
+def quaternion_matrix(q):
+    """Rotation matrix of the unit quaternion q = (w, x, y, z)."""
+    w, x, y, z = q
+    return [[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]]
 
 
 # ---- Quadruped (LittleDog-class) ---------------------------------------------------------------
@@ -563,6 +571,61 @@ def check(robot, joints, state, ground_frames, frames, support_frames):
     return problems
 
 
+def kinematics_reference(robot, frames, state, seed):
+    """Forward kinematics of this script (independent of wbp's C++ code) for the nominal state
+    and three random states: world pose of every link and frame, and the centre of mass. The
+    test tests/models/test_bundled_models.cc compares wbp's loader + kinematics against it."""
+    rng = random.Random(seed)
+    frames_by_name = {f["name"]: f for f in frames}
+    cases = [("nominal", state)]
+    for i in range(3):
+        g = [rng.gauss(0.0, 1.0) for _ in range(4)]
+        n = math.sqrt(sum(c * c for c in g))
+        quaternion = [c / n for c in g]
+        joints = {j.name: {"position": rng.uniform(j.limits[0], j.limits[1])}
+                  for j in robot.moving_joints()}
+        cases.append(("random_%d" % i, {
+            "base": {"position": [rng.uniform(-1, 1) for _ in range(3)],
+                     "quaternion_wxyz": quaternion}, "joints": joints}))
+    lines = ['{', '  "model": "%s",' % robot.name, '  "cases": [']
+    for c, (name, st) in enumerate(cases):
+        joints = {k: v["position"] for k, v in st["joints"].items()}
+        poses = robot.link_poses(st["base"]["position"], joints,
+                                 quaternion_matrix(st["base"]["quaternion_wxyz"]))
+        com = robot.center_of_mass(poses)
+        lines.append('    {"name": "%s",' % name)
+        lines.append('     "state": %s,' % json.dumps(st))
+        lines.append('     "com": %s,' % json.dumps(com))
+        lines.append('     "frames": {')
+        names = [l.name for l in robot.links] + [f["name"] for f in frames]
+        for i, frame in enumerate(names):
+            R, p = frame_pose(poses, frames_by_name, frame)
+            lines.append('       "%s": {"position": %s, "rotation": %s}%s' % (
+                frame, json.dumps(p), json.dumps(R), "," if i + 1 < len(names) else ""))
+        lines.append('     }}%s' % ("," if c + 1 < len(cases) else ""))
+    lines += ['  ]', '}']
+    return "\n".join(lines) + "\n"
+
+
+def same_numbers(a, b):
+    """Same JSON structure, numbers equal to 1e-12 (libm may differ in the last bit)."""
+    if isinstance(a, dict):
+        return isinstance(b, dict) and a.keys() == b.keys() and all(
+            same_numbers(a[k], b[k]) for k in a)
+    if isinstance(a, list):
+        return isinstance(b, list) and len(a) == len(b) and all(
+            same_numbers(x, y) for x, y in zip(a, b))
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)):
+        return abs(a - b) <= 1e-12 * max(1.0, abs(a))
+    return a == b
+
+
+def same_content(committed, generated, is_json):
+    if committed == generated:
+        return True
+    return is_json and same_numbers(json.loads(committed), json.loads(generated))
+
+
 def write(path, text):
     with open(path, "w") as f:
         f.write(text)
@@ -588,11 +651,13 @@ def main():
             stem + ".frames.yaml": frames_yaml(robot, frames),
             "nominal_state.json": state_json(state),
         }
+        reference = os.path.join(ROOT, "tests", "models", stem + "_kinematics_reference.json")
+        outputs[reference] = kinematics_reference(robot, frames, state, seed=len(stem))
         for name, text in outputs.items():
-            path = os.path.join(folder, name)
+            path = os.path.join(folder, name)  # an absolute name stays as it is
             if only_check:
                 with open(path) as f:
-                    if f.read() != text:
+                    if not same_content(f.read(), text, path.endswith(".json")):
                         problems.append("%s is out of date: run generate_models.py" % path)
             else:
                 os.makedirs(folder, exist_ok=True)

@@ -1,5 +1,5 @@
 # Tests of the robot models bundled in models/ (loaded with wbp's own loader and kinematics).
-wbp_add_test(test_bundled_models SOURCES test_bundled_models.cc LIBS wbp::core fcl)
+wbp_add_test(test_bundled_models SOURCES test_bundled_models.cc LIBS wbp::core fcl nlohmann_json::nlohmann_json)
 
 # The committed URDF, frames and state files must be what models/tools/generate_models.py
 # writes (skipped where Python 3 is absent; the script needs nothing beyond the standard library).

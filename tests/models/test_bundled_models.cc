@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <sstream>
@@ -313,6 +314,46 @@ TEST_P(BundledModelTest, NominalStateIsAboveGroundAndFreeOfSelfCollision) {
       EXPECT_GT(result.min_distance, 0.002) << placed[i].name << " vs " << placed[j].name;
     }
   }
+}
+
+// wbp's loader + forward kinematics + CoM against the independent forward kinematics of
+// models/tools/generate_models.py (pure Python, straight from the URDF tables), for the nominal
+// state and three random states with random base orientations.
+TEST_P(BundledModelTest, MatchesGeneratorKinematicsReference) {
+  const std::string reference_path =
+      SourcePath("tests/models/" + GetParam().name + "_kinematics_reference.json");
+  const nlohmann::json reference = nlohmann::json::parse(ReadFile(reference_path));
+  ASSERT_EQ(reference.at("model").get<std::string>(), model_.name);
+  KinematicsData data(model_);
+  int cases = 0;
+  for (const nlohmann::json& test_case : reference.at("cases")) {
+    const std::string name = test_case.at("name").get<std::string>();
+    const RobotState state =
+        ParseRobotStateJson(model_, test_case.at("state").dump(), reference_path + ": " + name);
+    ForwardKinematics(model_, data, state.q);
+    CenterOfMass(model_, data);
+    const std::vector<double> com = test_case.at("com").get<std::vector<double>>();
+    EXPECT_LT((data.p_WCm - Eigen::Vector3d(com[0], com[1], com[2])).norm(), 1e-12) << name;
+    int frames = 0;
+    for (const auto& [frame_name, pose] : test_case.at("frames").items()) {
+      const int frame = model_.GetFrame(frame_name);
+      const std::vector<double> p = pose.at("position").get<std::vector<double>>();
+      const std::vector<std::vector<double>> R =
+          pose.at("rotation").get<std::vector<std::vector<double>>>();
+      Eigen::Matrix3d R_WF;
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) R_WF(i, j) = R[i][j];
+      }
+      EXPECT_LT((data.X_WF[frame].translation() - Eigen::Vector3d(p[0], p[1], p[2])).norm(), 1e-12)
+          << name << ": " << frame_name;
+      EXPECT_LT((data.X_WF[frame].linear() - R_WF).norm(), 1e-12) << name << ": " << frame_name;
+      ++frames;
+    }
+    // Every frame of the model is in the reference (bodies, merged links, frames YAML).
+    EXPECT_EQ(frames, model_.num_frames()) << name;
+    ++cases;
+  }
+  EXPECT_EQ(cases, 4);
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, BundledModelTest,
