@@ -1,5 +1,6 @@
 #include "constraints/spec_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -17,6 +18,8 @@ const std::set<std::string>& CommonKeys() {
 }
 
 std::string NodeKind(const YAML::Node& node) {
+  // yaml-cpp throws on any query but IsDefined() of a missing ("zombie") node.
+  if (!node.IsDefined()) return "nothing";
   switch (node.Type()) {
     case YAML::NodeType::Null:
       return "null";
@@ -31,6 +34,22 @@ std::string NodeKind(const YAML::Node& node) {
   }
 }
 
+// Edit distance, for "did you mean" hints.
+int EditDistance(const std::string& a, const std::string& b) {
+  std::vector<int> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    int diagonal = row[0];
+    row[0] = static_cast<int>(i);
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const int up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
 }  // namespace
 
 int YamlLine(const YAML::Node& node) {
@@ -41,7 +60,7 @@ int YamlLine(const YAML::Node& node) {
 
 SpecReader::SpecReader(const YAML::Node& node, const SpecContext& context)
     : node_(node), context_(context) {
-  if (!node_.IsMap()) {
+  if (!node_.IsDefined() || !node_.IsMap()) {
     throw SpecError(context_.file, YamlLine(node_), "",
                     "a constraint entry must be a map with a 'type' field, got " + NodeKind(node_));
   }
@@ -54,12 +73,12 @@ const Model& SpecReader::model() const {
 
 std::string SpecReader::type() const {
   const YAML::Node type = node_["type"];
-  return type.IsScalar() ? type.Scalar() : std::string();
+  return type.IsDefined() && type.IsScalar() ? type.Scalar() : std::string();
 }
 
 std::string SpecReader::entry_name() const {
   const YAML::Node name = node_["name"];
-  return name.IsScalar() && !name.Scalar().empty() ? name.Scalar() : type();
+  return name.IsDefined() && name.IsScalar() && !name.Scalar().empty() ? name.Scalar() : type();
 }
 
 int SpecReader::Line(const YAML::Node& node) const {
@@ -77,6 +96,28 @@ SpecError SpecReader::Error(const std::string& key, const std::string& message) 
   return SpecError(context_.file, Line(value), key, message);
 }
 
+SpecError SpecReader::MissingError(const std::string& key, const std::string& what) const {
+  // A key that looks like a misspelling of the missing one (or lacks the `_deg` unit suffix)
+  // is the likely cause: point at it.
+  for (const auto& entry : node_) {
+    if (!entry.first.IsScalar()) continue;
+    const std::string& candidate = entry.first.Scalar();
+    if (read_keys_.count(candidate) || CommonKeys().count(candidate)) continue;
+    const bool unit = key.size() > 4 && key.compare(key.size() - 4, 4, "_deg") == 0 &&
+                      candidate == key.substr(0, key.size() - 4);
+    if (unit) {
+      return SpecError(
+          context_.file, Line(entry.first), key,
+          what + " (found '" + candidate + "': angles are in degrees: write '" + key + "')");
+    }
+    if (EditDistance(candidate, key) <= 2) {
+      return SpecError(context_.file, Line(entry.first), key,
+                       what + " (found '" + candidate + "': did you mean '" + key + "'?)");
+    }
+  }
+  return Error(key, what);
+}
+
 bool SpecReader::Has(const std::string& key) const {
   const YAML::Node value = node_[key];
   return value.IsDefined() && !value.IsNull();
@@ -89,7 +130,9 @@ YAML::Node SpecReader::Get(const std::string& key) {
 }
 
 double SpecReader::ReadDouble(const YAML::Node& node, const std::string& field) const {
-  if (!node.IsScalar()) throw Error(node, field, "expected a number, got " + NodeKind(node));
+  if (!node.IsDefined() || !node.IsScalar()) {
+    throw Error(node, field, "expected a number, got " + NodeKind(node));
+  }
   double value = 0.0;
   try {
     value = node.as<double>();
@@ -102,10 +145,11 @@ double SpecReader::ReadDouble(const YAML::Node& node, const std::string& field) 
 }
 
 Eigen::Vector3d SpecReader::ReadVector3(const YAML::Node& node, const std::string& field) const {
-  if (!node.IsSequence() || node.size() != 3) {
-    throw Error(node, field,
-                "expected a list of 3 numbers [x, y, z], got " + NodeKind(node) +
-                    (node.IsSequence() ? " of " + std::to_string(node.size()) : ""));
+  if (!node.IsDefined() || !node.IsSequence() || node.size() != 3) {
+    throw Error(
+        node, field,
+        "expected a list of 3 numbers [x, y, z], got " + NodeKind(node) +
+            (node.IsDefined() && node.IsSequence() ? " of " + std::to_string(node.size()) : ""));
   }
   Eigen::Vector3d v;
   for (int i = 0; i < 3; ++i) v[i] = ReadDouble(node[i], field + "[" + std::to_string(i) + "]");
@@ -113,7 +157,7 @@ Eigen::Vector3d SpecReader::ReadVector3(const YAML::Node& node, const std::strin
 }
 
 int SpecReader::ReadFrame(const YAML::Node& node, const std::string& field) const {
-  if (!node.IsScalar() || node.Scalar().empty()) {
+  if (!node.IsDefined() || !node.IsScalar() || node.Scalar().empty()) {
     throw Error(node, field, "expected a frame name, got " + NodeKind(node));
   }
   try {
@@ -125,7 +169,7 @@ int SpecReader::ReadFrame(const YAML::Node& node, const std::string& field) cons
 
 double SpecReader::RequiredDouble(const std::string& key) {
   const YAML::Node value = Get(key);
-  if (!value.IsDefined() || value.IsNull()) throw Error(key, "required number is missing");
+  if (!value.IsDefined() || value.IsNull()) throw MissingError(key, "required number is missing");
   return ReadDouble(value, key);
 }
 
@@ -144,7 +188,7 @@ double SpecReader::OptionalNonNegative(const std::string& key, double default_va
 Eigen::Vector3d SpecReader::RequiredVector3(const std::string& key) {
   const YAML::Node value = Get(key);
   if (!value.IsDefined() || value.IsNull()) {
-    throw Error(key, "required list of 3 numbers [x, y, z] is missing");
+    throw MissingError(key, "required list of 3 numbers [x, y, z] is missing");
   }
   return ReadVector3(value, key);
 }
@@ -184,7 +228,7 @@ bool SpecReader::OptionalBool(const std::string& key, bool default_value) {
 
 std::string SpecReader::RequiredString(const std::string& key) {
   const YAML::Node value = Get(key);
-  if (!value.IsDefined() || value.IsNull()) throw Error(key, "required field is missing");
+  if (!value.IsDefined() || value.IsNull()) throw MissingError(key, "required field is missing");
   if (!value.IsScalar() || value.Scalar().empty()) {
     throw Error(value, key, "expected a string, got " + NodeKind(value));
   }
@@ -201,7 +245,8 @@ std::string SpecReader::OptionalString(const std::string& key, const std::string
 
 int SpecReader::RequiredFrame(const std::string& key) {
   const YAML::Node value = Get(key);
-  if (!value.IsDefined() || value.IsNull()) throw Error(key, "required frame name is missing");
+  if (!value.IsDefined() || value.IsNull())
+    throw MissingError(key, "required frame name is missing");
   return ReadFrame(value, key);
 }
 

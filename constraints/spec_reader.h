@@ -96,6 +96,9 @@ class SpecReader {
   int Line(const YAML::Node& node) const;
 
  private:
+  /// "required ... is missing", pointing at a similar unread key if there is one.
+  SpecError MissingError(const std::string& key, const std::string& what) const;
+
   YAML::Node node_;
   const SpecContext& context_;
   std::set<std::string> read_keys_;

@@ -101,10 +101,16 @@ double DirectDistance(const Model& model, const KinematicsData& data, int body_a
   fcl::Transform3d T_a, T_b;
   T_a.matrix() = X_a.matrix();
   T_b.matrix() = X_b.matrix();
-  fcl::DistanceRequestd request(true, true);
+  // Separated: FCL's distance at GJK tolerance 1e-10; overlapping: FCL's collision depth.
+  fcl::DistanceRequestd request(true, false, 0.0, 0.0, 1e-10);
   fcl::DistanceResultd result;
   fcl::distance(DirectFclShape(ga).get(), T_a, DirectFclShape(gb).get(), T_b, request, result);
-  return result.min_distance;
+  if (result.min_distance > 0.0) return result.min_distance;
+  fcl::CollisionRequestd collision_request(1, true);
+  fcl::CollisionResultd collision;
+  fcl::collide(DirectFclShape(ga).get(), T_a, DirectFclShape(gb).get(), T_b, collision_request,
+               collision);
+  return collision.numContacts() ? -collision.getContact(0).penetration_depth : 0.0;
 }
 
 // A configuration with the base near the origin, slightly rotated, and random joints.
