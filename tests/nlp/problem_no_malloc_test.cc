@@ -64,5 +64,22 @@ TEST(ProblemNoMalloc, CounterSeesAllocations) {
 #endif
 }
 
+#if defined(WBP_CHECK_NO_MALLOC) && !defined(NDEBUG)
+// Eigen's own check asserts, so it only bites in builds without NDEBUG; it must also see
+// allocations made inside libwbp_core (the flag is shared across shared libraries).
+TEST(ProblemNoMallocDeathTest, EigenCheckAbortsOnAllocationInsideTheLibrary) {
+  Problem problem = testing::MakeHandProblem();
+  problem.Finalize();
+  const Eigen::VectorXd x = Eigen::VectorXd::Zero(problem.num_variables());
+  Eigen::VectorXd wrongly_sized_gradient;  // EvaluateCost resizes it: one Eigen allocation.
+  EXPECT_DEATH(
+      {
+        testing::AllocationFence fence;
+        problem.EvaluateCost(x, &wrongly_sized_gradient);
+      },
+      "heap allocation is forbidden");
+}
+#endif
+
 }  // namespace
 }  // namespace wbp
