@@ -25,9 +25,11 @@ struct VariableBlock {
   int size() const { return static_cast<int>(initial.size()); }
 
   /// A block of `size` unbounded variables starting at `initial` (zeros if empty).
+  /// @throws std::invalid_argument if `initial` is non-empty and not of size `size`.
   static VariableBlock Free(std::string name, int size,
                             const Eigen::VectorXd& initial = Eigen::VectorXd());
   /// A block with the given bounds; initial values are clamped into them.
+  /// @throws std::invalid_argument if the three vectors differ in size.
   static VariableBlock Bounded(std::string name, const Eigen::VectorXd& lower,
                                const Eigen::VectorXd& upper, const Eigen::VectorXd& initial);
 };

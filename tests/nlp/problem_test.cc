@@ -72,6 +72,11 @@ TEST(ProblemValidation, VariableBlocks) {
   quaternion.unit_quaternions = {0, 2};
   EXPECT_INVALID(problem.AddVariableBlock(quaternion), "overlap");
   EXPECT_INVALID(problem.GetBlockId("missing"), "'missing'");
+  EXPECT_INVALID(VariableBlock::Free("short", 3, Eigen::Vector2d(1, 2)),
+                 "'short': initial has size 2");
+  EXPECT_INVALID(VariableBlock::Bounded("mixed", Eigen::Vector2d::Zero(), Eigen::Vector3d::Ones(),
+                                        Eigen::Vector2d::Zero()),
+                 "'mixed'");
   EXPECT_EQ(problem.GetBlockId("x"), 0);
   EXPECT_EQ(problem.num_blocks(), 1);
 }
