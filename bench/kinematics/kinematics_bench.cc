@@ -63,6 +63,17 @@ void BenchCentroidalMomentumMatrix(benchmark::State& state, const Model* model) 
   }
 }
 
+// A(q) alone, forward kinematics done once outside the loop: the marginal cost.
+void BenchCentroidalMomentumMatrixAfterFk(benchmark::State& state, const Model* model) {
+  Fixture f(*model);
+  ForwardKinematics(f.model, f.data, f.q);
+  for (auto _ : state) {
+    CentroidalMomentumMatrix(f.model, f.data);
+    benchmark::DoNotOptimize(f.data.A.data());
+    benchmark::ClobberMemory();
+  }
+}
+
 void BenchCentroidalMomentumDerivatives(benchmark::State& state, const Model* model) {
   Fixture f(*model);
   for (auto _ : state) {
@@ -128,6 +139,8 @@ int main(int argc, char** argv) {
                                  wbp::BenchCenterOfMassJacobian, model);
     benchmark::RegisterBenchmark(("CentroidalMomentumMatrix/" + m->label).c_str(),
                                  wbp::BenchCentroidalMomentumMatrix, model);
+    benchmark::RegisterBenchmark(("CentroidalMomentumMatrixAfterFk/" + m->label).c_str(),
+                                 wbp::BenchCentroidalMomentumMatrixAfterFk, model);
     benchmark::RegisterBenchmark(("CentroidalMomentumDerivatives/" + m->label).c_str(),
                                  wbp::BenchCentroidalMomentumDerivatives, model);
     benchmark::RegisterBenchmark(("FrameJacobian/" + m->label).c_str(), wbp::BenchFrameJacobian,

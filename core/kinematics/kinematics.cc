@@ -9,8 +9,6 @@
 namespace wbp {
 namespace {
 
-using Matrix6d = Eigen::Matrix<double, 6, 6>;
-
 // Size checks are cheap next to the algorithms; they turn a caller's mistake into a message.
 void CheckData(const Model& model, const KinematicsData& data, const char* algorithm) {
   if (static_cast<int>(data.X_WB.size()) != model.num_bodies() ||
@@ -198,21 +196,22 @@ void CentroidalMomentumMatrix(const Model& model, KinematicsData& data) {
   CheckData(model, data, "CentroidalMomentumMatrix");
   ComputeSubtreeMasses(model, data);
   const int n = model.num_bodies();
+  const bool welded_root = n > 0 && model.bodies[0].joint_type == JointType::kFixed;
   for (int b = 0; b < n; ++b) {
-    Matrix6d& I = data.body_inertia_W[b];
-    const double m = MovingMass(model, b);
-    if (b == 0 && model.bodies[0].joint_type == JointType::kFixed) {
-      I.setZero();
+    WorldInertia& I = data.body_inertia_W[b];
+    if (b == 0 && welded_root) {
+      I = WorldInertia();
     } else {
+      const double m = model.bodies[b].inertia.mass;
       const Eigen::Matrix3d& R = data.X_WB[b].linear();
       const Eigen::Vector3d c = data.p_WBcm.col(b);
-      const Eigen::Matrix3d c_cross = Skew(c);
-      // Rotational inertia about the world origin: R I_cm R^T + m [c]x^T [c]x.
-      I.topLeftCorner<3, 3>().noalias() = R * model.bodies[b].inertia.I_Bcm * R.transpose();
-      I.topLeftCorner<3, 3>().noalias() -= m * c_cross * c_cross;
-      I.topRightCorner<3, 3>() = m * c_cross;
-      I.bottomLeftCorner<3, 3>() = -m * c_cross;
-      I.bottomRightCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
+      // Rotational inertia about the world origin: R I_cm R^T + m (|c|^2 1 - c c^T).
+      const Eigen::Matrix3d RI = R * model.bodies[b].inertia.I_Bcm;
+      I.I_O.noalias() = RI * R.transpose();
+      I.I_O.noalias() -= (m * c) * c.transpose();
+      I.I_O.diagonal().array() += m * c.squaredNorm();
+      I.mass = m;
+      I.first_moment = m * c;
     }
     data.subtree_inertia_W[b] = I;
   }
@@ -223,7 +222,7 @@ void CentroidalMomentumMatrix(const Model& model, KinematicsData& data) {
   const Eigen::Vector3d& c = data.p_WCm;
   for (int k = 0; k < model.nv; ++k) {
     // Momentum of the subtree moved by dof k: [angular about O; linear] = I_sub S_k.
-    const Vector6d momentum = data.subtree_inertia_W[data.dof_body[k]] * data.S_W.col(k);
+    const Vector6d momentum = data.subtree_inertia_W[data.dof_body[k]].Momentum(data.S_W.col(k));
     const Eigen::Vector3d linear = momentum.tail<3>();
     data.A.col(k) << linear, momentum.head<3>() - c.cross(linear);
     data.J_com.col(k) = inverse_mass * linear;
@@ -249,7 +248,7 @@ void CentroidalMomentumDerivatives(const Model& model, KinematicsData& data,
       V.setZero();
     }
     for (int k = body.idx_v; k < body.idx_v + NumJointDofs(body); ++k) V += data.S_W.col(k) * v[k];
-    data.subtree_momentum_W.col(b).noalias() = data.body_inertia_W[b] * V;
+    data.subtree_momentum_W.col(b) = data.body_inertia_W[b].Momentum(V);
   }
   for (int b = n - 1; b > 0; --b) {
     data.subtree_momentum_W.col(model.bodies[b].parent) += data.subtree_momentum_W.col(b);
@@ -266,7 +265,7 @@ void CentroidalMomentumDerivatives(const Model& model, KinematicsData& data,
     const auto S = data.S_W.col(k);
     Vector6d dH = ForceCross(S, data.subtree_momentum_W.col(d));
     if (parent >= 0) {
-      dH.noalias() -= data.subtree_inertia_W[d] * MotionCross(S, data.V_W.col(parent));
+      dH -= data.subtree_inertia_W[d].Momentum(MotionCross(S, data.V_W.col(parent)));
     }
     const Eigen::Vector3d dP = dH.tail<3>();
     data.dh_dq.col(k) << dP, dH.head<3>() - data.J_com.col(k).cross(P) - c.cross(dP);

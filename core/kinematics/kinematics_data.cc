@@ -2,6 +2,15 @@
 
 namespace wbp {
 
+Eigen::Matrix<double, 6, 6> WorldInertia::Matrix() const {
+  Eigen::Matrix3d h_cross;
+  h_cross << 0.0, -first_moment.z(), first_moment.y(), first_moment.z(), 0.0, -first_moment.x(),
+      -first_moment.y(), first_moment.x(), 0.0;
+  Eigen::Matrix<double, 6, 6> M;
+  M << I_O, h_cross, -h_cross, mass * Eigen::Matrix3d::Identity();
+  return M;
+}
+
 KinematicsData::KinematicsData(const Model& model) {
   const int n = model.num_bodies();
   const int nv = model.nv;
@@ -26,8 +35,8 @@ KinematicsData::KinematicsData(const Model& model) {
   subtree_first_moment_W = Eigen::Matrix3Xd::Zero(3, n);
   subtree_momentum_W = Matrix6Xd::Zero(6, n);
   scratch6 = Matrix6Xd::Zero(6, nv);
-  body_inertia_W.assign(n, Eigen::Matrix<double, 6, 6>::Zero());
-  subtree_inertia_W.assign(n, Eigen::Matrix<double, 6, 6>::Zero());
+  body_inertia_W.assign(n, WorldInertia());
+  subtree_inertia_W.assign(n, WorldInertia());
 }
 
 }  // namespace wbp

@@ -30,6 +30,35 @@ inline int NumJointDofs(const Body& body) {
   return 0;
 }
 
+/// A spatial inertia about the world origin, world axes, in compact form: mass (kg), first mass
+/// moment m p_WCm (kg m) and rotational inertia about the world origin I_O (kg m^2). As a 6 x 6
+/// matrix it maps a twist [w; v_O] to the momentum [I_O w + h x v_O; m v_O - h x w].
+struct WorldInertia {
+  double mass = 0.0;
+  Eigen::Vector3d first_moment = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d I_O = Eigen::Matrix3d::Zero();
+
+  /// Momentum [angular about the world origin; linear] of a twist [w; v_O] about the origin.
+  template <typename Twist>
+  Vector6d Momentum(const Eigen::MatrixBase<Twist>& twist) const {
+    const Eigen::Vector3d w = twist.template head<3>();
+    const Eigen::Vector3d v = twist.template tail<3>();
+    Vector6d out;
+    out.head<3>().noalias() = I_O * w;
+    out.head<3>() += first_moment.cross(v);
+    out.tail<3>() = mass * v - first_moment.cross(w);
+    return out;
+  }
+  WorldInertia& operator+=(const WorldInertia& other) {
+    mass += other.mass;
+    first_moment += other.first_moment;
+    I_O += other.I_O;
+    return *this;
+  }
+  /// The 6 x 6 matrix form (for tests and debugging).
+  Eigen::Matrix<double, 6, 6> Matrix() const;
+};
+
 /// Results and intermediates of the kinematics algorithms, valid for the q (and v) of the last
 /// call. Which fields an algorithm fills is stated on the algorithm.
 struct KinematicsData {
@@ -78,12 +107,12 @@ struct KinematicsData {
 
   /// Scratch space for the algorithms (sized at construction).
   Matrix6Xd scratch6;
-  std::vector<Eigen::Matrix<double, 6, 6>, Eigen::aligned_allocator<Eigen::Matrix<double, 6, 6>>>
-      body_inertia_W;  ///< Spatial inertia of each body about the world origin, world axes
-                       ///< (6 x 6 mapping [w; v_O] to [angular momentum about O; linear]).
-  std::vector<Eigen::Matrix<double, 6, 6>, Eigen::aligned_allocator<Eigen::Matrix<double, 6, 6>>>
-      subtree_inertia_W;  ///< Composite inertia of each body's subtree, about world origin
-                          ///< (both after CentroidalMomentumMatrix; a welded root is massless).
+  /// Spatial inertia of each body about the world origin, world axes (after
+  /// CentroidalMomentumMatrix; a welded root is massless).
+  std::vector<WorldInertia, Eigen::aligned_allocator<WorldInertia>> body_inertia_W;
+  /// Composite inertia of each body's subtree, about the world origin, world axes (after
+  /// CentroidalMomentumMatrix).
+  std::vector<WorldInertia, Eigen::aligned_allocator<WorldInertia>> subtree_inertia_W;
 };
 
 }  // namespace wbp

@@ -112,6 +112,30 @@ TEST(CentroidalMomentum, PureBaseRotationGivesCompositeInertiaTimesOmega) {
   EXPECT_LT((h2.head<3>() - model.total_mass * (R_WB * w_B).cross(-R_WB * r_B)).norm(), 1e-12);
 }
 
+TEST(CentroidalMomentum, CompositeInertiaIsTheSumOfBodyInertiasAboutTheOrigin) {
+  const Model model = testing::MakeFloatingTree();
+  KinematicsData data(model);
+  ForwardKinematics(model, data, RandomConfiguration(model, 48));
+  CentroidalMomentumMatrix(model, data);
+  // 6 x 6 form of each body: [I_c + m [c]x^T [c]x, m [c]x; -m [c]x, m 1], summed over the tree.
+  Eigen::Matrix<double, 6, 6> total = Eigen::Matrix<double, 6, 6>::Zero();
+  for (int b = 0; b < model.num_bodies(); ++b) {
+    const BodyInertia& inertia = model.bodies[b].inertia;
+    const Eigen::Matrix3d& R = data.X_WB[b].linear();
+    const Eigen::Vector3d c = data.X_WB[b] * inertia.p_BBcm;
+    Eigen::Matrix3d cx;
+    cx << 0, -c.z(), c.y(), c.z(), 0, -c.x(), -c.y(), c.x(), 0;
+    Eigen::Matrix<double, 6, 6> I;
+    I << R * inertia.I_Bcm * R.transpose() + inertia.mass * cx.transpose() * cx, inertia.mass * cx,
+        -inertia.mass * cx, inertia.mass * Eigen::Matrix3d::Identity();
+    EXPECT_LT((data.body_inertia_W[b].Matrix() - I).norm(), 1e-13) << model.bodies[b].name;
+    total += I;
+  }
+  EXPECT_LT((data.subtree_inertia_W[0].Matrix() - total).norm(), 1e-12);
+  const Vector6d twist = (Vector6d() << 0.3, -0.2, 0.5, 1.0, -0.4, 0.2).finished();
+  EXPECT_LT((data.subtree_inertia_W[0].Momentum(twist) - total * twist).norm(), 1e-12);
+}
+
 TEST(CentroidalMomentum, RejectsWrongVelocitySize) {
   const Model model = testing::MakeFixedChain();
   KinematicsData data(model);
