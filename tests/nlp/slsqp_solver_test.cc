@@ -192,3 +192,44 @@ TEST(SlsqpSolver, TwoSolvesInTwoThreads) {
 
 }  // namespace
 }  // namespace wbp
+
+namespace wbp {
+namespace {
+
+/// The example of docs/nlp.md, kept compiling and working here.
+class PointAt : public ConstraintBlock {
+ public:
+  explicit PointAt(Eigen::Vector3d target) : ConstraintBlock("point_at"), target_(target) {}
+  int num_rows() const override { return 3; }
+  std::vector<int> block_sizes() const override { return {3}; }
+  Eigen::VectorXd lower_bounds() const override { return Eigen::Vector3d::Zero(); }
+  Eigen::VectorXd upper_bounds() const override { return Eigen::Vector3d::Zero(); }
+  std::vector<SparsityPattern> jacobian_structure() const override {
+    SparsityPattern identity;
+    for (int i = 0; i < 3; ++i) identity.Add(i, i);
+    return {identity};
+  }
+  void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+                const BlockOutputs* jacobian) const override {
+    g = x[0] - target_;
+    if (jacobian) (*jacobian)[0].setOnes();  // the three diagonal entries
+  }
+  bool has_hessian() const override { return true; }  // linear: empty Hessian structure
+
+ private:
+  Eigen::Vector3d target_;
+};
+
+TEST(SlsqpSolver, DocsExample) {
+  Problem problem;
+  const BlockId p = problem.AddVariableBlock(VariableBlock::Free("p_WF", 3));
+  problem.AddConstraint(std::make_shared<PointAt>(Eigen::Vector3d(0.1, 0.2, 0.3)), {p});
+  problem.Finalize();
+  auto solver = MakeSolver("slsqp");
+  const SolveResult result = solver->Solve(problem);
+  ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
+  EXPECT_LT((result.x - Eigen::Vector3d(0.1, 0.2, 0.3)).norm(), 1e-9);
+}
+
+}  // namespace
+}  // namespace wbp
