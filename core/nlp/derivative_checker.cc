@@ -167,21 +167,57 @@ DerivativeCheckResult Checker::Run() {
   problem_.EvaluateCost(x_, &gradient);
 
   // Hessian of the Lagrangian, symmetric, by column: (row, triplet index).
-  result_.hessian_checked = options_.check_hessian && problem_.has_exact_hessian();
-  if (options_.check_hessian && !problem_.has_exact_hessian())
-    result_.notes.push_back("Hessian not checked: not every term provides one");
+  // The Hessian is checked for the terms that provide one: rows of constraints without a
+  // Hessian get multiplier 0, and the costs weight 0 unless every cost provides one, so the
+  // Lagrangian differentiated numerically is exactly the one the structure covers.
+  std::vector<std::string> without_hessian;
+  bool any_hessian = false;
+  bool costs_have_hessian = true;
+  for (const Problem::CostBinding& binding : problem_.costs()) {
+    if (binding.cost->has_hessian()) {
+      any_hessian = true;
+    } else {
+      costs_have_hessian = false;
+      without_hessian.push_back("cost '" + binding.cost->name() + "'");
+    }
+  }
+  std::vector<char> row_has_hessian(m, 1);
+  for (const Problem::ConstraintBinding& binding : problem_.constraints()) {
+    if (binding.constraint->has_hessian()) {
+      any_hessian = any_hessian || binding.constraint->num_rows() > 0;
+      continue;
+    }
+    without_hessian.push_back("constraint '" + binding.constraint->name() + "'");
+    for (int r = 0; r < binding.constraint->num_rows(); ++r)
+      row_has_hessian[binding.first_row + r] = 0;
+  }
+  result_.hessian_checked = options_.check_hessian && any_hessian;
+  if (options_.check_hessian && !without_hessian.empty()) {
+    std::string names;
+    for (size_t i = 0; i < without_hessian.size() && i < 5; ++i)
+      names += (i ? ", " : "") + without_hessian[i];
+    if (without_hessian.size() > 5) names += ", ...";
+    result_.notes.push_back(std::string(any_hessian ? "Hessian checked only for the terms "
+                                                      "that provide one; without: "
+                                                    : "Hessian not checked: no term provides "
+                                                      "one; without: ") +
+                            names);
+  }
   std::vector<std::vector<std::pair<int, int>>> hessian_by_column(n);
   Eigen::VectorXd hessian;
   if (result_.hessian_checked) {
     std::mt19937 random(options_.random_seed);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     sigma_ = std::isnan(options_.sigma) ? 1.0 + 0.5 * unit(random) : options_.sigma;
+    if (!costs_have_hessian) sigma_ = 0.0;
     if (options_.lambda.size() == 0) {
       lambda_.resize(m);
       for (int i = 0; i < m; ++i) lambda_[i] = unit(random);
     } else {
       lambda_ = options_.lambda;
     }
+    for (int i = 0; i < m; ++i)
+      if (!row_has_hessian[i]) lambda_[i] = 0.0;
     const std::vector<int>& hrows = problem_.hessian_rows();
     const std::vector<int>& hcols = problem_.hessian_cols();
     hessian.resize(hrows.size());

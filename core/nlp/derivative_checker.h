@@ -24,7 +24,9 @@ struct DerivativeCheckOptions {
   double step = 1e-6;
   double absolute_tolerance = 1e-6;
   double relative_tolerance = 1e-6;
-  /// Check the Hessian of the Lagrangian sigma f + lambda' g (when every term provides one).
+  /// Check the Hessian of the Lagrangian sigma f + lambda' g for the terms that provide one
+  /// (multipliers of rows without a Hessian are set to 0, and sigma to 0 unless every cost
+  /// provides one).
   bool check_hessian = true;
   /// Cost weight and multipliers of the Lagrangian; NaN / empty: random (seeded) values,
   /// sigma in [0.5, 1.5], lambda_i in [-1, 1].
@@ -79,8 +81,8 @@ struct DerivativeCheckResult {
 };
 
 /// Checks every declared Jacobian entry, probes for non-zero derivatives outside the declared
-/// structure, checks the cost gradient and (if options.check_hessian and every term provides
-/// one) the Lagrangian Hessian, at x. Finalizes the problem if needed.
+/// structure, checks the cost gradient and (if options.check_hessian) the Lagrangian Hessian of
+/// the terms that provide one, at x. Finalizes the problem if needed.
 /// @pre unit quaternions in x have unit norm.
 /// @throws std::invalid_argument for invalid options or a wrongly sized x or lambda.
 DerivativeCheckResult CheckProblemDerivatives(Problem& problem,

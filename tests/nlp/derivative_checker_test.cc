@@ -158,6 +158,45 @@ TEST(DerivativeChecker, NamesWrongHessianEntry) {
     }
 }
 
+/// sin(s0) over a block of size 1, without a Hessian.
+class SineRow : public ConstraintBlock {
+ public:
+  SineRow() : ConstraintBlock("sine_row") {}
+  int num_rows() const override { return 1; }
+  std::vector<int> block_sizes() const override { return {1}; }
+  Eigen::VectorXd lower_bounds() const override { return Eigen::VectorXd::Zero(1); }
+  Eigen::VectorXd upper_bounds() const override { return Eigen::VectorXd::Zero(1); }
+  std::vector<SparsityPattern> jacobian_structure() const override {
+    return {SparsityPattern::Dense(1, 1)};
+  }
+  void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+                const BlockOutputs* jacobian) const override {
+    g[0] = std::sin(x[0][0]);
+    if (jacobian) (*jacobian)[0][0] = std::cos(x[0][0]);
+  }
+};
+
+TEST(DerivativeChecker, ChecksHessiansOfTheTermsThatProvideThem) {
+  for (bool wrong : {false, true}) {
+    Problem problem;
+    const BlockId a = problem.AddVariableBlock(VariableBlock::Free("a", 2));
+    const BlockId b = problem.AddVariableBlock(VariableBlock::Free("b", 3));
+    const BlockId s = problem.AddVariableBlock(VariableBlock::Free("s", 1));
+    if (wrong)
+      problem.AddConstraint(std::make_shared<WrongHessian>(), {a, b});
+    else
+      problem.AddConstraint(std::make_shared<testing::HandConstraint1>(), {a, b});
+    problem.AddConstraint(std::make_shared<SineRow>(), {s});
+    problem.Finalize();
+    ASSERT_FALSE(problem.has_exact_hessian());
+    const DerivativeCheckResult result = CheckProblemDerivatives(problem, RandomPoint(6, 4));
+    EXPECT_TRUE(result.hessian_checked);
+    EXPECT_EQ(result.passed, !wrong) << result.Report();
+    ASSERT_EQ(result.notes.size(), 1u);
+    EXPECT_NE(result.notes[0].find("constraint 'sine_row'"), std::string::npos) << result.notes[0];
+  }
+}
+
 /// g = R(q) v with q a unit quaternion, written so that it is only meaningful ON the sphere:
 /// it normalizes q first, while its Jacobian is that of the homogeneous formula R(q) (whose
 /// radial derivative differs). A raw +-h check on q would fail; the manifold check passes.
