@@ -84,6 +84,8 @@ std::string PairName(const ::testing::TestParamInfo<std::tuple<std::string, std:
   return name;
 }
 
+// A build with every backend off has no pairs; that is not an error of this test.
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(SharedProblemTest);
 INSTANTIATE_TEST_SUITE_P(AllBackends, SharedProblemTest, ::testing::ValuesIn(AllPairs()), PairName);
 
 }  // namespace
