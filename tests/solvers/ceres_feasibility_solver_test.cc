@@ -133,17 +133,25 @@ TEST(CeresFeasibilitySolverTest, OptionsValidate) {
 }
 
 TEST(CeresFeasibilitySolverTest, TwoSolvesInTwoThreads) {
-  SolveResult results[2];
+  // Repeated solves in both threads so that they really overlap; each thread checks its own
+  // answers.
+  constexpr int kSolvesPerThread = 20;
+  int solved[2] = {0, 0};
   std::thread threads[2];
   for (int t = 0; t < 2; ++t)
-    threads[t] = std::thread([t, &results] {
-      Problem problem =
-          t == 0 ? solvers_testing::MakeHs71Problem() : solvers_testing::MakeQuaternionProblem();
-      results[t] = CeresFeasibilitySolver().Solve(problem);
+    threads[t] = std::thread([t, &solved] {
+      for (int i = 0; i < kSolvesPerThread; ++i) {
+        Problem problem =
+            t == 0 ? solvers_testing::MakeHs71Problem() : solvers_testing::MakeQuaternionProblem();
+        const SolveResult result = CeresFeasibilitySolver().Solve(problem);
+        if (result.status == SolveStatus::kSolved &&
+            problem.MaxViolation(result.x) <= CommonSolverOptions().feasibility_tolerance)
+          ++solved[t];
+      }
     });
   for (std::thread& thread : threads) thread.join();
-  EXPECT_EQ(results[0].status, SolveStatus::kSolved) << results[0].message;
-  EXPECT_EQ(results[1].status, SolveStatus::kSolved) << results[1].message;
+  EXPECT_EQ(solved[0], kSolvesPerThread);
+  EXPECT_EQ(solved[1], kSolvesPerThread);
 }
 
 }  // namespace

@@ -145,18 +145,25 @@ TEST(IpoptSolverTest, OptionsValidate) {
 }
 
 TEST(IpoptSolverTest, TwoSolvesInTwoThreads) {
-  SolveResult results[2];
+  // Repeated solves in both threads so that they really overlap (without the MUMPS lock this
+  // crashed within a few solves); each thread checks its own answers.
+  constexpr int kSolvesPerThread = 10;
+  int solved[2] = {0, 0};
   std::thread threads[2];
   for (int t = 0; t < 2; ++t)
-    threads[t] = std::thread([t, &results] {
-      Problem problem = t == 0 ? solvers_testing::MakeHs71Problem()
-                               : solvers_testing::MakeConstrainedRosenbrockProblem(20);
-      results[t] = IpoptSolver().Solve(problem);
+    threads[t] = std::thread([t, &solved] {
+      for (int i = 0; i < kSolvesPerThread; ++i) {
+        Problem problem = t == 0 ? solvers_testing::MakeHs71Problem()
+                                 : solvers_testing::MakeConstrainedRosenbrockProblem(20);
+        const SolveResult result = IpoptSolver().Solve(problem);
+        const bool right_answer =
+            t == 0 ? std::abs(result.cost - kHs71Optimum) <= 1e-6 : result.max_violation <= 1e-6;
+        if (result.status == SolveStatus::kSolved && right_answer) ++solved[t];
+      }
     });
   for (std::thread& thread : threads) thread.join();
-  ASSERT_EQ(results[0].status, SolveStatus::kSolved) << results[0].message;
-  ASSERT_EQ(results[1].status, SolveStatus::kSolved) << results[1].message;
-  EXPECT_NEAR(results[0].cost, kHs71Optimum, 1e-6);
+  EXPECT_EQ(solved[0], kSolvesPerThread);
+  EXPECT_EQ(solved[1], kSolvesPerThread);
 }
 
 }  // namespace
