@@ -71,6 +71,21 @@ TEST(CeresFeasibilitySolverTest, UnitQuaternionOnManifold) {
   EXPECT_GE(result.x[1], 0.5 - 1e-6);
 }
 
+TEST(CeresFeasibilitySolverTest, BoundsOnlyProblemIsFeasibleAtTheSeed) {
+  Problem problem = solvers_testing::MakeBoundedQuadraticProblem();
+  const SolveResult result = CeresFeasibilitySolver().Solve(problem);
+  ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
+  EXPECT_EQ(result.iterations, 0);
+  EXPECT_EQ(result.x, Eigen::Vector2d(1.0, 1.0));
+}
+
+TEST(CeresFeasibilitySolverTest, SeedOutsideTheBoundsIsClamped) {
+  Problem problem = solvers_testing::MakeBoundedQuadraticProblem();
+  const SolveResult result = CeresFeasibilitySolver().Solve(problem, Eigen::Vector2d(-1.0, 5.0));
+  ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
+  EXPECT_EQ(result.x, Eigen::Vector2d(0.0, 2.0));
+}
+
 TEST(CeresFeasibilitySolverTest, InfeasibleProblemIsReportedInfeasible) {
   Problem problem = solvers_testing::MakeInfeasibleProblem();
   const SolveResult result = CeresFeasibilitySolver().Solve(problem);

@@ -72,6 +72,15 @@ TEST(IpoptSolverTest, UnitQuaternionStaysUnit) {
   EXPECT_NEAR(result.cost, solvers_testing::kQuaternionOptimum, 1e-6);
 }
 
+TEST(IpoptSolverTest, BoundsOnlyProblem) {
+  Problem problem = solvers_testing::MakeBoundedQuadraticProblem();
+  const SolveResult result = IpoptSolver().Solve(problem);
+  ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
+  EXPECT_NEAR(result.x[0], 2.0, 1e-6);
+  EXPECT_NEAR(result.x[1], 0.0, 1e-6);
+  EXPECT_NEAR(result.cost, 2.0, 1e-6);
+}
+
 TEST(IpoptSolverTest, InfeasibleProblemIsReportedInfeasible) {
   Problem problem = solvers_testing::MakeInfeasibleProblem();
   const SolveResult result = IpoptSolver().Solve(problem);

@@ -222,4 +222,22 @@ Problem MakeQuaternionProblem() {
   return problem;
 }
 
+Problem MakeBoundedQuadraticProblem() {
+  Problem problem;
+  const BlockId x = problem.AddVariableBlock(VariableBlock::Bounded(
+      "x", Eigen::VectorXd::Zero(2), Eigen::VectorXd::Constant(2, 2.0), Vec({1.0, 1.0})));
+  problem.AddCost(std::make_shared<LambdaCost>(
+                      "quadratic", 2,
+                      [](const Eigen::VectorXd& v, Eigen::VectorXd* grad) {
+                        const Eigen::Vector2d d(v[0] - 3.0, v[1] + 1.0);
+                        if (grad) *grad = 2.0 * d;
+                        return d.squaredNorm();
+                      },
+                      [](const Eigen::VectorXd&, Eigen::MatrixXd* H) {
+                        *H = 2.0 * Eigen::MatrixXd::Identity(2, 2);
+                      }),
+                  {x});
+  return problem;
+}
+
 }  // namespace wbp::solvers_testing

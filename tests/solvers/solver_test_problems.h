@@ -30,4 +30,8 @@ Problem MakeNanProblem();
 Problem MakeQuaternionProblem();
 extern const double kQuaternionOptimum;
 
+/// Bounds only, no constraint rows: min (x0 - 3)^2 + (x1 + 1)^2 over [0, 2]^2 from (1, 1).
+/// Optimum (2, 0), cost 2.
+Problem MakeBoundedQuadraticProblem();
+
 }  // namespace wbp::solvers_testing
