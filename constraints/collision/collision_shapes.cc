@@ -50,8 +50,10 @@ struct CollisionShapes::Impl {
 
   Impl() {
     request.enable_nearest_points = true;
-    request.enable_signed_distance = true;
-    request.distance_tolerance = 1e-10;
+    // FCL 0.7's signed distance (libccd EPA) aborts on an internal assertion for some
+    // overlapping pairs (even two spheres), so overlaps are measured by collide() instead.
+    request.enable_signed_distance = false;
+    request.distance_tolerance = 1e-14;
     request.gjk_solver_type = fcl::GST_LIBCCD;
   }
 
@@ -157,6 +159,23 @@ ShapeDistance CollisionShapes::Distance(int a, const Eigen::Isometry3d& X_WGa, i
   out.distance = result.min_distance;
   out.p_WA = result.nearest_points[0];
   out.p_WB = result.nearest_points[1];
+  if (result.min_distance > 0.0) return out;
+  // Overlap: penetration depth, contact normal (from a to b) and point from FCL's collision
+  // query (libccd MPR or closed forms). The deepest points are placed half the depth on either
+  // side of the contact point, so that (p_WA - p_WB) / distance = -normal.
+  const fcl::CollisionRequestd collision_request(1, true);
+  fcl::CollisionResultd collision_result;
+  fcl::collide(impl_->geometries[a].get(), X_a, impl_->geometries[b].get(), X_b, collision_request,
+               collision_result);
+  if (collision_result.numContacts() == 0) {
+    out.distance = 0.0;  // touching within GJK's tolerance
+    return out;
+  }
+  const fcl::Contactd& contact = collision_result.getContact(0);
+  const double depth = std::max(contact.penetration_depth, 0.0);
+  out.distance = -depth;
+  out.p_WA = contact.pos + 0.5 * depth * contact.normal;
+  out.p_WB = contact.pos - 0.5 * depth * contact.normal;
   return out;
 }
 

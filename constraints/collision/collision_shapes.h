@@ -54,8 +54,11 @@ class CollisionShapes {
   /// Indices of the model's shapes are 0..num_model_shapes()-1; environment shapes follow.
   int num_model_shapes() const { return num_model_shapes_; }
 
-  /// Signed distance between shape a at world pose X_WGa and shape b at X_WGb (FCL, libccd
-  /// GJK/EPA or FCL's closed forms for sphere/box/capsule pairs).
+  /// Signed distance between shape a at world pose X_WGa and shape b at X_WGb. Separated:
+  /// FCL's distance query (libccd GJK, tolerance 1e-14, or FCL's closed forms), accurate to
+  /// ~1e-9 m in distance and ~1e-6 m in witness points. Overlapping: minus the penetration
+  /// depth of FCL's collision query (libccd MPR or closed forms), less accurate (~1e-6 m);
+  /// FCL's own signed-distance path is not used because it aborts on some overlaps.
   ShapeDistance Distance(int a, const Eigen::Isometry3d& X_WGa, int b,
                          const Eigen::Isometry3d& X_WGb) const;
 

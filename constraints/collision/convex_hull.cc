@@ -108,7 +108,7 @@ ConvexHull ComputeConvexHull(const std::vector<Eigen::Vector3d>& points) {
     }
     // Horizon: directed edges of visible faces whose twin belongs to a face that stays.
     for (int f : visible) {
-      const auto& v = faces[f].v;
+      const std::array<int, 3> v = faces[f].v;  // a copy: push_back below may reallocate
       for (int e = 0; e < 3; ++e) {
         const int a = v[e], b = v[(e + 1) % 3];
         if (!visible_edges.count({b, a})) faces.push_back(MakeFace(points, a, b, i));

@@ -11,6 +11,8 @@
 #include <random>
 
 #include "constraints/collision/collision_shapes.h"
+#include "constraints/collision/convex_hull.h"
+#include "constraints/collision/mesh_vertices.h"
 
 namespace wbp {
 namespace {
@@ -185,7 +187,8 @@ TEST_F(MeshFixture, ObjMeshIsItsHull) {
   const ShapeDistance side =
       shapes.Distance(0, Pose({0, 0, 0}, M_PI / 2), 1, Pose({-0.5, 0.1, 0.0}));
   EXPECT_NEAR(side.distance, 0.5 - 0.2 - 0.05, 1e-6);
-  EXPECT_NEAR(shapes.info(0).bounding_radius, Eigen::Vector3d(0.1, 0.2, 0.1).norm(), 1e-9);
+  // Mesh vertices are single precision (assimp): 1e-7 relative.
+  EXPECT_NEAR(shapes.info(0).bounding_radius, Eigen::Vector3d(0.1, 0.2, 0.1).norm(), 1e-7);
 }
 
 TEST_F(MeshFixture, StlTetrahedronDistanceToItsSlantedFace) {
@@ -196,6 +199,40 @@ TEST_F(MeshFixture, StlTetrahedronDistanceToItsSlantedFace) {
   const Eigen::Vector3d centre = Eigen::Vector3d::Constant(0.1);
   const ShapeDistance d = shapes.Distance(0, Pose({0, 0, 0}), 1, Pose(centre + 0.2 * n));
   EXPECT_NEAR(d.distance, 0.2 - 0.01, 1e-6);
+}
+
+// A real robot mesh (the Panda's collision STLs, thousands of vertices): a closed hull that
+// contains every vertex, usable as an FCL shape.
+TEST(CollisionShapes, RealMeshHullsContainEveryVertex) {
+  const std::string folder = std::string(WBP_SHARED_DIR) + "/models/panda/meshes/collision";
+  if (!std::filesystem::exists(folder)) GTEST_SKIP() << folder << " is missing";
+  for (const char* name : {"link0.stl", "link4.stl", "hand.stl"}) {
+    const std::string path = folder + "/" + name;
+    const std::vector<Eigen::Vector3d> vertices = LoadMeshVertices(path, Eigen::Vector3d::Ones());
+    const ConvexHull hull = ComputeConvexHull(vertices);
+    ASSERT_GE(hull.triangles.size(), 4u) << name;
+    double worst = -1.0;
+    for (const auto& t : hull.triangles) {
+      const Eigen::Vector3d& a = hull.vertices[t[0]];
+      const Eigen::Vector3d n =
+          (hull.vertices[t[1]] - a).cross(hull.vertices[t[2]] - a).normalized();
+      if (!n.allFinite()) continue;  // a sliver face
+      for (const Eigen::Vector3d& v : vertices) worst = std::max(worst, n.dot(v - a));
+    }
+    EXPECT_LE(worst, 1e-8) << name << ": a vertex lies outside the hull";
+    const Model model = OneBodyModel({Mesh(path, Eigen::Vector3d::Ones()), Sphere(0.01)});
+    const CollisionShapes shapes(model);
+    // A sphere 1 m above the top vertex v: the hull lies below v.z, so the distance is at
+    // least 1 m - radius, and at most the distance to v minus the radius.
+    Eigen::Vector3d v_top = vertices[0];
+    for (const Eigen::Vector3d& v : vertices) {
+      if (v.z() > v_top.z()) v_top = v;
+    }
+    const Eigen::Vector3d centre(0, 0, v_top.z() + 1.0);
+    const double d = shapes.Distance(0, Pose({0, 0, 0}), 1, Pose(centre)).distance;
+    EXPECT_GE(d, 1.0 - 0.01 - 1e-6) << name;
+    EXPECT_LE(d, (centre - v_top).norm() - 0.01 + 1e-6) << name;
+  }
 }
 
 TEST(CollisionShapes, BadGeometryNamesTheGeometry) {

@@ -65,7 +65,7 @@ double SmallestDistance(const Model& model, const Eigen::VectorXd& q,
   };
   double smallest = std::numeric_limits<double>::infinity();
   auto measure = [&](const Placed& a, const Placed& b) {
-    fcl::DistanceRequestd request(true, true);
+    fcl::DistanceRequestd request(true, false, 0.0, 0.0, 1e-10);  // unsigned: < 0 = overlap
     fcl::DistanceResultd result;
     fcl::distance(a.shape.get(), a.X, b.shape.get(), b.X, request, result);
     if (result.min_distance < smallest) {
