@@ -103,8 +103,9 @@ int main(int argc, char** argv) {
                   "ipopt (limited-memory)");
 #endif
 
-  std::printf("| backend | N knots | variables | rows | Jacobian nnz | status | iterations | "
-              "time [s] | time / iteration [ms] | cost |\n");
+  std::printf(
+      "| backend | N knots | variables | rows | Jacobian nnz | status | iterations | "
+      "time [s] | time / iteration [ms] | cost |\n");
   std::printf("|---|---:|---:|---:|---:|---|---:|---:|---:|---:|\n");
   for (const std::string& backend : backends) {
     const bool dense = backend.find("slsqp") != std::string::npos;
@@ -126,8 +127,8 @@ int main(int argc, char** argv) {
       last_seconds = row.seconds;
       last_variables = row.variables;
       std::printf("| %s | %d | %d | %d | %d | %s | %d | %.4f | %.3f | %.4f |\n",
-                  row.backend.c_str(), row.knots, row.variables, row.constraints,
-                  row.jacobian_nnz, row.status.c_str(), row.iterations, row.seconds,
+                  row.backend.c_str(), row.knots, row.variables, row.constraints, row.jacobian_nnz,
+                  row.status.c_str(), row.iterations, row.seconds,
                   row.iterations > 0 ? 1e3 * row.seconds / row.iterations : 0.0, row.cost);
       std::fflush(stdout);
     }
