@@ -431,7 +431,8 @@ SolveResult IpoptSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
 
   Ipopt::ApplicationReturnStatus status;
   {
-    status = app->Initialize();
+    // "": do not read an ipopt.opt from the working directory; only our options apply.
+    status = app->Initialize("");
     if (status != Ipopt::Solve_Succeeded)
       return finish(SolveStatus::kInvalidProblem,
                     std::string("IpoptApplication::Initialize failed: ") + IpoptStatusName(status));
