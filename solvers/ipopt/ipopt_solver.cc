@@ -41,7 +41,6 @@ class ProblemTnlp : public Ipopt::TNLP {
         quaternions_(problem.unit_quaternion_offsets()),
         num_problem_rows_(problem.num_constraints()),
         start_(std::chrono::steady_clock::now()) {
-    const int num_quaternions = static_cast<int>(quaternions_.size());
     g_.resize(num_problem_rows_);
     gradient_.resize(problem.num_variables());
     jacobian_values_.resize(static_cast<int>(problem.jacobian_rows().size()));
@@ -69,7 +68,6 @@ class ProblemTnlp : public Ipopt::TNLP {
         }
       }
     }
-    (void)num_quaternions;
   }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
