@@ -22,4 +22,11 @@ void PointPositionHessian(const Model& model, const KinematicsData& data, int fr
                           const Eigen::Vector3d& p_FP, const Eigen::Vector3d& weights_W,
                           Eigen::Ref<Eigen::MatrixXd> H);
 
+/// H = sum_c weights_W[c] d^2 p_WCm[c] / d delta^2 (nv x nv, symmetric), the weighted Hessian of
+/// the centre of mass (world, m) with respect to the tangent delta of q (+) delta at delta = 0.
+/// O(nv * depth) after an O(nv^2) zero fill. @pre CenterOfMass (or CentroidalMomentumMatrix) was
+/// called after ForwardKinematics. @throws std::invalid_argument if H is not nv x nv.
+void CenterOfMassHessian(const Model& model, const KinematicsData& data,
+                         const Eigen::Vector3d& weights_W, Eigen::Ref<Eigen::MatrixXd> H);
+
 }  // namespace wbp

@@ -46,6 +46,7 @@ void RunAll(const Model& model) {
     CentroidalMomentumMatrix(model, data);
     CentroidalMomentumDerivatives(model, data, v);
     PointPositionHessian(model, data, f, p_FP, weights, H);
+    CenterOfMassHessian(model, data, weights, H);
     Integrate(model, q, v, 0.01, q_out);
     Difference(model, q, q_out, v_out);
     IntegrateJacobians(model, q, v, 0.01, J_a, J_b);

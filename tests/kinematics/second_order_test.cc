@@ -1,5 +1,6 @@
-// PointPositionHessian against second-order central differences of the point's world position
-// in the tangent chart, p_WP(q (+) delta), at random configurations.
+// PointPositionHessian and CenterOfMassHessian against second-order central differences of the
+// point's world position p_WP(q (+) delta) and of the CoM in the tangent chart, at random
+// configurations.
 #include "core/kinematics/second_order.h"
 
 #include <gtest/gtest.h>
@@ -54,6 +55,52 @@ void CheckModel(const Model& model, unsigned seed) {
     const Eigen::MatrixXd expected = 0.5 * H_fd[0] - 2.0 * H_fd[1] + 1.5 * H_fd[2];
     EXPECT_LT(testing::RelativeError(H, expected), 1e-6);
   }
+}
+
+Eigen::Vector3d ComAt(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& delta) {
+  Eigen::VectorXd x(model.nq);
+  Integrate(model, q, delta, 1.0, x);
+  KinematicsData data(model);
+  ForwardKinematics(model, data, x);
+  CenterOfMass(model, data);
+  return data.p_WCm;
+}
+
+void CheckComHessian(const Model& model, unsigned seed) {
+  const Eigen::VectorXd q = RandomConfiguration(model, seed);
+  KinematicsData data(model);
+  ForwardKinematics(model, data, q);
+  CenterOfMass(model, data);
+  const double h = 1e-4;
+  std::vector<Eigen::MatrixXd> H_fd(3, Eigen::MatrixXd(model.nv, model.nv));
+  for (int i = 0; i < model.nv; ++i) {
+    for (int j = 0; j < model.nv; ++j) {
+      const Eigen::VectorXd ei = Eigen::VectorXd::Unit(model.nv, i) * h;
+      const Eigen::VectorXd ej = Eigen::VectorXd::Unit(model.nv, j) * h;
+      const Eigen::Vector3d d2 = (ComAt(model, q, ei + ej) - ComAt(model, q, ei - ej) -
+                                  ComAt(model, q, -ei + ej) + ComAt(model, q, -ei - ej)) /
+                                 (4 * h * h);
+      for (int c = 0; c < 3; ++c) H_fd[c](i, j) = d2[c];
+    }
+  }
+  Eigen::MatrixXd H(model.nv, model.nv);
+  for (int c = 0; c < 3; ++c) {
+    CenterOfMassHessian(model, data, Eigen::Vector3d::Unit(c), H);
+    EXPECT_LT(testing::RelativeError(H, H_fd[c]), 1e-6)
+        << model.name << " CoM coordinate " << c << "\n"
+        << H << "\n---\n"
+        << H_fd[c];
+  }
+}
+
+TEST(CenterOfMassHessian, FloatingTree) {
+  const Model model = testing::MakeFloatingTree();
+  for (unsigned seed : {65u, 66u}) CheckComHessian(model, seed);
+}
+
+TEST(CenterOfMassHessian, FixedChain) {
+  const Model model = testing::MakeFixedChain();
+  for (unsigned seed : {67u, 68u}) CheckComHessian(model, seed);
 }
 
 TEST(PointPositionHessian, FloatingTree) {
