@@ -103,7 +103,8 @@ TEST_F(FramesFileTest, ExplicitFramesFileOptionIsRead) {
   std::ofstream(path_) << "frames:\n  - name: extra\n    parent: hand\n";
   UrdfLoadOptions options;
   options.frames_file = path_;
-  const Model model = LoadUrdfModel(kUrdf, options, nullptr);
+  std::vector<std::string> warnings;
+  const Model model = LoadUrdfModel(kUrdf, options, &warnings);
   EXPECT_TRUE(model.FindFrame("extra").has_value());
   EXPECT_FALSE(model.FindFrame("tool_tip").has_value());  // the default file is not read
 }

@@ -2,6 +2,7 @@
 // computation), joints, limits, collisions and frames.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -16,7 +17,8 @@ constexpr double kPi = 3.14159265358979323846;
 Model LoadMergedLinks(std::vector<std::string>* warnings, bool floating_base = true) {
   UrdfLoadOptions options;
   options.floating_base = floating_base;
-  return LoadUrdfModel(kData + "merged_links.urdf", options, warnings);
+  std::vector<std::string> ignored;
+  return LoadUrdfModel(kData + "merged_links.urdf", options, warnings ? warnings : &ignored);
 }
 
 const Body& BodyNamed(const Model& model, const std::string& name) {
@@ -131,7 +133,8 @@ TEST(UrdfLoader, FramesFileBesideTheUrdfIsRead) {
 
   UrdfLoadOptions no_frames;
   no_frames.load_frames_file = false;
-  const Model bare = LoadUrdfModel(kData + "merged_links.urdf", no_frames, nullptr);
+  std::vector<std::string> warnings;
+  const Model bare = LoadUrdfModel(kData + "merged_links.urdf", no_frames, &warnings);
   EXPECT_FALSE(bare.FindFrame("tool_tip").has_value());
   EXPECT_TRUE(bare.FindFrame("tool").has_value());
 }
@@ -174,6 +177,15 @@ TEST(UrdfLoader, CollisionGeometryMovedIntoBodies) {
   }
   EXPECT_EQ(mesh_warnings, 1) << ::testing::PrintToString(warnings);
   EXPECT_EQ(warnings.size(), 1u) << ::testing::PrintToString(warnings);
+}
+
+TEST(UrdfLoader, WarningsGoToStderrWithoutASink) {
+  ::testing::internal::CaptureStderr();
+  LoadUrdfModel(kData + "merged_links.urdf", {}, nullptr);
+  const std::string printed = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(printed.rfind("wbp: warning: " + kData + "merged_links.urdf: link 'carriage'", 0), 0u)
+      << printed;
+  EXPECT_EQ(std::count(printed.begin(), printed.end(), '\n'), 1) << printed;
 }
 
 TEST(UrdfLoader, FixedBaseWeldsRootAndLeavesItsMassOut) {

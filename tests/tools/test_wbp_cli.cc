@@ -10,6 +10,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tuple>
 
 namespace {
 
@@ -259,50 +260,65 @@ TEST_F(WbpCli, KinematicsErrors) {
 
 // End to end against the Pinocchio reference: state JSON from the reference q, v; CoM, frames
 // and centroidal momentum to 1e-9.
-TEST_F(WbpCli, Solo12MatchesReference) {
+TEST_F(WbpCli, SharedModelsMatchReference) {
   const fs::path shared = WBP_SHARED_DIR;
   if (!fs::is_directory(shared / "models")) {
     GTEST_SKIP() << "WBP_SHARED_DIR " << shared << " has no models/; skipped";
   }
-  std::ifstream file(shared / "reference" / "solo12_kinematics.json");
-  const json reference = json::parse(file);
-  for (const json& configuration : reference["configurations"]) {
-    const std::vector<double> q = configuration["q"].get<std::vector<double>>();
-    const std::vector<double> v = configuration["v"].get<std::vector<double>>();
-    // Reference: quaternion x y z w; v = [v_B, w_B, joint rates].
-    const Eigen::Quaterniond quaternion(q[6], q[3], q[4], q[5]);
-    const Eigen::Matrix3d R_WB = quaternion.normalized().toRotationMatrix();
-    const Eigen::Vector3d v_W = R_WB * Eigen::Vector3d(v[0], v[1], v[2]);
-    const Eigen::Vector3d w_W = R_WB * Eigen::Vector3d(v[3], v[4], v[5]);
-    json state;
-    state["base"] = {{"position", {q[0], q[1], q[2]}},
-                     {"quaternion_wxyz", {q[6], q[3], q[4], q[5]}},
-                     {"linear_velocity_world", {v_W[0], v_W[1], v_W[2]}},
-                     {"angular_velocity_world", {w_W[0], w_W[1], w_W[2]}}};
+  for (const auto& [robot, urdf, floating_base] :
+       {std::tuple<std::string, std::string, bool>{"solo12", "solo12/robots/solo12.urdf", true},
+        {"hyq", "hyq/robots/hyq_no_sensors.urdf", true},
+        {"panda", "panda/urdf/panda.urdf", false}}) {
+    SCOPED_TRACE(robot);
+    std::ifstream file(shared / "reference" / (robot + "_kinematics.json"));
+    const json reference = json::parse(file);
     const auto& names = reference["joint_names"];
-    for (size_t i = 0; i < names.size(); ++i) {
-      state["joints"][names[i].get<std::string>()] = {{"position", q[7 + i]},
-                                                      {"velocity", v[6 + i]}};
-    }
-    const std::string path = WriteFile("solo.json", state.dump(1));
-    const Result result =
-        Run("kinematics '" + (shared / "models/solo12/robots/solo12.urdf").string() + "' '" + path +
-            "'");
-    ASSERT_EQ(result.exit_code, 0) << result.err;
-    const json out = json::parse(result.out);
-    EXPECT_NEAR(out["mass"].get<double>(), reference["total_mass"].get<double>(), 1e-9);
-    EXPECT_TRUE(Vec(out["com_world"]).isApprox(Vec(configuration["com"]), 1e-9));
-    const json& h = configuration["h_pinocchio"];
-    const Eigen::Vector3d linear(h[0].get<double>(), h[1].get<double>(), h[2].get<double>());
-    const Eigen::Vector3d angular(h[3].get<double>(), h[4].get<double>(), h[5].get<double>());
-    EXPECT_LT((Vec(out["centroidal_momentum"]["linear_world"]) - linear).norm(), 1e-9);
-    EXPECT_LT((Vec(out["centroidal_momentum"]["angular_about_com_world"]) - angular).norm(), 1e-9);
-    for (const auto& item : configuration["frames"].items()) {
-      const json& frame = out["frames"][item.key()];
-      EXPECT_LT((Vec(frame["position_world"]) - Vec(item.value()["p_W"])).norm(), 1e-9)
-          << item.key();
-      EXPECT_LT((Mat(frame["rotation_world"]) - Mat(item.value()["R_W"])).norm(), 1e-9)
-          << item.key();
+    for (const json& configuration : reference["configurations"]) {
+      const std::vector<double> q = configuration["q"].get<std::vector<double>>();
+      const std::vector<double> v = configuration["v"].get<std::vector<double>>();
+      json state;
+      const int joint_q = floating_base ? 7 : 0;
+      const int joint_v = floating_base ? 6 : 0;
+      if (floating_base) {
+        // Reference: quaternion x y z w; v = [v_B, w_B, joint rates].
+        const Eigen::Quaterniond quaternion(q[6], q[3], q[4], q[5]);
+        const Eigen::Matrix3d R_WB = quaternion.normalized().toRotationMatrix();
+        const Eigen::Vector3d v_W = R_WB * Eigen::Vector3d(v[0], v[1], v[2]);
+        const Eigen::Vector3d w_W = R_WB * Eigen::Vector3d(v[3], v[4], v[5]);
+        state["base"] = {{"position", {q[0], q[1], q[2]}},
+                         {"quaternion_wxyz", {q[6], q[3], q[4], q[5]}},
+                         {"linear_velocity_world", {v_W[0], v_W[1], v_W[2]}},
+                         {"angular_velocity_world", {w_W[0], w_W[1], w_W[2]}}};
+      } else {
+        state["fixed_base"] = true;
+      }
+      for (size_t i = 0; i < names.size(); ++i) {
+        state["joints"][names[i].get<std::string>()] = {{"position", q[joint_q + i]},
+                                                        {"velocity", v[joint_v + i]}};
+      }
+      const std::string path = WriteFile("state.json", state.dump(1));
+      const Result result =
+          Run("kinematics '" + (shared / "models" / urdf).string() + "' '" + path + "'");
+      ASSERT_EQ(result.exit_code, 0) << result.err;
+      const json out = json::parse(result.out);
+      EXPECT_NEAR(out["mass"].get<double>(), reference["total_mass"].get<double>(), 1e-9);
+      EXPECT_LT((Vec(out["com_world"]) - Vec(configuration["com"])).norm(), 1e-9);
+      const json& h = configuration["h_pinocchio"];
+      const Eigen::Vector3d linear(h[0].get<double>(), h[1].get<double>(), h[2].get<double>());
+      const Eigen::Vector3d angular(h[3].get<double>(), h[4].get<double>(), h[5].get<double>());
+      EXPECT_LT((Vec(out["centroidal_momentum"]["linear_world"]) - linear).norm(), 1e-9);
+      EXPECT_LT((Vec(out["centroidal_momentum"]["angular_about_com_world"]) - angular).norm(),
+                1e-9);
+      // CoM velocity = linear momentum / mass.
+      EXPECT_LT((Vec(out["com_velocity_world"]) * out["mass"].get<double>() - linear).norm(), 1e-9);
+      for (const auto& item : configuration["frames"].items()) {
+        const json& frame = out["frames"][item.key()];
+        ASSERT_TRUE(frame.is_object()) << item.key();
+        EXPECT_LT((Vec(frame["position_world"]) - Vec(item.value()["p_W"])).norm(), 1e-9)
+            << item.key();
+        EXPECT_LT((Mat(frame["rotation_world"]) - Mat(item.value()["R_W"])).norm(), 1e-9)
+            << item.key();
+      }
     }
   }
 }
