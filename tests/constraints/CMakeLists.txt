@@ -41,3 +41,5 @@ add_test(NAME constraints_out_of_tree_example
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_out_of_tree_test.cmake)
 set_tests_properties(constraints_out_of_tree_example PROPERTIES TIMEOUT 300)
+wbp_add_test(constraint_no_malloc_test SOURCES constraint_no_malloc_test.cc
+  LIBS wbp_constraints_test_support)

@@ -13,10 +13,6 @@
 #include "core/nlp/derivative_checker.h"
 #include "tests/constraints/constraint_test_support.h"
 
-#ifdef WBP_CHECK_NO_MALLOC
-#include <Eigen/Core>
-#endif
-
 namespace wbp {
 namespace {
 
@@ -94,55 +90,6 @@ TEST(ConstraintDerivatives, EveryRegisteredTypeHasExactJacobians) {
     EXPECT_GE(built, 1) << type << " could not be built from its example";
   }
 }
-
-#ifdef WBP_CHECK_NO_MALLOC
-// Constraint evaluation (values and Jacobian, kinematics already updated) must not allocate.
-TEST(ConstraintDerivatives, EvaluationDoesNotAllocate) {
-  auto model = Humanoid();
-  if (!model) GTEST_SKIP() << "models/humanoid/humanoid.urdf is missing";
-  ConstraintRegistry registry;
-  RegisterBuiltinConstraints(registry);
-  for (const std::string& type : registry.type_names()) {
-    SCOPED_TRACE("constraint type '" + type + "'");
-    Problem problem;
-    PostureSet postures;
-    std::string message;
-    if (!BuildExample(registry, type, 1, problem, postures, &message)) {
-      Problem multi;
-      ASSERT_TRUE(BuildExample(registry, type, 3, multi, postures, &message)) << message;
-      problem = std::move(multi);
-    }
-    problem.Finalize();
-    const Eigen::VectorXd x = RandomPoint(problem, *model, postures, 7);
-    Eigen::VectorXd g(problem.num_constraints());
-    Eigen::VectorXd values(problem.jacobian_rows().size());
-    problem.EvaluateConstraints(x, g);  // updates the kinematics
-    for (const auto& binding : problem.constraints()) {
-      const ConstraintBlock& c = *binding.constraint;
-      std::vector<int> offsets, sizes, jac_offsets, jac_sizes;
-      for (BlockId b : binding.blocks) {
-        offsets.push_back(problem.block_offset(b));
-        sizes.push_back(problem.block(b).size());
-      }
-      int total = 0;
-      for (const SparsityPattern& p : c.jacobian_structure()) {
-        jac_offsets.push_back(total);
-        jac_sizes.push_back(p.nnz());
-        total += p.nnz();
-      }
-      Eigen::VectorXd gc(c.num_rows()), jc(total);
-      BlockValues xv(x.data(), offsets.data(), sizes.data(), static_cast<int>(offsets.size()));
-      BlockOutputs jv(jc.data(), jac_offsets.data(), jac_sizes.data(),
-                      static_cast<int>(jac_offsets.size()));
-      Eigen::internal::set_is_malloc_allowed(false);
-      c.Evaluate(xv, gc, &jv);
-      c.Evaluate(xv, gc, nullptr);
-      Eigen::internal::set_is_malloc_allowed(true);
-      EXPECT_TRUE(gc.allFinite()) << c.name();
-    }
-  }
-}
-#endif
 
 }  // namespace
 }  // namespace wbp

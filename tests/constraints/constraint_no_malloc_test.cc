@@ -1,0 +1,67 @@
+// Evaluating the problem of every registered constraint type (kinematics update, values and
+// Jacobian) makes no heap allocation once the problem is finalized: counted process-wide by
+// tests/nlp/allocation_counter.h (and Eigen's own check under WBP_CHECK_NO_MALLOC).
+
+#include <gtest/gtest.h>
+
+#include "constraints/constraint_registry.h"
+#include "constraints/spec_error.h"
+#include "core/kinematics/configuration.h"
+#include "tests/constraints/constraint_test_support.h"
+#include "tests/nlp/allocation_counter.h"
+
+namespace wbp {
+namespace {
+
+using testing::AddPostures;
+using testing::Humanoid;
+using testing::TestContext;
+
+TEST(ConstraintNoMalloc, EvaluationOfEveryTypeDoesNotAllocate) {
+#if !defined(WBP_HAVE_ALLOCATION_COUNTER)
+  GTEST_SKIP() << "allocation counter needs glibc";
+#else
+  auto model = Humanoid();
+  if (!model) GTEST_SKIP() << "models/humanoid/humanoid.urdf is missing";
+  ConstraintRegistry registry;
+  RegisterBuiltinConstraints(registry);
+  for (const std::string& type : registry.type_names()) {
+    SCOPED_TRACE("constraint type '" + type + "'");
+    for (int n : {1, 3}) {
+      Problem problem;
+      PostureSet postures = AddPostures(
+          problem, model, std::vector<Eigen::VectorXd>(n, model->NeutralConfiguration()));
+      try {
+        registry.Build(YAML::Load(registry.Get(type).example_yaml), TestContext(model), postures,
+                       problem);
+      } catch (const SpecError&) {
+        continue;  // needs more postures; the 3-posture build covers it
+      }
+      problem.Finalize();
+      Eigen::VectorXd x = problem.x_initial();
+      for (int k = 0; k < n; ++k) {
+        x.segment(problem.block_offset(postures.q_blocks[k]), model->nq) =
+            RandomConfiguration(*model, 11 + k);
+      }
+      Eigen::VectorXd g(problem.num_constraints());
+      Eigen::VectorXd values(problem.jacobian_rows().size());
+      Eigen::VectorXd gradient(problem.num_variables());
+      problem.EvaluateConstraints(problem.x_initial(), g);  // warm up at another point
+      problem.EvaluateJacobian(problem.x_initial(), values);
+      int allocations = 0;
+      {
+        wbp::testing::AllocationFence fence;
+        problem.EvaluateConstraints(x, g);
+        problem.EvaluateJacobian(x, values);
+        allocations = fence.Stop();
+      }
+      EXPECT_EQ(allocations, 0) << n << " postures";
+      EXPECT_TRUE(g.allFinite());
+      EXPECT_TRUE(values.allFinite());
+    }
+  }
+#endif
+}
+
+}  // namespace
+}  // namespace wbp
