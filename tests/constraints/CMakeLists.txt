@@ -43,3 +43,4 @@ add_test(NAME constraints_out_of_tree_example
 set_tests_properties(constraints_out_of_tree_example PROPERTIES TIMEOUT 300)
 wbp_add_test(constraint_no_malloc_test SOURCES constraint_no_malloc_test.cc
   LIBS wbp_constraints_test_support)
+wbp_add_test(spec_reader_test SOURCES spec_reader_test.cc LIBS wbp_constraints_test_support)
