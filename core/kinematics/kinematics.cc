@@ -268,6 +268,7 @@ void CentroidalMomentumDerivatives(const Model& model, KinematicsData& data,
       dH -= data.subtree_inertia_W[d].Momentum(MotionCross(S, data.V_W.col(parent)));
     }
     const Eigen::Vector3d dP = dH.tail<3>();
+    data.dmomentum_origin_dq.col(k) = dH;
     data.dh_dq.col(k) << dP, dH.head<3>() - data.J_com.col(k).cross(P) - c.cross(dP);
   }
 }

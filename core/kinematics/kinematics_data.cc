@@ -29,6 +29,7 @@ KinematicsData::KinematicsData(const Model& model) {
   J_com = Eigen::Matrix3Xd::Zero(3, nv);
   A = Matrix6Xd::Zero(6, nv);
   dh_dq = Matrix6Xd::Zero(6, nv);
+  dmomentum_origin_dq = Matrix6Xd::Zero(6, nv);
   V_W = Matrix6Xd::Zero(6, n);
   p_WBcm = Eigen::Matrix3Xd::Zero(3, n);
   subtree_mass = Eigen::VectorXd::Zero(n);

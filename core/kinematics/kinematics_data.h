@@ -91,6 +91,10 @@ struct KinematicsData {
   /// d h / d q along the configuration tangent (6 x nv): column i is the derivative of
   /// A(q (+) e_i t) v at t = 0, v held fixed (after CentroidalMomentumDerivatives).
   Matrix6Xd dh_dq;
+  /// d H_O / d q along the tangent (6 x nv): the derivative of the total spatial momentum about
+  /// the world origin, [angular; linear], world axes (after CentroidalMomentumDerivatives; used
+  /// by the second-order terms).
+  Matrix6Xd dmomentum_origin_dq;
 
   /// Spatial velocity of each body, world axes, Plücker [angular; linear] about the world origin
   /// (after CentroidalMomentumDerivatives).

@@ -83,4 +83,91 @@ void CenterOfMassHessian(const Model& model, const KinematicsData& data,
   for (int i = 0; i < model.nv; ++i) FillUpwardPairs(model, data, i, weights_W, com_column, H);
 }
 
+void CentroidalMomentumHessians(const Model& model, const KinematicsData& data,
+                                const Vector6d& weights, Eigen::Ref<Eigen::MatrixXd> H_qq,
+                                Eigen::Ref<Eigen::MatrixXd> H_qv) {
+  CheckHessianSize(model, "CentroidalMomentumHessians (H_qq)", H_qq.rows(), H_qq.cols());
+  CheckHessianSize(model, "CentroidalMomentumHessians (H_qv)", H_qv.rows(), H_qv.cols());
+  const Eigen::Vector3d& c = data.p_WCm;
+  const Eigen::Vector3d P = data.h.head<3>();
+  const Eigen::Vector3d lambda_P = weights.head<3>();
+  const Eigen::Vector3d lambda_L = weights.tail<3>();
+  // lambda . [dP; dL_O - c x dP] = Lambda . dH_O with Lambda = [lambda_L; lambda_P + c x lambda_L].
+  Vector6d Lambda;
+  Lambda << lambda_L, lambda_P + c.cross(lambda_L);
+  const auto parent_twist = [&](int body) {
+    const int p = model.bodies[body].parent;
+    return p >= 0 ? Vector6d(data.V_W.col(p)) : Vector6d::Zero();
+  };
+  // d/d delta_j of the CoM Jacobian column k (unsymmetrised): w_u x J_com,l for related dofs.
+  const auto com_column_derivative = [&](int k, int j, bool j_at_or_above_k) {
+    if (j_at_or_above_k) return Eigen::Vector3d(data.S_W.col(j).head<3>().cross(data.J_com.col(k)));
+    return Eigen::Vector3d(data.S_W.col(k).head<3>().cross(data.J_com.col(j)));
+  };
+  const int base = model.floating_base ? model.bodies[0].idx_v : -1;
+  for (int k = 0; k < model.nv; ++k) {
+    const int d_k = data.dof_body[k];
+    const auto S_k = data.S_W.col(k);
+    const WorldInertia& I_k = data.subtree_inertia_W[d_k];
+    const Vector6d dH_k = data.dmomentum_origin_dq.col(k);
+    const Eigen::Vector3d dP_k = dH_k.tail<3>();
+    const Eigen::Vector3d J_k = data.J_com.col(k);
+    const Vector6d W_k = MotionCross(S_k, parent_twist(d_k));
+    for (int j = 0; j < model.nv; ++j) {
+      const int d_j = data.dof_body[j];
+      const auto S_j = data.S_W.col(j);
+      const bool j_above = data.is_ancestor_or_self[d_k][d_j];  // j at or above k
+      const bool k_above = !j_above && data.is_ancestor_or_self[d_j][d_k];
+      Vector6d ddH = Vector6d::Zero();  // d/d delta_j of dH_O/d delta_k
+      Eigen::Vector3d dJ_k = Eigen::Vector3d::Zero();
+      if (j_above) {
+        // Everything in the formula of column k moves with S_j; only the parent twist of j's
+        // body stays behind.
+        const Vector6d U_j = MotionCross(S_j, parent_twist(d_j));
+        ddH = ForceCross(S_j, dH_k) - ForceCross(S_k, I_k.Momentum(U_j)) +
+              I_k.Momentum(MotionCross(S_k, U_j));
+        dJ_k = com_column_derivative(k, j, true);
+      } else if (k_above) {
+        // Only the subtree of j moves: it changes the subtree momentum by dH_j and the
+        // composite inertia by the transport of I_sub(j).
+        const WorldInertia& I_j = data.subtree_inertia_W[d_j];
+        ddH = ForceCross(S_k, data.dmomentum_origin_dq.col(j)) -
+              ForceCross(S_j, I_j.Momentum(W_k)) + I_j.Momentum(MotionCross(S_j, W_k));
+        dJ_k = com_column_derivative(k, j, false);
+      }
+      const Eigen::Vector3d J_j = data.J_com.col(j);
+      const Eigen::Vector3d dP_j = data.dmomentum_origin_dq.col(j).tail<3>();
+      double value =
+          Lambda.dot(ddH) - lambda_L.dot(dJ_k.cross(P) + J_k.cross(dP_j) + J_j.cross(dP_k));
+      // Chart curvature between base dofs: j a rotation a, k a rotation b (-1/2 g(e_a x e_b))
+      // or a translation b (-g_translation(e_a x e_b)), with g = lambda . dh/dq.
+      if (base >= 0 && d_k == 0 && d_j == 0 && j - base < 3) {
+        const int a = j - base, b = (k - base) % 3;
+        const bool k_rotation = k - base < 3;
+        const Eigen::Vector3d e = Eigen::Vector3d::Unit(a).cross(Eigen::Vector3d::Unit(b));
+        const int offset = base + (k_rotation ? 0 : 3);
+        for (int m = 0; m < 3; ++m) {
+          if (e[m] == 0.0) continue;
+          const double g = weights.dot(data.dh_dq.col(offset + m));
+          value -= (k_rotation ? 0.5 : 1.0) * e[m] * g;
+        }
+      }
+      H_qq(k, j) = value;
+    }
+    // Mixed block: d/d delta_k of lambda . A_i.
+    for (int i = 0; i < model.nv; ++i) {
+      const int d_i = data.dof_body[i];
+      const auto S_i = data.S_W.col(i);
+      Vector6d dH = Vector6d::Zero();
+      if (data.is_ancestor_or_self[d_i][d_k]) {  // k at or above i
+        dH = ForceCross(S_k, data.subtree_inertia_W[d_i].Momentum(S_i));
+      } else if (data.is_ancestor_or_self[d_k][d_i]) {  // i strictly above k
+        dH = ForceCross(S_k, I_k.Momentum(S_i)) - I_k.Momentum(MotionCross(S_k, S_i));
+      }
+      const Eigen::Vector3d P_i = data.A.col(i).head<3>();
+      H_qv(k, i) = Lambda.dot(dH) - lambda_L.dot(J_k.cross(P_i));
+    }
+  }
+}
+
 }  // namespace wbp

@@ -29,4 +29,15 @@ void PointPositionHessian(const Model& model, const KinematicsData& data, int fr
 void CenterOfMassHessian(const Model& model, const KinematicsData& data,
                          const Eigen::Vector3d& weights_W, Eigen::Ref<Eigen::MatrixXd> H);
 
+/// Second derivatives of lambda . h, for h = A(q) v (centroidal momentum [linear; angular about
+/// the CoM], world axes) and weights `weights` (6, e.g. the multipliers of a momentum
+/// constraint), in the tangent chart q (+) delta at delta = 0:
+/// H_qq (nv x nv, symmetric) = d^2 (lambda . h) / d delta^2, and
+/// H_qv (nv x nv) with H_qv(k, i) = d^2 (lambda . h) / d delta_k d v_i (the v-v block is zero,
+/// h being linear in v). O(nv^2). @pre CentroidalMomentumDerivatives(model, data, v) was called
+/// with the same v. @throws std::invalid_argument if an output is not nv x nv.
+void CentroidalMomentumHessians(const Model& model, const KinematicsData& data,
+                                const Vector6d& weights, Eigen::Ref<Eigen::MatrixXd> H_qq,
+                                Eigen::Ref<Eigen::MatrixXd> H_qv);
+
 }  // namespace wbp

@@ -33,7 +33,8 @@ void RunAll(const Model& model) {
   Matrix6Xd J6(6, model.nv);
   Eigen::Matrix3Xd J3(3, model.nv);
   Eigen::MatrixXd J_a(model.nv, model.nv), J_b(model.nv, model.nv), G(model.nv, model.nq);
-  Eigen::MatrixXd H(model.nv, model.nv);
+  Eigen::MatrixXd H(model.nv, model.nv), H2(model.nv, model.nv);
+  const Vector6d momentum_weights = Vector6d::Constant(0.5);
   const Eigen::Vector3d p_FP(0.1, 0.0, -0.05), weights(0.3, -1.0, 2.0);
   const int f = model.num_frames() - 1;
   {
@@ -47,6 +48,7 @@ void RunAll(const Model& model) {
     CentroidalMomentumDerivatives(model, data, v);
     PointPositionHessian(model, data, f, p_FP, weights, H);
     CenterOfMassHessian(model, data, weights, H);
+    CentroidalMomentumHessians(model, data, momentum_weights, H, H2);
     Integrate(model, q, v, 0.01, q_out);
     Difference(model, q, q_out, v_out);
     IntegrateJacobians(model, q, v, 0.01, J_a, J_b);

@@ -103,6 +103,69 @@ TEST(CenterOfMassHessian, FixedChain) {
   for (unsigned seed : {67u, 68u}) CheckComHessian(model, seed);
 }
 
+double WeightedMomentumAt(const Model& model, const Eigen::VectorXd& q,
+                          const Eigen::VectorXd& delta, const Eigen::VectorXd& v,
+                          const Vector6d& weights) {
+  Eigen::VectorXd x(model.nq);
+  Integrate(model, q, delta, 1.0, x);
+  KinematicsData data(model);
+  ForwardKinematics(model, data, x);
+  CentroidalMomentumMatrix(model, data);
+  return weights.dot(data.A * v);
+}
+
+void CheckMomentumHessians(const Model& model, unsigned seed) {
+  const Eigen::VectorXd q = RandomConfiguration(model, seed);
+  const Eigen::VectorXd v = testing::RandomVelocity(model, seed + 7);
+  Vector6d weights;
+  weights << 0.7, -1.2, 0.4, 1.5, 0.3, -0.8;
+  KinematicsData data(model);
+  ForwardKinematics(model, data, q);
+  CentroidalMomentumDerivatives(model, data, v);
+  Eigen::MatrixXd H_qq(model.nv, model.nv), H_qv(model.nv, model.nv);
+  CentroidalMomentumHessians(model, data, weights, H_qq, H_qv);
+  const double h = 1e-4;
+  Eigen::MatrixXd H_fd(model.nv, model.nv);
+  for (int i = 0; i < model.nv; ++i) {
+    for (int j = 0; j < model.nv; ++j) {
+      const Eigen::VectorXd ei = Eigen::VectorXd::Unit(model.nv, i) * h;
+      const Eigen::VectorXd ej = Eigen::VectorXd::Unit(model.nv, j) * h;
+      H_fd(i, j) = (WeightedMomentumAt(model, q, ei + ej, v, weights) -
+                    WeightedMomentumAt(model, q, ei - ej, v, weights) -
+                    WeightedMomentumAt(model, q, -ei + ej, v, weights) +
+                    WeightedMomentumAt(model, q, -ei - ej, v, weights)) /
+                   (4 * h * h);
+    }
+  }
+  EXPECT_LT(testing::RelativeError(H_qq, H_fd), 1e-6) << model.name << "\n"
+                                                      << H_qq << "\n---\n"
+                                                      << H_fd;
+  EXPECT_LT((H_qq - H_qq.transpose()).cwiseAbs().maxCoeff(), 1e-10);
+  // Mixed block: column k of the finite difference of A(q (+) delta)^T lambda is row k of H_qv.
+  const Eigen::MatrixXd D =
+      testing::TangentFiniteDifference(model, q, [&](const Eigen::VectorXd& x) {
+        KinematicsData d(model);
+        ForwardKinematics(model, d, x);
+        CentroidalMomentumMatrix(model, d);
+        return Eigen::VectorXd(d.A.transpose() * weights);
+      });
+  EXPECT_LT(testing::RelativeError(H_qv, D.transpose()), 1e-6) << model.name << "\n"
+                                                               << H_qv << "\n---\n"
+                                                               << D.transpose();
+  // Consistency with first order: H_qv v = d(lambda . h)/d delta = lambda^T dh/dq.
+  EXPECT_LT((H_qv * v - data.dh_dq.transpose() * weights).norm(), 1e-12);
+}
+
+TEST(CentroidalMomentumHessians, FloatingTree) {
+  const Model model = testing::MakeFloatingTree();
+  for (unsigned seed : {69u, 70u}) CheckMomentumHessians(model, seed);
+}
+
+TEST(CentroidalMomentumHessians, FixedChain) {
+  const Model model = testing::MakeFixedChain();
+  for (unsigned seed : {71u, 72u}) CheckMomentumHessians(model, seed);
+}
+
 TEST(PointPositionHessian, FloatingTree) {
   const Model model = testing::MakeFloatingTree();
   for (unsigned seed : {61u, 62u}) CheckModel(model, seed);
