@@ -91,5 +91,46 @@ TEST(ConstraintDerivatives, EveryRegisteredTypeHasExactJacobians) {
   }
 }
 
+// Variants the examples do not cover: relative frames, several points, offsets, point lists.
+TEST(ConstraintDerivatives, FieldVariantsHaveExactJacobians) {
+  auto model = Humanoid();
+  if (!model) GTEST_SKIP() << "models/humanoid/humanoid.urdf is missing";
+  ConstraintRegistry registry;
+  RegisterBuiltinConstraints(registry);
+  const std::vector<std::string> entries = {
+      "{type: position, frame: l_hand_grasp, relative_to: r_foot_sole, points: [[0.1, 0, 0], "
+      "[0, 0.05, 0.02]], lower: [0, 0, 0]}",
+      "{type: orientation, frame: l_hand_grasp, relative_to: head_camera, rpy_deg: [10, 20, 30], "
+      "tolerance_deg: 5}",
+      "{type: orientation, frame: r_foot_sole, quaternion_wxyz: [0.5, 0.5, 0.5, 0.5], "
+      "tolerance_deg: 1}",
+      "{type: gaze_direction, frame: l_hand_grasp, axis: [0.3, -1, 0.2], target_direction: [0, "
+      "0, 1], half_angle_deg: 40}",
+      "{type: gaze_target, frame: head_camera, origin: [0.05, 0.02, 0.1], axis: [0.1, 0.2, 1], "
+      "target: [0.5, 0.5, 1], half_angle_deg: 30}",
+      "{type: quasi_static, contacts: [{frame: l_foot_sole, points: [[0.1, 0.05, 0], [-0.1, "
+      "-0.05, 0]]}, r_hand_grasp], shrink_factor: 0.5}",
+      "{type: point_distance, frame_a: l_hand_grasp, point_a: [0.1, 0, 0], frame_b: head_camera, "
+      "point_b: [0, 0.1, 0.2], lower: 0.1}",
+      "{type: fixed_position, frame: r_hand_grasp, point: [0.1, 0.2, 0.3]}",
+      "{type: fixed_orientation, frame: head_camera}",
+  };
+  for (const std::string& entry : entries) {
+    SCOPED_TRACE(entry);
+    Problem problem;
+    PostureSet postures =
+        AddPostures(problem, model, std::vector<Eigen::VectorXd>(3, model->NeutralConfiguration()));
+    registry.Build(YAML::Load(entry), TestContext(model), postures, problem);
+    problem.Finalize();
+    for (unsigned seed : {4u, 5u}) {
+      DerivativeCheckOptions options;
+      options.check_hessian = false;
+      const DerivativeCheckResult result =
+          CheckProblemDerivatives(problem, RandomPoint(problem, *model, postures, seed), options);
+      EXPECT_TRUE(result.passed) << "seed " << seed << ":\n" << result.Report();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace wbp

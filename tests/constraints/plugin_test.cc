@@ -8,7 +8,9 @@
 
 #include "constraints/constraint_registry.h"
 #include "constraints/spec_error.h"
+#include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
+#include "core/nlp/derivative_checker.h"
 #include "tests/constraints/constraint_test_support.h"
 
 namespace wbp {
@@ -52,6 +54,13 @@ TEST(ConstraintPlugin, LoadsBuildsAndSolves) {
                  TestContext(model), postures, problem);
   problem.Finalize();
   EXPECT_EQ(problem.constraint_row_name(0), "raise_hand.p_W[z]");
+  DerivativeCheckOptions check;
+  check.check_hessian = false;
+  Eigen::VectorXd x_random = problem.x_initial();
+  x_random.segment(problem.block_offset(postures.q_blocks[0]), model->nq) =
+      RandomConfiguration(*model, 3);
+  const DerivativeCheckResult derivatives = CheckProblemDerivatives(problem, x_random, check);
+  EXPECT_TRUE(derivatives.passed) << derivatives.Report();
   const SolveResult result = SolveSlsqp(problem);
   ASSERT_TRUE(result.ok()) << result.message;
   const Eigen::VectorXd q = PostureConfiguration(problem, *model, postures, 0, result.x);
