@@ -2,6 +2,7 @@
 
 #include <tinyxml2.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
@@ -57,7 +58,12 @@ void ValidateInertial(const XMLElement& link, const UrdfXmlReader& reader,
   const double izz = reader.RequiredDouble(*inertia_element, "izz");
   Eigen::Matrix3d I;
   I << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
-  const Eigen::Vector3d moments = PrincipalMoments(I);
+  Eigen::Vector3d moments = PrincipalMoments(I);
+  // Show eigen-solver round-off (e.g. -1e-22 next to 3e-6) as the zero it is.
+  const double round_off = 1e-12 * moments.cwiseAbs().maxCoeff();
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(moments[i]) <= round_off) moments[i] = 0.0;
+  }
   const std::string moments_text = "principal moments " + Number(moments[0]) + ", " +
                                    Number(moments[1]) + ", " + Number(moments[2]) + " kg m^2";
   switch (ClassifyRotationalInertia(I)) {
