@@ -147,10 +147,10 @@ joints:
         bounds[*body_index] = {lo, up};
       }
     }
+    reader.CheckNoUnknownFields();  // first: a misspelt 'joints' is the likely cause below
     if (bounds.empty()) {
       throw reader.Error(node, "joints", "give at least one joint under 'joints' or 'joints_deg'");
     }
-    reader.CheckNoUnknownFields();
     std::vector<int> bodies;
     Eigen::VectorXd lower(bounds.size()), upper(bounds.size());
     for (const auto& [body, range] : bounds) {

@@ -106,9 +106,9 @@ shrink_factor: 0.9
     SpecReader reader(node, context);
     const YAML::Node list = reader.Get("contacts");
     if (!list.IsDefined() || list.IsNull()) {
-      throw reader.Error("contacts",
-                         "required list of contact frames (or {frame, points}) is "
-                         "missing");
+      throw reader.MissingError("contacts",
+                                "required list of contact frames (or {frame, points}) is "
+                                "missing");
     }
     if (!list.IsSequence() || list.size() == 0) {
       throw reader.Error(list, "contacts",

@@ -95,10 +95,11 @@ class SpecReader {
   /// 1-based line of a node (the entry's line if it has none).
   int Line(const YAML::Node& node) const;
 
- private:
-  /// "required ... is missing", pointing at a similar unread key if there is one.
+  /// For a required key that is absent: the error `what` at the entry, or at a similar unread
+  /// key if there is one (a misspelling, or the key without its `_deg` suffix), saying so.
   SpecError MissingError(const std::string& key, const std::string& what) const;
 
+ private:
   YAML::Node node_;
   const SpecContext& context_;
   std::set<std::string> read_keys_;

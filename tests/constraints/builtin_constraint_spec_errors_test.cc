@@ -138,6 +138,8 @@ TEST(BuiltinConstraintSpecErrors, PostureFields) {
               "empty after intersection with the URDF limits [-2, 2]");
   ExpectError("type: posture\njoints:\n  elbow: 1\n", 3, "joints.elbow", "expected [lower, upper]");
   ExpectError("type: posture\n", 1, "joints", "give at least one joint");
+  ExpectError("type: posture\njoints_dg: {elbow: [0, 1]}\n", 2, "joints_dg",
+              "unknown field for type 'posture'; accepted fields:");
   ExpectError("type: posture\njoints: {elbow: [0, 1]}\njoints_deg: {elbow: [0, 1]}\n", 3,
               "joints_deg.elbow", "joint given twice");
 }
