@@ -8,8 +8,10 @@
 #include <random>
 
 #include "constraints/constraint_registry.h"
+#include "constraints/posture_constraint.h"
 #include "constraints/spec_error.h"
 #include "core/kinematics/configuration.h"
+#include "core/kinematics/kinematics.h"
 #include "core/nlp/derivative_checker.h"
 #include "tests/constraints/constraint_test_support.h"
 
@@ -54,6 +56,46 @@ bool BuildExample(const ConstraintRegistry& registry, const std::string& type, i
   return true;
 }
 
+// The derivative check of one registered type: the problems of its example with 1 and 3
+// postures at 3 seeded random points. Returns the failures (empty = passed).
+std::vector<std::string> CheckTypeDerivatives(const ConstraintRegistry& registry,
+                                              const std::string& type) {
+  auto model = Humanoid();
+  std::vector<std::string> failures;
+  if (registry.Get(type).example_yaml.empty()) return {type + " has no example_yaml"};
+  int built = 0;
+  for (int n : {1, 3}) {
+    Problem problem;
+    PostureSet postures;
+    std::string message;
+    if (!BuildExample(registry, type, n, problem, postures, &message)) {
+      // Only a 1-posture build may be refused (types relating postures across a span).
+      if (n != 1 || message.find("at least 2 postures") == std::string::npos) {
+        failures.push_back("example does not build with " + std::to_string(n) +
+                           " postures: " + message);
+      }
+      continue;
+    }
+    ++built;
+    problem.Finalize();
+    if (problem.num_constraints() == 0) {
+      failures.push_back("example adds no rows with " + std::to_string(n) + " postures");
+    }
+    for (unsigned seed : {1u, 2u, 3u}) {
+      const Eigen::VectorXd x = RandomPoint(problem, *model, postures, seed);
+      DerivativeCheckOptions options;
+      options.check_hessian = false;
+      const DerivativeCheckResult result = CheckProblemDerivatives(problem, x, options);
+      if (!result.passed || result.num_checked == 0) {
+        failures.push_back(std::to_string(n) + " postures, seed " + std::to_string(seed) + ":\n" +
+                           result.Report());
+      }
+    }
+  }
+  if (built == 0) failures.push_back("could not be built from its example");
+  return failures;
+}
+
 TEST(ConstraintDerivatives, EveryRegisteredTypeHasExactJacobians) {
   auto model = Humanoid();
   if (!model) GTEST_SKIP() << "models/humanoid/humanoid.urdf is missing";
@@ -61,34 +103,59 @@ TEST(ConstraintDerivatives, EveryRegisteredTypeHasExactJacobians) {
   RegisterBuiltinConstraints(registry);
   ASSERT_GE(registry.type_names().size(), 11u);
   for (const std::string& type : registry.type_names()) {
-    SCOPED_TRACE("constraint type '" + type + "'");
-    ASSERT_FALSE(registry.Get(type).example_yaml.empty()) << type << " has no example_yaml";
-    int built = 0;
-    for (int n : {1, 3}) {
-      Problem problem;
-      PostureSet postures;
-      std::string message;
-      if (!BuildExample(registry, type, n, problem, postures, &message)) {
-        // Only a 1-posture build may be refused (types relating postures across a span).
-        EXPECT_EQ(n, 1) << message;
-        EXPECT_NE(message.find("at least 2 postures"), std::string::npos) << message;
-        continue;
-      }
-      ++built;
-      problem.Finalize();
-      ASSERT_GT(problem.num_constraints(), 0) << type << " added no rows with " << n << " postures";
-      for (unsigned seed : {1u, 2u, 3u}) {
-        const Eigen::VectorXd x = RandomPoint(problem, *model, postures, seed);
-        DerivativeCheckOptions options;
-        options.check_hessian = false;
-        const DerivativeCheckResult result = CheckProblemDerivatives(problem, x, options);
-        EXPECT_TRUE(result.passed) << type << ", " << n << " postures, seed " << seed << ":\n"
-                                   << result.Report();
-        EXPECT_GT(result.num_checked, 0);
-      }
+    for (const std::string& failure : CheckTypeDerivatives(registry, type)) {
+      ADD_FAILURE() << "constraint type '" << type << "': " << failure;
     }
-    EXPECT_GE(built, 1) << type << " could not be built from its example";
   }
+}
+
+// A type whose Jacobian is wrong (sign of one column) must be caught by the same check.
+class WrongHeightConstraint : public PostureConstraint {
+ public:
+  WrongHeightConstraint(std::shared_ptr<const PostureKinematics> k, int frame)
+      : PostureConstraint("wrong_height", k, 1), frame_(frame), J_(3, k->model().nv) {}
+
+ protected:
+  void EvaluateTangent(const PostureKinematics& k, Eigen::Ref<Eigen::VectorXd> g,
+                       Eigen::MatrixXd* J_tangent) const override {
+    g[0] = k.data().X_WF[frame_].translation().z();
+    if (!J_tangent) return;
+    PointJacobian(k.model(), k.data(), frame_, Eigen::Vector3d::Zero(), J_);
+    J_tangent->row(0) = J_.row(2);
+    (*J_tangent)(0, k.model().nv - 1) *= -1.0;  // the bug
+  }
+
+ private:
+  int frame_;
+  mutable Eigen::Matrix3Xd J_;
+};
+
+TEST(ConstraintDerivatives, TheCheckCatchesAWrongJacobianAndAMissingExample) {
+  auto model = Humanoid();
+  if (!model) GTEST_SKIP() << "models/humanoid/humanoid.urdf is missing";
+  ConstraintRegistry registry;
+  ConstraintType type;
+  type.name = "wrong_height";
+  // On the last joint's frame, so the flipped column is a real dependency.
+  type.example_yaml = "type: wrong_height\n";
+  type.factory = [](const YAML::Node&, const SpecContext& context, const PostureSet& postures,
+                    Problem& problem) {
+    const Model& m = *context.model;
+    int frame = 0;
+    for (int f = 0; f < m.num_frames(); ++f) {
+      if (m.bodies[m.frames[f].body].idx_v == m.nv - 1) frame = f;
+    }
+    for (int i = 0; i < postures.size(); ++i) {
+      problem.AddConstraint(std::make_shared<WrongHeightConstraint>(postures.kinematics[i], frame),
+                            {postures.q_blocks[i]});
+    }
+  };
+  registry.Register(type);
+  EXPECT_FALSE(CheckTypeDerivatives(registry, "wrong_height").empty());
+  type.name = "no_example";
+  type.example_yaml = "";
+  registry.Register(type);
+  EXPECT_FALSE(CheckTypeDerivatives(registry, "no_example").empty());
 }
 
 // Variants the examples do not cover: relative frames, several points, offsets, point lists.
