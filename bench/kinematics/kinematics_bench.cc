@@ -11,6 +11,7 @@
 
 #include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
+#include "core/kinematics/second_order.h"
 #include "core/model/urdf_loader.h"
 
 namespace wbp {
@@ -84,6 +85,21 @@ void BenchCentroidalMomentumDerivatives(benchmark::State& state, const Model* mo
   }
 }
 
+// The exact q-q and q-v Hessians of lambda . A(q) v, after FK and dh/dq (outside the loop).
+void BenchCentroidalMomentumHessians(benchmark::State& state, const Model* model) {
+  Fixture f(*model);
+  ForwardKinematics(f.model, f.data, f.q);
+  CentroidalMomentumDerivatives(f.model, f.data, f.v);
+  const Vector6d weights = Vector6d::Constant(0.5);
+  Eigen::MatrixXd H_qq(f.model.nv, f.model.nv), H_qv(f.model.nv, f.model.nv);
+  for (auto _ : state) {
+    CentroidalMomentumHessians(f.model, f.data, weights, H_qq, H_qv);
+    benchmark::DoNotOptimize(H_qq.data());
+    benchmark::DoNotOptimize(H_qv.data());
+    benchmark::ClobberMemory();
+  }
+}
+
 void BenchFrameJacobian(benchmark::State& state, const Model* model) {
   Fixture f(*model);
   ForwardKinematics(f.model, f.data, f.q);
@@ -143,6 +159,8 @@ int main(int argc, char** argv) {
                                  wbp::BenchCentroidalMomentumMatrixAfterFk, model);
     benchmark::RegisterBenchmark(("CentroidalMomentumDerivatives/" + m->label).c_str(),
                                  wbp::BenchCentroidalMomentumDerivatives, model);
+    benchmark::RegisterBenchmark(("CentroidalMomentumHessians/" + m->label).c_str(),
+                                 wbp::BenchCentroidalMomentumHessians, model);
     benchmark::RegisterBenchmark(("FrameJacobian/" + m->label).c_str(), wbp::BenchFrameJacobian,
                                  model);
   }

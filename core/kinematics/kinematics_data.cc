@@ -36,6 +36,7 @@ KinematicsData::KinematicsData(const Model& model) {
   subtree_first_moment_W = Eigen::Matrix3Xd::Zero(3, n);
   subtree_momentum_W = Matrix6Xd::Zero(6, n);
   scratch6 = Matrix6Xd::Zero(6, nv);
+  second_order_workspace = Eigen::MatrixXd::Zero(30, nv);
   body_inertia_W.assign(n, WorldInertia());
   subtree_inertia_W.assign(n, WorldInertia());
 }

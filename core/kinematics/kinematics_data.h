@@ -111,6 +111,8 @@ struct KinematicsData {
 
   /// Scratch space for the algorithms (sized at construction).
   Matrix6Xd scratch6;
+  /// Per-dof vectors of the second-order algorithms (30 x nv; see second_order.cc).
+  Eigen::MatrixXd second_order_workspace;
   /// Spatial inertia of each body about the world origin, world axes (after
   /// CentroidalMomentumMatrix; a welded root is massless).
   std::vector<WorldInertia, Eigen::aligned_allocator<WorldInertia>> body_inertia_W;

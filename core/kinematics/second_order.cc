@@ -83,89 +83,91 @@ void CenterOfMassHessian(const Model& model, const KinematicsData& data,
   for (int i = 0; i < model.nv; ++i) FillUpwardPairs(model, data, i, weights_W, com_column, H);
 }
 
-void CentroidalMomentumHessians(const Model& model, const KinematicsData& data,
-                                const Vector6d& weights, Eigen::Ref<Eigen::MatrixXd> H_qq,
+void CentroidalMomentumHessians(const Model& model, KinematicsData& data, const Vector6d& weights,
+                                Eigen::Ref<Eigen::MatrixXd> H_qq,
                                 Eigen::Ref<Eigen::MatrixXd> H_qv) {
   CheckHessianSize(model, "CentroidalMomentumHessians (H_qq)", H_qq.rows(), H_qq.cols());
   CheckHessianSize(model, "CentroidalMomentumHessians (H_qv)", H_qv.rows(), H_qv.cols());
   const Eigen::Vector3d& c = data.p_WCm;
   const Eigen::Vector3d P = data.h.head<3>();
-  const Eigen::Vector3d lambda_P = weights.head<3>();
   const Eigen::Vector3d lambda_L = weights.tail<3>();
   // lambda . [dP; dL_O - c x dP] = Lambda . dH_O with Lambda = [lambda_L; lambda_P + c x lambda_L].
   Vector6d Lambda;
-  Lambda << lambda_L, lambda_P + c.cross(lambda_L);
-  const auto parent_twist = [&](int body) {
-    const int p = model.bodies[body].parent;
-    return p >= 0 ? Vector6d(data.V_W.col(p)) : Vector6d::Zero();
-  };
-  // d/d delta_j of the CoM Jacobian column k (unsymmetrised): w_u x J_com,l for related dofs.
-  const auto com_column_derivative = [&](int k, int j, bool j_at_or_above_k) {
-    if (j_at_or_above_k) return Eigen::Vector3d(data.S_W.col(j).head<3>().cross(data.J_com.col(k)));
-    return Eigen::Vector3d(data.S_W.col(k).head<3>().cross(data.J_com.col(j)));
-  };
+  Lambda << lambda_L, weights.head<3>() + c.cross(lambda_L);
+  const Eigen::Vector3d r = P.cross(lambda_L);
+  // Every pair term is a dot product of per-dof vectors, by Lambda . (m x* f) = -(m x Lambda) . f
+  // and f . (m x u) = -(m x* f) . u (docs/kinematics.md):
+  //   a_m = S_m x Lambda, g_m = I_m a_m - S_m x* (I_m Lambda) (I_m = composite inertia of m's
+  //   subtree), u_m = S_m x V_parent(m), F_m = I_m S_m, n_m = lambda_L x J_com,m,
+  //   t_m = J_com,m x (P x lambda_L).
+  auto& work = data.second_order_workspace;
+  auto a = work.middleRows<6>(0);
+  auto g = work.middleRows<6>(6);
+  auto u = work.middleRows<6>(12);
+  auto F = work.middleRows<6>(18);
+  auto n = work.middleRows<3>(24);
+  auto t = work.middleRows<3>(27);
+  for (int m = 0; m < model.nv; ++m) {
+    const int d = data.dof_body[m];
+    const int parent = model.bodies[d].parent;
+    const auto S = data.S_W.col(m);
+    const WorldInertia& I = data.subtree_inertia_W[d];
+    const Vector6d a_m = MotionCross(S, Lambda);
+    a.col(m) = a_m;
+    g.col(m) = I.Momentum(a_m) - ForceCross(S, I.Momentum(Lambda));
+    if (parent >= 0) {
+      u.col(m) = MotionCross(S, data.V_W.col(parent));
+    } else {
+      u.col(m).setZero();
+    }
+    F.col(m) = I.Momentum(S);
+    const Eigen::Vector3d J = data.J_com.col(m);
+    n.col(m) = lambda_L.cross(J);
+    t.col(m) = J.cross(r);
+  }
   const int base = model.floating_base ? model.bodies[0].idx_v : -1;
   for (int k = 0; k < model.nv; ++k) {
     const int d_k = data.dof_body[k];
-    const auto S_k = data.S_W.col(k);
-    const WorldInertia& I_k = data.subtree_inertia_W[d_k];
-    const Vector6d dH_k = data.dmomentum_origin_dq.col(k);
-    const Eigen::Vector3d dP_k = dH_k.tail<3>();
-    const Eigen::Vector3d J_k = data.J_com.col(k);
-    const Vector6d W_k = MotionCross(S_k, parent_twist(d_k));
-    for (int j = 0; j < model.nv; ++j) {
+    const auto dH_k = data.dmomentum_origin_dq.col(k);
+    const auto dP_k = dH_k.tail<3>();
+    for (int j = 0; j <= k; ++j) {  // H_qq is symmetric: fill (k, j) and (j, k)
       const int d_j = data.dof_body[j];
-      const auto S_j = data.S_W.col(j);
-      const bool j_above = data.is_ancestor_or_self[d_k][d_j];  // j at or above k
-      const bool k_above = !j_above && data.is_ancestor_or_self[d_j][d_k];
-      Vector6d ddH = Vector6d::Zero();  // d/d delta_j of dH_O/d delta_k
-      Eigen::Vector3d dJ_k = Eigen::Vector3d::Zero();
-      if (j_above) {
-        // Everything in the formula of column k moves with S_j; only the parent twist of j's
-        // body stays behind.
-        const Vector6d U_j = MotionCross(S_j, parent_twist(d_j));
-        ddH = ForceCross(S_j, dH_k) - ForceCross(S_k, I_k.Momentum(U_j)) +
-              I_k.Momentum(MotionCross(S_k, U_j));
-        dJ_k = com_column_derivative(k, j, true);
-      } else if (k_above) {
-        // Only the subtree of j moves: it changes the subtree momentum by dH_j and the
-        // composite inertia by the transport of I_sub(j).
-        const WorldInertia& I_j = data.subtree_inertia_W[d_j];
-        ddH = ForceCross(S_k, data.dmomentum_origin_dq.col(j)) -
-              ForceCross(S_j, I_j.Momentum(W_k)) + I_j.Momentum(MotionCross(S_j, W_k));
-        dJ_k = com_column_derivative(k, j, false);
+      const auto dH_j = data.dmomentum_origin_dq.col(j);
+      // d/d delta_j of lambda . dh/d delta_k: the momentum part, then the CoM shift
+      // -lambda_L . (dJ_com,k x P + J_com,k x dP_j + J_com,j x dP_k).
+      double value = -n.col(k).dot(dH_j.tail<3>()) - n.col(j).dot(dP_k);
+      if (data.is_ancestor_or_self[d_k][d_j]) {  // j at or above k
+        value +=
+            -a.col(j).dot(dH_k) + g.col(k).dot(u.col(j)) - data.S_W.col(j).head<3>().dot(t.col(k));
+      } else if (data.is_ancestor_or_self[d_j][d_k]) {  // k strictly above j
+        value +=
+            -a.col(k).dot(dH_j) + g.col(j).dot(u.col(k)) - data.S_W.col(k).head<3>().dot(t.col(j));
       }
-      const Eigen::Vector3d J_j = data.J_com.col(j);
-      const Eigen::Vector3d dP_j = data.dmomentum_origin_dq.col(j).tail<3>();
-      double value =
-          Lambda.dot(ddH) - lambda_L.dot(dJ_k.cross(P) + J_k.cross(dP_j) + J_j.cross(dP_k));
       // Chart curvature between base dofs: j a rotation a, k a rotation b (-1/2 g(e_a x e_b))
       // or a translation b (-g_translation(e_a x e_b)), with g = lambda . dh/dq.
       if (base >= 0 && d_k == 0 && d_j == 0 && j - base < 3) {
-        const int a = j - base, b = (k - base) % 3;
-        const bool k_rotation = k - base < 3;
-        const Eigen::Vector3d e = Eigen::Vector3d::Unit(a).cross(Eigen::Vector3d::Unit(b));
-        const int offset = base + (k_rotation ? 0 : 3);
-        for (int m = 0; m < 3; ++m) {
-          if (e[m] == 0.0) continue;
-          const double g = weights.dot(data.dh_dq.col(offset + m));
-          value -= (k_rotation ? 0.5 : 1.0) * e[m] * g;
+        const int axis_a = j - base, axis_b = (k - base) % 3;
+        if (axis_a != axis_b) {
+          const bool k_rotation = k - base < 3;
+          const int axis_c = 3 - axis_a - axis_b;
+          const double sign = (axis_b - axis_a + 3) % 3 == 1 ? 1.0 : -1.0;  // e_a x e_b = +-e_c
+          const int offset = base + (k_rotation ? 0 : 3);
+          value -= (k_rotation ? 0.5 : 1.0) * sign * weights.dot(data.dh_dq.col(offset + axis_c));
         }
       }
       H_qq(k, j) = value;
+      H_qq(j, k) = value;
     }
     // Mixed block: d/d delta_k of lambda . A_i.
     for (int i = 0; i < model.nv; ++i) {
       const int d_i = data.dof_body[i];
-      const auto S_i = data.S_W.col(i);
-      Vector6d dH = Vector6d::Zero();
+      double value = -n.col(k).dot(data.A.col(i).head<3>());
       if (data.is_ancestor_or_self[d_i][d_k]) {  // k at or above i
-        dH = ForceCross(S_k, data.subtree_inertia_W[d_i].Momentum(S_i));
+        value -= a.col(k).dot(F.col(i));
       } else if (data.is_ancestor_or_self[d_k][d_i]) {  // i strictly above k
-        dH = ForceCross(S_k, I_k.Momentum(S_i)) - I_k.Momentum(MotionCross(S_k, S_i));
+        value -= g.col(k).dot(data.S_W.col(i));
       }
-      const Eigen::Vector3d P_i = data.A.col(i).head<3>();
-      H_qv(k, i) = Lambda.dot(dH) - lambda_L.dot(J_k.cross(P_i));
+      H_qv(k, i) = value;
     }
   }
 }

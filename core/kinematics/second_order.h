@@ -34,10 +34,10 @@ void CenterOfMassHessian(const Model& model, const KinematicsData& data,
 /// constraint), in the tangent chart q (+) delta at delta = 0:
 /// H_qq (nv x nv, symmetric) = d^2 (lambda . h) / d delta^2, and
 /// H_qv (nv x nv) with H_qv(k, i) = d^2 (lambda . h) / d delta_k d v_i (the v-v block is zero,
-/// h being linear in v). O(nv^2). @pre CentroidalMomentumDerivatives(model, data, v) was called
-/// with the same v. @throws std::invalid_argument if an output is not nv x nv.
-void CentroidalMomentumHessians(const Model& model, const KinematicsData& data,
-                                const Vector6d& weights, Eigen::Ref<Eigen::MatrixXd> H_qq,
-                                Eigen::Ref<Eigen::MatrixXd> H_qv);
+/// h being linear in v). O(nv^2); uses data.second_order_workspace. @pre
+/// CentroidalMomentumDerivatives(model, data, v) was called with the same v.
+/// @throws std::invalid_argument if an output is not nv x nv.
+void CentroidalMomentumHessians(const Model& model, KinematicsData& data, const Vector6d& weights,
+                                Eigen::Ref<Eigen::MatrixXd> H_qq, Eigen::Ref<Eigen::MatrixXd> H_qv);
 
 }  // namespace wbp
