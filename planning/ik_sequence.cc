@@ -1,25 +1,63 @@
 #include "planning/ik_sequence.h"
 
 #include <algorithm>
+#include <random>
 
 namespace wbp {
 
-IkSolution SolveIk(IkProblem& problem, Solver& solver, double tolerance) {
+namespace {
+
+// The seed of restart r: joints moved by up to r * perturbation, clamped into the bounds.
+Eigen::VectorXd RestartSeed(const IkProblem& problem, const IkRestartOptions& options, int r) {
+  const Problem& nlp = problem.problem();
+  const int offset = nlp.block_offset(problem.q_block());
+  Eigen::VectorXd x = nlp.x_initial();
+  std::mt19937 rng(options.random_seed + static_cast<unsigned>(r));
+  const double amplitude = r * options.perturbation;
+  std::uniform_real_distribution<double> offset_distribution(-amplitude, amplitude);
+  for (const Body& body : problem.model().bodies) {
+    if (body.idx_q < 0 || body.joint_type == JointType::kFloating) continue;
+    const int i = offset + body.idx_q;
+    x[i] = std::clamp(x[i] + offset_distribution(rng), nlp.x_lower()[i], nlp.x_upper()[i]);
+  }
+  return x;
+}
+
+}  // namespace
+
+IkSolution SolveIk(IkProblem& problem, Solver& solver, double tolerance,
+                   const IkRestartOptions& restarts) {
   IkSolution solution;
   solution.time = problem.options().time;
   solution.knot = problem.options().knot;
   solution.tolerance = tolerance;
   Problem& nlp = problem.problem();
   if (!nlp.finalized()) nlp.Finalize();
-  solution.result = solver.Solve(nlp);
-  const Eigen::VectorXd x = solution.result.x.size() == nlp.num_variables()
-                                ? solution.result.x
-                                : Eigen::VectorXd(nlp.x_initial());
-  solution.q = problem.ExtractPosture(x);
-  solution.violations = ConstraintViolations(nlp, x);
-  double worst = 0.0;
-  for (const ConstraintViolation& v : solution.violations) worst = std::max(worst, v.max_violation);
-  solution.ok = solution.result.ok() && worst <= tolerance;
+  double seconds = 0.0;
+  int iterations = 0, evaluations = 0;
+  for (int attempt = 0; attempt <= restarts.max_restarts; ++attempt) {
+    const Eigen::VectorXd x0 =
+        attempt == 0 ? Eigen::VectorXd(nlp.x_initial()) : RestartSeed(problem, restarts, attempt);
+    solution.result = solver.Solve(nlp, x0);
+    seconds += solution.result.wall_seconds;
+    iterations += solution.result.iterations;
+    evaluations += solution.result.function_evaluations;
+    const Eigen::VectorXd x = solution.result.x.size() == nlp.num_variables()
+                                  ? solution.result.x
+                                  : Eigen::VectorXd(nlp.x_initial());
+    solution.q = problem.ExtractPosture(x);
+    solution.violations = ConstraintViolations(nlp, x);
+    double worst = 0.0;
+    for (const ConstraintViolation& v : solution.violations) {
+      worst = std::max(worst, v.max_violation);
+    }
+    solution.ok = solution.result.ok() && worst <= tolerance;
+    solution.attempts = attempt + 1;
+    if (solution.ok) break;
+  }
+  solution.result.wall_seconds = seconds;
+  solution.result.iterations = iterations;
+  solution.result.function_evaluations = evaluations;
   return solution;
 }
 
@@ -45,7 +83,8 @@ std::vector<IkSolution> SolveIkSequence(const IkSpec& spec, const ConstraintRegi
   Eigen::VectorXd seed = spec.q_seed;
   for (int k = 0; k < static_cast<int>(spec.samples.size()); ++k) {
     IkProblem problem = BuildIkProblem(spec, registry, k, fixed, seed);
-    solutions.push_back(SolveIk(problem, solver, spec.solver_options.feasibility_tolerance));
+    solutions.push_back(
+        SolveIk(problem, solver, spec.solver_options.feasibility_tolerance, spec.restarts));
     if (!solutions.back().ok) break;
     seed = solutions.back().q;
     fixed.push_back(FixedPosture{seed, spec.samples[k], k});

@@ -26,17 +26,21 @@ struct IkSolution {
   /// True if the backend reported success and every violation is within `tolerance`.
   bool ok = false;
   double tolerance = 0.0;
+  int attempts = 1;  ///< Solves run (1 + restarts used).
 };
 
 /// Solves `problem` with `solver`; a solution counts as ok when the backend reports success
-/// and every constraint is within `tolerance` (constraint units; default: the feasibility
-/// tolerance the caller gave the solver).
-IkSolution SolveIk(IkProblem& problem, Solver& solver, double tolerance);
+/// and every constraint is within `tolerance` (constraint units; normally the feasibility
+/// tolerance the solver was given). On failure, restarts as `restarts` says; the result's
+/// wall_seconds and iterations then add up all attempts.
+IkSolution SolveIk(IkProblem& problem, Solver& solver, double tolerance,
+                   const IkRestartOptions& restarts = {});
 
 /// Solves the spec's postures in sample order. Sample k is seeded with the solution of k-1
 /// (the spec's seed for k = 0) and sees samples 0..k-1 as fixed postures. Stops at the first
 /// failed sample (its solution is the last entry). The registry must already hold the spec's
-/// plugins. @throws SpecError for a bad constraint entry.
+/// plugins. Restarts as the spec's `solver.restarts` says. @throws SpecError for a bad
+/// constraint entry.
 std::vector<IkSolution> SolveIkSequence(const IkSpec& spec, const ConstraintRegistry& registry,
                                         Solver& solver);
 

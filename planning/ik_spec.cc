@@ -250,6 +250,7 @@ IkSpec ParseIkSpec(const std::string& yaml_text, const std::string& file,
   spec.solver_name = kDefaultIkSolver;
   spec.solver_options.max_iterations = 500;
   spec.solver_options.max_seconds = 10.0;
+  spec.restarts.max_restarts = 3;
   if (const YAML::Node solver = root["solver"]) {
     if (solver.IsScalar()) {
       spec.solver_name = f.String(solver, "solver");
@@ -257,7 +258,7 @@ IkSpec ParseIkSpec(const std::string& yaml_text, const std::string& file,
       if (!solver.IsMap()) throw f.Error(solver, "solver", "expected a name or {name: ..., ...}");
       f.CheckKeys(solver,
                   {"name", "max_iterations", "max_seconds", "feasibility_tolerance",
-                   "optimality_tolerance"},
+                   "optimality_tolerance", "restarts", "random_seed"},
                   "solver");
       if (solver["name"]) spec.solver_name = f.String(solver["name"], "solver.name");
       CommonSolverOptions& o = spec.solver_options;
@@ -273,6 +274,17 @@ IkSpec ParseIkSpec(const std::string& yaml_text, const std::string& file,
       if (solver["optimality_tolerance"]) {
         o.optimality_tolerance =
             f.Double(solver["optimality_tolerance"], "solver.optimality_tolerance");
+      }
+      if (solver["restarts"]) {
+        const double r = f.Double(solver["restarts"], "solver.restarts");
+        if (r != std::floor(r) || r < 0 || r > 1000) {
+          throw f.Error(solver["restarts"], "solver.restarts", "expected an integer in [0, 1000]");
+        }
+        spec.restarts.max_restarts = static_cast<int>(r);
+      }
+      if (solver["random_seed"]) {
+        spec.restarts.random_seed =
+            static_cast<unsigned>(f.PositiveInt(solver["random_seed"], "solver.random_seed"));
       }
       std::string error;
       if (!o.Validate(&error)) throw f.Error(solver, "solver", error);

@@ -12,7 +12,8 @@
 /// cost: {base_position: 10, base_orientation: 10, joints: 1, joint_weights: {back_bkz: 10}}
 /// joint_limits: true                            # default true
 /// constraints: [ {type: position, ...}, ... ]   # registry entries
-/// solver: {name: slsqp, max_iterations: 200, max_seconds: 5, feasibility_tolerance: 1e-6}
+/// solver: {name: ceres, max_iterations: 200, max_seconds: 5, feasibility_tolerance: 1e-6,
+///          restarts: 3, random_seed: 1}
 /// samples: [0.0, 0.5, 1.0]                      # optional: times (s) of a sequence
 /// ```
 /// Inline postures: `{base: {position: [x, y, z], quaternion_wxyz: [w, x, y, z]},
@@ -31,6 +32,17 @@
 
 namespace wbp {
 
+/// Restarts of a failed IK solve: local solvers end in infeasible stationary points for some
+/// far targets; a new start usually escapes them. Restart r (1-based) starts from the seed
+/// with every joint moved by a uniform random offset in [-r * perturbation, r * perturbation]
+/// (rad or m, clamped into the joint limits; the base is kept), from a generator seeded with
+/// `random_seed` + r, so runs are reproducible.
+struct IkRestartOptions {
+  int max_restarts = 0;
+  double perturbation = 0.2;
+  unsigned random_seed = 1;
+};
+
 /// A parsed IK spec. Paths are resolved against the spec's folder.
 struct IkSpec {
   std::string file;       ///< The spec path as given.
@@ -45,6 +57,7 @@ struct IkSpec {
   YAML::Node constraints;  ///< The `constraints` list (built later, after plugins).
   std::string solver_name = "slsqp";
   CommonSolverOptions solver_options;
+  IkRestartOptions restarts;    ///< `solver.restarts` (default 3) and `solver.random_seed`.
   std::vector<double> samples;  ///< Times (s); a single posture at t = 0 if absent.
 
   /// The SpecContext of the constraint entries (model, spec file, folder).

@@ -5,16 +5,18 @@
 // head camera gazing at the target within 30 degrees, the CoM inside the support polygon
 // shrunk by 0.9, with and without self-collision avoidance. Targets: forward kinematics of
 // seeded random postures that keep the legs and base at the nominal posture (so the feet stay
-// fixed) with random back and right-arm joints, kept when the posture itself meets every
-// constraint (so each target is reachable). Each solve starts from the nominal posture.
+// fixed) with random back (half range), neck and right-arm joints, kept when the posture itself
+// meets every constraint (so each target is reachable). Each solve starts from the nominal posture.
 // Success: the backend reports success AND the independent check (planning/ik_check.h) finds
 // every constraint within 1e-4 and the quaternion norm within 1e-4 of 1.
 //
 // Usage: ik_humanoid_reach_bench [--targets N] [--backends slsqp,ipopt,ceres+slsqp]
-//                                [--collision on|off|both]
+//                                [--collision on|off|both] [--formulation sum|per_pair]
+//                                [--restarts N (default 3)] [--verbose on]
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -46,6 +48,10 @@ std::string ReadFile(const std::string& path) {
 }
 
 // The constraint entries of one reach target (YAML).
+bool g_verbose = false;
+int g_restarts = 3;                 // --restarts
+std::string g_formulation = "sum";  // collision_avoidance formulation (--formulation)
+
 std::string Entries(const KinematicsData& nominal, const Model& model, const Eigen::Vector3d& t,
                     bool collision) {
   std::ostringstream y;
@@ -77,7 +83,8 @@ std::string Entries(const KinematicsData& nominal, const Model& model, const Eig
        "r_foot_toe_right, r_foot_heel_left, r_foot_heel_right]}\n";
   if (collision) {
     y << "- {type: collision_avoidance, name: no_self_collision, min_distance: 0.01, "
-         "influence_distance: 0.05}\n";
+         "influence_distance: 0.05, formulation: "
+      << g_formulation << "}\n";
   }
   return y.str();
 }
@@ -112,6 +119,12 @@ int Main(int argc, char** argv) {
       backends.clear();
       std::stringstream list(value);
       for (std::string b; std::getline(list, b, ',');) backends.push_back(b);
+    } else if (flag == "--restarts") {
+      g_restarts = std::stoi(value);
+    } else if (flag == "--verbose") {
+      g_verbose = value == "on";
+    } else if (flag == "--formulation") {
+      g_formulation = value;
     } else if (flag == "--collision") {
       collisions = value == "on" ? std::vector<bool>{true}
                                  : (value == "off" ? std::vector<bool>{false}
@@ -133,14 +146,15 @@ int Main(int argc, char** argv) {
   ConstraintRegistry registry;
   RegisterBuiltinConstraints(registry);
 
-  // Targets: random back and right-arm joints on the nominal posture, kept if the posture
+  // Targets: random back, neck and right-arm joints on the nominal posture, kept if the posture
   // itself meets every constraint of the with-collision problem.
   std::mt19937 rng(2014);
   std::vector<Eigen::Vector3d> targets;
   std::vector<int> joints;
   for (const Body& body : model->bodies) {
     if (body.joint_type != JointType::kRevolute) continue;
-    if (body.joint_name.rfind("r_arm_", 0) == 0 || body.joint_name.rfind("back_", 0) == 0) {
+    if (body.joint_name.rfind("r_arm_", 0) == 0 || body.joint_name.rfind("back_", 0) == 0 ||
+        body.joint_name.rfind("neck_", 0) == 0) {
       joints.push_back(body.idx_q);
     }
   }
@@ -157,12 +171,25 @@ int Main(int argc, char** argv) {
     }
     ForwardKinematics(*model, data, q);
     const Eigen::Vector3d t = data.X_WF[model->GetFrame("r_hand_grasp")].translation();
+    // Aim the head: the neck pitch (within its limits) that best points the camera at t.
+    const Body& neck = model->bodies[*model->FindJoint("neck_ry")];
+    double best_angle = 1e9, best_pitch = q[neck.idx_q];
+    for (int k = 0; k <= 100; ++k) {
+      q[neck.idx_q] = neck.limits.lower + k * (neck.limits.upper - neck.limits.lower) / 100.0;
+      ForwardKinematics(*model, data, q);
+      const Eigen::Isometry3d& X_WC = data.X_WF[model->GetFrame("head_camera")];
+      const Eigen::Vector3d to_target = (t - X_WC.translation()).normalized();
+      const double angle = std::acos(std::clamp(X_WC.linear().col(2).dot(to_target), -1.0, 1.0));
+      if (angle < best_angle) best_angle = angle, best_pitch = q[neck.idx_q];
+    }
+    q[neck.idx_q] = best_pitch;
+    if (best_angle > 30.0 * M_PI / 180.0) continue;
     IkSpec spec;
     spec.file = "<bench>";
     spec.model = model;
     spec.constraints = YAML::Load(Entries(nominal, *model, t, true));
     spec.samples = {0.0};
-    if (CheckIkPosture(spec, q).ok(0.0)) targets.push_back(t);
+    if (CheckIkPosture(spec, q).ok(1e-9)) targets.push_back(t);
   }
   std::printf("humanoid reach: %d targets (%d random postures tried), nq = %d\n",
               static_cast<int>(targets.size()), tried, model->nq);
@@ -170,7 +197,9 @@ int Main(int argc, char** argv) {
   std::vector<Run> runs;
   for (const std::string& backend : backends) {
     for (bool collision : collisions) {
-      Run run{backend, collision};
+      Run run;
+      run.backend = backend;
+      run.collision = collision;
       CommonSolverOptions options;
       options.max_iterations = 500;
       options.max_seconds = 5.0;
@@ -188,15 +217,26 @@ int Main(int argc, char** argv) {
         IkProblem problem(model, ik);
         problem.AddConstraints(registry, spec.constraints, spec.context());
         problem.problem().Finalize();
-        const SolveResult result = solver->Solve(problem.problem());
+        IkRestartOptions restarts;
+        restarts.max_restarts = g_restarts;
+        const IkSolution solution =
+            SolveIk(problem, *solver, options.feasibility_tolerance, restarts);
+        const SolveResult& result = solution.result;
         run.ms.push_back(1e3 * result.wall_seconds);
         run.iterations.push_back(result.iterations);
-        if (!result.ok()) continue;
+        if (!solution.ok) {
+          if (g_verbose) std::printf("  failed: %s\n", result.message.substr(0, 400).c_str());
+          continue;
+        }
         ++run.solved;
         const Eigen::VectorXd q_raw =
             result.x.segment(problem.problem().block_offset(problem.q_block()), model->nq);
         const PostureCheck check = CheckIkPosture(spec, q_raw);
-        if (check.ok(kCheckTolerance)) ++run.verified;
+        if (check.ok(kCheckTolerance)) {
+          ++run.verified;
+        } else if (g_verbose) {
+          std::printf("  unverified: worst %.3g\n", check.worst());
+        }
       }
       std::vector<double> iterations(run.iterations.begin(), run.iterations.end());
       std::printf(

@@ -155,11 +155,8 @@ void CollisionAvoidanceConstraint::EvaluateTangent(const PostureKinematics& kine
     const CollisionShapeInfo& info_b = shapes_->info(pair.b);
     const Eigen::Isometry3d X_WGa = ShapePose(data, pair.a);
     const Eigen::Isometry3d X_WGb = ShapePose(data, pair.b);
-    // Bounding spheres give a lower bound on the distance: skip pairs surely out of range.
-    const Eigen::Vector3d c_a = X_WGa * info_a.p_GC;
-    const Eigen::Vector3d c_b = X_WGb * info_b.p_GC;
-    const double lower_bound = (c_a - c_b).norm() - info_a.bounding_radius - info_b.bounding_radius;
-    if (lower_bound >= d_influence) continue;
+    // Bounding volumes give a lower bound on the distance: skip pairs surely out of range.
+    if (DistanceLowerBound(info_a, X_WGa, info_b, X_WGb) >= d_influence) continue;
     const ShapeDistance result = shapes_->Distance(pair.a, X_WGa, pair.b, X_WGb);
     const double s = (d_influence - result.distance) / width;
     if (s <= 0.0) continue;
@@ -172,7 +169,7 @@ void CollisionAvoidanceConstraint::EvaluateTangent(const PostureKinematics& kine
     if (separation > 1e-12 && std::abs(result.distance) > 1e-12) {
       n /= result.distance;
     } else {
-      n = c_a - c_b;  // touching: fall back to the direction between the bounding centres
+      n = X_WGa * info_a.p_GC - X_WGb * info_b.p_GC;  // touching: between the centres
       n = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
     }
     const double dphi_dd = -options_.exponent * s_k1 / width;

@@ -44,6 +44,7 @@ struct CollisionShapes::Impl {
     FclGeometry convex;
     Eigen::Vector3d p_GC = Eigen::Vector3d::Zero();
     double radius = 0.0;
+    Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();
   };
   std::map<MeshKey, CachedHull> hulls;  // one hull per distinct mesh file and scale
   fcl::DistanceRequestd request;
@@ -64,15 +65,18 @@ struct CollisionShapes::Impl {
       case Type::kBox:
         for (int k = 0; k < 3; ++k) RequirePositive(g.box_size[k], "box size", where);
         info.bounding_radius = 0.5 * g.box_size.norm();
+        info.half_extents_G = 0.5 * g.box_size;
         return std::make_shared<fcl::Boxd>(g.box_size);
       case Type::kSphere:
         RequirePositive(g.radius, "radius", where);
         info.bounding_radius = g.radius;
+        info.half_extents_G.setConstant(g.radius);
         return std::make_shared<fcl::Sphered>(g.radius);
       case Type::kCylinder:
         RequirePositive(g.radius, "radius", where);
         RequirePositive(g.length, "length", where);
         info.bounding_radius = std::hypot(g.radius, 0.5 * g.length);
+        info.half_extents_G = Eigen::Vector3d(g.radius, g.radius, 0.5 * g.length);
         return std::make_shared<fcl::Cylinderd>(g.radius, g.length);
       case Type::kCapsule:
         RequirePositive(g.radius, "radius", where);
@@ -80,6 +84,7 @@ struct CollisionShapes::Impl {
           throw std::runtime_error(where + ": capsule length must be >= 0 and finite");
         }
         info.bounding_radius = g.radius + 0.5 * g.length;
+        info.half_extents_G = Eigen::Vector3d(g.radius, g.radius, g.radius + 0.5 * g.length);
         return std::make_shared<fcl::Capsuled>(g.radius, g.length);
       case Type::kMesh:
         return MakeHull(g, where, info);
@@ -95,6 +100,7 @@ struct CollisionShapes::Impl {
     if (found == hulls.end()) found = hulls.emplace(key, BuildHull(g, where)).first;
     info.p_GC = found->second.p_GC;
     info.bounding_radius = found->second.radius;
+    info.half_extents_G = found->second.half_extents;
     return found->second.convex;
   }
 
@@ -112,6 +118,7 @@ struct CollisionShapes::Impl {
       hi = hi.cwiseMax(v);
     }
     cached.p_GC = 0.5 * (lo + hi);
+    cached.half_extents = 0.5 * (hi - lo);
     for (const Eigen::Vector3d& v : hull.vertices) {
       cached.radius = std::max(cached.radius, (v - cached.p_GC).norm());
     }
@@ -146,6 +153,18 @@ CollisionShapes::CollisionShapes(const Model& model,
 }
 
 CollisionShapes::~CollisionShapes() = default;
+
+double DistanceLowerBound(const CollisionShapeInfo& a, const Eigen::Isometry3d& X_WGa,
+                          const CollisionShapeInfo& b, const Eigen::Isometry3d& X_WGb) {
+  const Eigen::Vector3d c_a = X_WGa * a.p_GC;
+  const Eigen::Vector3d c_b = X_WGb * b.p_GC;
+  const double sphere_gap = (c_a - c_b).norm() - a.bounding_radius - b.bounding_radius;
+  // World-aligned boxes of the rotated local boxes: half extents |R| h.
+  const Eigen::Vector3d h_a = X_WGa.linear().cwiseAbs() * a.half_extents_G;
+  const Eigen::Vector3d h_b = X_WGb.linear().cwiseAbs() * b.half_extents_G;
+  const Eigen::Vector3d gap = ((c_a - c_b).cwiseAbs() - h_a - h_b).cwiseMax(0.0);
+  return std::max(sphere_gap, gap.norm());
+}
 
 ShapeDistance CollisionShapes::Distance(int a, const Eigen::Isometry3d& X_WGa, int b,
                                         const Eigen::Isometry3d& X_WGb) const {

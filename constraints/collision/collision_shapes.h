@@ -15,14 +15,21 @@
 namespace wbp {
 
 /// One collision shape G: on body `body` at X_BG, or (body == -1) fixed in world at X_WG.
-/// Its bounding sphere (centre p_GC in G, radius in m) gives a cheap lower bound on distances.
+/// Its bounding sphere (centre p_GC in G, radius in m) and bounding box (centred at p_GC, half
+/// extents `half_extents_G` along G's axes) give cheap lower bounds on distances.
 struct CollisionShapeInfo {
   std::string name;
   int body = -1;
   Eigen::Isometry3d X_BG = Eigen::Isometry3d::Identity();  ///< X_WG for environment shapes.
   Eigen::Vector3d p_GC = Eigen::Vector3d::Zero();
   double bounding_radius = 0.0;
+  Eigen::Vector3d half_extents_G = Eigen::Vector3d::Zero();
 };
+
+/// A lower bound (m) on the distance between shapes a and b at world poses X_WGa, X_WGb: the
+/// larger of the bounding-sphere gap and the gap between their world-aligned bounding boxes.
+double DistanceLowerBound(const CollisionShapeInfo& a, const Eigen::Isometry3d& X_WGa,
+                          const CollisionShapeInfo& b, const Eigen::Isometry3d& X_WGb);
 
 /// The signed distance between shapes A and B (m, negative when they overlap: minus the
 /// penetration depth) and the witness points on each, in world. When separated,

@@ -104,6 +104,10 @@ TEST(CollisionShapes, BoxDistancesAgreeWithFclCalledDirectly) {
             Pose(Eigen::Vector3d(0.5, 0, 0) + 0.3 * Eigen::Vector3d(u(rng), u(rng), u(rng)),
                  3 * u(rng), Eigen::Vector3d(1.0, u(rng), u(rng)));
         const ShapeDistance d = shapes.Distance(a, X_a, b, X_b);
+        // The bounding-volume bound never exceeds the distance.
+        EXPECT_LE(DistanceLowerBound(shapes.info(a), X_a, shapes.info(b), X_b),
+                  std::max(d.distance, 0.0) + 1e-9)
+            << "pair " << a << "," << b;
         fcl::Transform3d T_a, T_b;
         T_a.matrix() = X_a.matrix();
         T_b.matrix() = X_b.matrix();

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "constraints/spec_error.h"
+#include "core/model/robot_state.h"
 #include "planning/ik_sequence.h"
 #include "planning/ik_spec.h"
 
@@ -26,7 +30,10 @@ constraints:
   const Model& model = *spec.model;
   EXPECT_EQ(model.nq, 37);
   EXPECT_TRUE(model.floating_base);
-  EXPECT_NEAR(spec.q_nominal[2], 0.926848795202308, 1e-12);  // from nominal_state.json
+  std::ifstream state(kDirectory + "/../../models/humanoid/nominal_state.json");
+  std::stringstream text;
+  text << state.rdbuf();
+  EXPECT_EQ(spec.q_nominal, ParseRobotStateJson(model, text.str(), "nominal_state.json").q);
   const int shz = model.bodies[*model.FindJoint("l_arm_shz")].idx_q;
   const int bkz = model.bodies[*model.FindJoint("back_bkz")].idx_q;
   EXPECT_EQ(spec.q_seed[shz], 0.3);
