@@ -65,7 +65,7 @@ struct IkSpec {
 };
 
 /// The default backend of `wbp ik` and of specs without `solver.name`.
-constexpr const char* kDefaultIkSolver = "slsqp";
+constexpr const char* kDefaultIkSolver = "ceres";
 
 /// Reads an IK spec file (loads the model through LoadUrdfModel).
 /// @throws SpecError "<file>:<line>: <field>: ..." for a bad field, std::runtime_error naming

@@ -35,9 +35,10 @@ struct CollisionAvoidanceOptions {
   /// Body index pairs never checked (either order).
   std::vector<std::pair<int, int>> excluded_body_pairs;
   /// One row per pair (true) or one row for the sum of all pairs' penalties (false).
-  bool one_row_per_pair = true;
-  /// Exponent k >= 2 of the penalty phi(s) = s^k (see CollisionAvoidanceConstraint).
-  double exponent = 2.0;
+  bool one_row_per_pair = false;
+  /// Exponent k >= 2 of the penalty phi(s) = s^k (see CollisionAvoidanceConstraint); 8 for
+  /// the sum, 2 is enough per pair.
+  double exponent = 8.0;
 };
 
 /// The pairs CollisionAvoidanceConstraint checks: robot-robot pairs on two different bodies

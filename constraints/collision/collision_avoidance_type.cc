@@ -102,7 +102,7 @@ void BuildCollisionAvoidance(const YAML::Node& node, const SpecContext& context,
   }
   options.self_collision = reader.OptionalBool("self_collision", true);
   options.exclude_adjacent = reader.OptionalBool("exclude_adjacent", true);
-  const std::string formulation = reader.OptionalString("formulation", "per_pair");
+  const std::string formulation = reader.OptionalString("formulation", "sum");
   if (formulation != "per_pair" && formulation != "sum") {
     throw reader.Error("formulation", "expected 'per_pair' or 'sum', got '" + formulation + "'");
   }

@@ -10,7 +10,7 @@
 ///   self_collision: true           # robot-robot pairs, default true
 ///   exclude_adjacent: true         # skip parent-child pairs (collision tree), default true
 ///   exclude: [[l_uleg, r_uleg]]    # body/link/frame name pairs never checked
-///   formulation: per_pair          # per_pair (one row per pair) or sum (one row)
+///   formulation: sum               # sum (one row, default) or per_pair (one row per pair)
 ///   exponent: 2                    # penalty s^k; default 2 per_pair, 8 sum
 ///   environment:                   # shapes fixed in world
 ///     - {name: table, box: [0.6, 1.0, 0.05], xyz: [0.6, 0, 0.7], rpy_deg: [0, 0, 0]}

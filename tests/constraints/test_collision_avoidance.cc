@@ -150,6 +150,8 @@ TEST(CollisionAvoidance, ValuesMatchDistancesFromFclDirectly) {
   CollisionAvoidanceOptions options;
   options.min_distance = 0.02;
   options.influence_distance = 0.3;
+  options.one_row_per_pair = true;
+  options.exponent = 2.0;
   const auto pairs = SelectCollisionPairs(*model, *shapes, options);
   CollisionAvoidanceConstraint per_pair("avoid", kinematics, shapes, pairs, options);
   options.one_row_per_pair = false;
@@ -260,6 +262,7 @@ name: avoid
 min_distance: 0.02
 influence_distance: 0.1
 exclude: [[lower, leg]]
+formulation: per_pair
 environment:
   - {name: floor, box: [4, 4, 0.1], xyz: [0, 0, -0.9]}
   - {name: post, cylinder: {radius: 0.05, length: 1}, xyz: [1, 0, 0], rpy_deg: [90, 0, 0]}
