@@ -15,4 +15,7 @@ void AddModelInfoCommand(CLI::App& app);
 /// `wbp kinematics MODEL.urdf STATE.json`: CoM, centroidal momentum and frame poses as JSON.
 void AddKinematicsCommand(CLI::App& app);
 
+/// `wbp ik SPEC.yaml [-o posture.json]`: solves an IK spec and prints the violation report.
+void AddIkCommand(CLI::App& app);
+
 }  // namespace wbp::cli

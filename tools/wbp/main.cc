@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   wbp::cli::AddModelInfoCommand(app);
   wbp::cli::AddKinematicsCommand(app);
+  wbp::cli::AddIkCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

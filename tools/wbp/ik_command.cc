@@ -1,0 +1,132 @@
+// `wbp ik`: solves the inverse-kinematics problem(s) of a spec file, prints a report (status,
+// time, iterations, each constraint's violation) and writes the posture(s) as state JSON.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "constraints/constraint_registry.h"
+#include "core/model/robot_state.h"
+#include "planning/ik_sequence.h"
+#include "planning/ik_spec.h"
+#include "solvers/solver.h"
+#include "tools/wbp/commands.h"
+
+namespace wbp::cli {
+namespace {
+
+struct IkArguments {
+  std::string spec_path;
+  std::string output_path;
+  std::string solver;
+  std::vector<std::string> plugins;
+};
+
+void PrintSolution(std::ostream& out, const IkSolution& s) {
+  const SolveResult& r = s.result;
+  out << "posture " << s.knot << " (t = " << s.time << " s): " << (s.ok ? "solved" : "FAILED")
+      << " by " << r.solver << ", status '" << ToString(r.status) << "', " << std::setprecision(3)
+      << std::fixed << 1e3 * r.wall_seconds << " ms, " << r.iterations << " iterations, cost "
+      << std::setprecision(6) << std::defaultfloat << r.cost << "\n";
+  if (!r.message.empty()) out << "  solver: " << r.message << "\n";
+  std::size_t width = 10;
+  for (const ConstraintViolation& v : s.violations) width = std::max(width, v.name.size());
+  out << "  " << std::left << std::setw(static_cast<int>(width)) << "constraint"
+      << "  rows"
+      << "   violation  worst row\n";
+  for (const ConstraintViolation& v : s.violations) {
+    out << "  " << std::left << std::setw(static_cast<int>(width)) << v.name << "  " << std::right
+        << std::setw(4) << v.num_rows << "  " << std::setw(10) << std::setprecision(3)
+        << std::scientific << v.max_violation << std::defaultfloat;
+    if (v.max_violation > s.tolerance) out << "  " << v.worst_row << "  VIOLATED";
+    out << "\n";
+  }
+}
+
+void WriteOutput(const IkSpec& spec, const std::vector<IkSolution>& solutions,
+                 const std::string& path) {
+  const Model& model = *spec.model;
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(model.nv);
+  std::string text;
+  if (spec.samples.size() == 1) {
+    text = RobotStateToJson(model, solutions.front().q, v);
+  } else {
+    nlohmann::ordered_json document;
+    document["times"] = nlohmann::ordered_json::array();
+    document["states"] = nlohmann::ordered_json::array();
+    for (const IkSolution& s : solutions) {
+      document["times"].push_back(s.time);
+      document["states"].push_back(nlohmann::ordered_json::parse(RobotStateToJson(model, s.q, v)));
+    }
+    text = document.dump(2) + "\n";
+  }
+  std::ofstream file(path);
+  if (!file) throw std::runtime_error(path + ": cannot write the posture file");
+  file << text;
+  if (!file) throw std::runtime_error(path + ": error while writing the posture file");
+}
+
+void Run(const IkArguments& arguments) {
+  IkSpec spec = LoadIkSpec(arguments.spec_path);
+  if (!arguments.solver.empty()) {
+    MakeSolver(arguments.solver);  // throws for an unknown name, listing the known ones
+    spec.solver_name = arguments.solver;
+  }
+  ConstraintRegistry registry;
+  RegisterBuiltinConstraints(registry);
+  for (const std::string& plugin : spec.plugins) registry.LoadPlugin(plugin);
+  for (const std::string& plugin : arguments.plugins) registry.LoadPlugin(plugin);
+  std::unique_ptr<Solver> solver = MakeSolver(spec.solver_name, spec.solver_options);
+
+  const std::vector<IkSolution> solutions = SolveIkSequence(spec, registry, *solver);
+  std::ostringstream report;
+  report << "wbp ik: " << arguments.spec_path << ": model '" << spec.model->name << "' ("
+         << spec.model->nq << " coordinates), " << spec.samples.size() << " posture(s), solver "
+         << spec.solver_name << ", tolerance " << spec.solver_options.feasibility_tolerance << "\n";
+  bool ok = solutions.size() == spec.samples.size();
+  for (const IkSolution& s : solutions) {
+    PrintSolution(report, s);
+    ok = ok && s.ok;
+  }
+  if (!ok && solutions.size() < spec.samples.size()) {
+    report << "stopped after posture " << solutions.back().knot << " of " << spec.samples.size()
+           << "\n";
+  }
+  std::cout << report.str();
+  if (!arguments.output_path.empty() && ok) {
+    WriteOutput(spec, solutions, arguments.output_path);
+    std::cout << "wrote " << arguments.output_path << "\n";
+  }
+  if (!ok) {
+    std::cout.flush();
+    std::cerr << "wbp: error: IK failed: constraints remain violated (see the report)\n";
+    std::exit(2);
+  }
+}
+
+}  // namespace
+
+void AddIkCommand(CLI::App& app) {
+  auto arguments = std::make_shared<IkArguments>();
+  CLI::App* command = app.add_subcommand(
+      "ik", "solve the inverse kinematics of a spec file (docs/ik.md); exit 2 if it fails");
+  command->add_option("spec", arguments->spec_path, "IK spec file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("-o,--output", arguments->output_path,
+                      "write the posture (state JSON; a sequence: {times, states})");
+  command->add_option("--solver", arguments->solver,
+                      "solver backend (overrides the spec's solver.name)");
+  command->add_option("--plugin", arguments->plugins,
+                      "constraint plugin library to load (repeatable)");
+  command->callback([arguments]() { Run(*arguments); });
+}
+
+}  // namespace wbp::cli
