@@ -8,8 +8,9 @@
 /// to the raw coordinates of q (including the 4 quaternion coefficients).
 ///
 /// Design for second order: all derivatives come from the world-frame joint axes S_W and the
-/// identity dS_i/dq_j = S_j x S_i (j an ancestor dof of i); second-order terms of FK, CoM and
-/// A(q) v are built from the same identity (see docs/kinematics.md).
+/// identity dS_i/dq_j = S_j x S_i (j an ancestor dof of i, or any pair of floating-base dofs);
+/// second-order terms of FK, CoM and A(q) v are built from the same identity: see
+/// core/kinematics/second_order.h and docs/kinematics.md.
 
 #include <Eigen/Core>
 
@@ -20,7 +21,7 @@ namespace wbp {
 
 /// Fills X_WB, X_WF and S_W for configuration q (size nq; the base quaternion is normalised
 /// internally, so results depend on q only through q/|q| for the quaternion).
-/// @pre q.size() == model.nq.
+/// @throws std::invalid_argument if q.size() != model.nq or `data` was built for another model.
 void ForwardKinematics(const Model& model, KinematicsData& data,
                        const Eigen::Ref<const Eigen::VectorXd>& q);
 
@@ -32,24 +33,29 @@ enum class JacobianFrame {
 
 /// Jacobian of frame F (6 x nv, rows [angular; linear]) such that [w; v] = J v, where w is F's
 /// angular velocity and v its origin's velocity, both in the axes of `frame`.
-/// @pre ForwardKinematics was called. @pre J is 6 x nv.
+/// @pre ForwardKinematics was called. @throws std::invalid_argument if J is not 6 x nv or the
+/// frame index is out of range.
 void FrameJacobian(const Model& model, const KinematicsData& data, int frame_index,
                    JacobianFrame frame, Eigen::Ref<Matrix6Xd> J);
 
 /// Jacobian (3 x nv) of the world position of point P, fixed on frame F at p_FP (m).
-/// @pre ForwardKinematics was called. @pre J is 3 x nv.
+/// @pre ForwardKinematics was called. @throws std::invalid_argument if J is not 3 x nv or the
+/// frame index is out of range.
 void PointJacobian(const Model& model, const KinematicsData& data, int frame_index,
                    const Eigen::Vector3d& p_FP, Eigen::Ref<Eigen::Matrix3Xd> J);
 
-/// Fills p_WCm and J_com. @pre ForwardKinematics was called.
+/// Fills p_WCm (m, world), J_com (3 x nv) and the per-body CoMs and subtree masses/moments.
+/// A welded fixed-base root is left out. @pre ForwardKinematics was called.
 void CenterOfMass(const Model& model, KinematicsData& data);
 
-/// Fills A (centroidal momentum matrix, Orin et al.) and also p_WCm/J_com.
+/// Fills A (centroidal momentum matrix, Orin et al.; rows [linear; angular about the CoM], world
+/// axes), p_WCm, J_com, the body and subtree inertias and subtree masses.
 /// @pre ForwardKinematics was called.
 void CentroidalMomentumMatrix(const Model& model, KinematicsData& data);
 
-/// Fills A, p_WCm, J_com, h = A(q) v and dh_dq (exact, analytic).
-/// @pre ForwardKinematics was called. @pre v.size() == model.nv.
+/// Fills everything CentroidalMomentumMatrix fills, plus the body twists V_W, subtree momenta,
+/// h = A(q) v, dh_dq (exact, analytic, along the tangent, v fixed) and dmomentum_origin_dq.
+/// O(n). @pre ForwardKinematics was called. @throws std::invalid_argument if v.size() != nv.
 void CentroidalMomentumDerivatives(const Model& model, KinematicsData& data,
                                    const Eigen::Ref<const Eigen::VectorXd>& v);
 
