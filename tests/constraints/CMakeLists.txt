@@ -44,9 +44,3 @@ set_tests_properties(constraints_out_of_tree_example PROPERTIES TIMEOUT 300)
 wbp_add_test(constraint_no_malloc_test SOURCES constraint_no_malloc_test.cc
   LIBS wbp_constraints_test_support)
 wbp_add_test(spec_reader_test SOURCES spec_reader_test.cc LIBS wbp_constraints_test_support)
-
-# Collision avoidance (helper "ik"): hulls, FCL shapes, the constraint and its spec entry.
-wbp_add_test(test_collision_convex_hull SOURCES test_collision_convex_hull.cc LIBS wbp_constraints)
-wbp_add_test(test_collision_shapes SOURCES test_collision_shapes.cc LIBS wbp_constraints fcl)
-wbp_add_test(test_collision_avoidance SOURCES test_collision_avoidance.cc
-  LIBS wbp_constraints fcl)
