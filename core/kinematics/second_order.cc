@@ -73,6 +73,29 @@ void PointPositionHessian(const Model& model, const KinematicsData& data, int fr
   }
 }
 
+void FrameVectorHessian(const Model& model, const KinematicsData& data, int frame_index,
+                        const Eigen::Vector3d& u_F, const Eigen::Vector3d& weights_W,
+                        Eigen::Ref<Eigen::MatrixXd> H) {
+  if (frame_index < 0 || frame_index >= model.num_frames()) {
+    throw std::invalid_argument("FrameVectorHessian: frame index " + std::to_string(frame_index) +
+                                " out of range for model '" + model.name + "'");
+  }
+  CheckHessianSize(model, "FrameVectorHessian", H.rows(), H.cols());
+  H.setZero();
+  // A free vector turns with every dof above it, J_k = w_k x u_W, and its column derivatives
+  // follow the same w_u x J_l rule as a point's (translations leave it unchanged).
+  const Eigen::Vector3d u_W = data.X_WF[frame_index].linear() * u_F;
+  const auto turning_rate = [&](int k) {
+    return Eigen::Vector3d(data.S_W.col(k).head<3>().cross(u_W));
+  };
+  for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
+    const Body& body = model.bodies[b];
+    for (int i = body.idx_v; i < body.idx_v + NumJointDofs(body); ++i) {
+      FillUpwardPairs(model, data, i, weights_W, turning_rate, H);
+    }
+  }
+}
+
 void CenterOfMassHessian(const Model& model, const KinematicsData& data,
                          const Eigen::Vector3d& weights_W, Eigen::Ref<Eigen::MatrixXd> H) {
   CheckHessianSize(model, "CenterOfMassHessian", H.rows(), H.cols());

@@ -22,6 +22,16 @@ void PointPositionHessian(const Model& model, const KinematicsData& data, int fr
                           const Eigen::Vector3d& p_FP, const Eigen::Vector3d& weights_W,
                           Eigen::Ref<Eigen::MatrixXd> H);
 
+/// H = sum_c weights_W[c] d^2 u_W[c] / d delta^2 (nv x nv, symmetric), the weighted Hessian of
+/// the free vector u_W = R_WF u_F fixed in frame F (a direction, e.g. a gaze axis or a column of
+/// R_WF) with respect to the tangent delta of q (+) delta at delta = 0. Orientation residuals
+/// built from R_WF (dot products of axes, trace forms) get their Hessians from it. O(depth^2)
+/// after an O(nv^2) zero fill. @pre ForwardKinematics was called.
+/// @throws std::invalid_argument if H is not nv x nv or the frame index is out of range.
+void FrameVectorHessian(const Model& model, const KinematicsData& data, int frame_index,
+                        const Eigen::Vector3d& u_F, const Eigen::Vector3d& weights_W,
+                        Eigen::Ref<Eigen::MatrixXd> H);
+
 /// H = sum_c weights_W[c] d^2 p_WCm[c] / d delta^2 (nv x nv, symmetric), the weighted Hessian of
 /// the centre of mass (world, m) with respect to the tangent delta of q (+) delta at delta = 0.
 /// O(nv * depth) after an O(nv^2) zero fill. @pre CenterOfMass (or CentroidalMomentumMatrix) was

@@ -47,6 +47,7 @@ void RunAll(const Model& model) {
     CentroidalMomentumMatrix(model, data);
     CentroidalMomentumDerivatives(model, data, v);
     PointPositionHessian(model, data, f, p_FP, weights, H);
+    FrameVectorHessian(model, data, f, p_FP, weights, H);
     CenterOfMassHessian(model, data, weights, H);
     CentroidalMomentumHessians(model, data, momentum_weights, H, H2);
     Integrate(model, q, v, 0.01, q_out);

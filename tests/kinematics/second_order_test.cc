@@ -1,6 +1,6 @@
-// PointPositionHessian and CenterOfMassHessian against second-order central differences of the
-// point's world position p_WP(q (+) delta) and of the CoM in the tangent chart, at random
-// configurations.
+// PointPositionHessian, FrameVectorHessian, CenterOfMassHessian and CentroidalMomentumHessians
+// against second-order central differences, in the tangent chart q (+) delta, of a point's world
+// position, a frame-fixed vector, the CoM and lambda . A(q) v, at random configurations.
 #include "core/kinematics/second_order.h"
 
 #include <gtest/gtest.h>
@@ -55,6 +55,54 @@ void CheckModel(const Model& model, unsigned seed) {
     const Eigen::MatrixXd expected = 0.5 * H_fd[0] - 2.0 * H_fd[1] + 1.5 * H_fd[2];
     EXPECT_LT(testing::RelativeError(H, expected), 1e-6);
   }
+}
+
+Eigen::Vector3d VectorAt(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& delta,
+                         int f, const Eigen::Vector3d& u_F) {
+  Eigen::VectorXd x(model.nq);
+  Integrate(model, q, delta, 1.0, x);
+  KinematicsData data(model);
+  ForwardKinematics(model, data, x);
+  return data.X_WF[f].linear() * u_F;
+}
+
+void CheckFrameVectorHessian(const Model& model, unsigned seed) {
+  const Eigen::VectorXd q = RandomConfiguration(model, seed);
+  KinematicsData data(model);
+  ForwardKinematics(model, data, q);
+  const Eigen::Vector3d u_F = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
+  const int f = model.num_frames() - 1;
+  const double h = 1e-4;
+  std::vector<Eigen::MatrixXd> H_fd(3, Eigen::MatrixXd(model.nv, model.nv));
+  for (int i = 0; i < model.nv; ++i) {
+    for (int j = 0; j < model.nv; ++j) {
+      const Eigen::VectorXd ei = Eigen::VectorXd::Unit(model.nv, i) * h;
+      const Eigen::VectorXd ej = Eigen::VectorXd::Unit(model.nv, j) * h;
+      const Eigen::Vector3d d2 =
+          (VectorAt(model, q, ei + ej, f, u_F) - VectorAt(model, q, ei - ej, f, u_F) -
+           VectorAt(model, q, -ei + ej, f, u_F) + VectorAt(model, q, -ei - ej, f, u_F)) /
+          (4 * h * h);
+      for (int c = 0; c < 3; ++c) H_fd[c](i, j) = d2[c];
+    }
+  }
+  Eigen::MatrixXd H(model.nv, model.nv);
+  for (int c = 0; c < 3; ++c) {
+    FrameVectorHessian(model, data, f, u_F, Eigen::Vector3d::Unit(c), H);
+    EXPECT_LT(testing::RelativeError(H, H_fd[c]), 1e-6)
+        << model.name << " vector coordinate " << c << "\n"
+        << H << "\n---\n"
+        << H_fd[c];
+  }
+}
+
+TEST(FrameVectorHessian, FloatingTree) {
+  const Model model = testing::MakeFloatingTree();
+  for (unsigned seed : {73u, 74u}) CheckFrameVectorHessian(model, seed);
+}
+
+TEST(FrameVectorHessian, FixedChain) {
+  const Model model = testing::MakeFixedChain();
+  for (unsigned seed : {75u, 76u}) CheckFrameVectorHessian(model, seed);
 }
 
 Eigen::Vector3d ComAt(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& delta) {
