@@ -1,16 +1,20 @@
-// Every kinematics hot path runs without heap allocation: under WBP_CHECK_NO_MALLOC (which
-// defines EIGEN_RUNTIME_NO_MALLOC) each call is fenced with set_is_malloc_allowed(false), and
-// Eigen aborts on any allocation. Without that option the test only checks that calls run.
+// Every kinematics hot path runs without heap allocation. Each call is fenced twice: a
+// process-wide malloc counter (tests/nlp/allocation_counter.h, glibc) must read 0, and under
+// WBP_CHECK_NO_MALLOC (EIGEN_RUNTIME_NO_MALLOC) set_is_malloc_allowed(false) makes Eigen abort on
+// any allocation of its own.
 #include <gtest/gtest.h>
 
 #include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
 #include "core/kinematics/second_order.h"
 #include "tests/kinematics/test_models.h"
+#include "tests/nlp/allocation_counter.h"
 
 namespace wbp {
 namespace {
 
+// Eigen's own fence: aborts on an Eigen allocation (active only with EIGEN_RUNTIME_NO_MALLOC and
+// asserts compiled in, see CMakeLists.txt).
 class MallocFence {
  public:
   MallocFence() {
@@ -37,7 +41,11 @@ void RunAll(const Model& model) {
   const Vector6d momentum_weights = Vector6d::Constant(0.5);
   const Eigen::Vector3d p_FP(0.1, 0.0, -0.05), weights(0.3, -1.0, 2.0);
   const int f = model.num_frames() - 1;
+  int allocations = 0;
   {
+    // Process-wide count of malloc/calloc/realloc (any allocation, not only Eigen's), from the
+    // NLP tests' interposer, plus Eigen's fence.
+    testing::AllocationFence counter;
     MallocFence fence;
     ForwardKinematics(model, data, q);
     FrameJacobian(model, data, f, JacobianFrame::kWorld, J6);
@@ -55,7 +63,11 @@ void RunAll(const Model& model) {
     IntegrateJacobians(model, q, v, 0.01, J_a, J_b);
     DifferenceJacobians(model, q, q_out, J_a, J_b);
     ConfigurationTangentMap(model, q, G);
+    allocations = counter.Stop();
   }
+#ifdef WBP_HAVE_ALLOCATION_COUNTER
+  EXPECT_EQ(allocations, 0) << model.name;
+#endif
   EXPECT_TRUE(data.dh_dq.allFinite());
   EXPECT_TRUE(H.allFinite());
 }
