@@ -2,6 +2,7 @@
 
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "constraints/spec_error.h"
 #include "planning/posture_cost.h"
@@ -25,6 +26,26 @@ void PostureBounds(const Model& model, bool joint_limits, Eigen::VectorXd& lower
       upper[body.idx_q] = body.limits.upper;
     }
   }
+}
+
+// False only when the entry has a well-formed span (`knots: [a, b]` or `time: [t0, t1]`) that
+// excludes the free posture: its terms would involve fixed postures only. Anything else goes
+// to the registry, which reports malformed spans.
+bool SpanIncludes(const YAML::Node& entry, int knot, double time) {
+  if (!entry.IsMap()) return true;
+  for (const char* key : {"knots", "time"}) {
+    const YAML::Node span = entry[key];
+    if (!span || !span.IsSequence() || span.size() != 2) continue;
+    try {
+      const double first = span[0].as<double>(), last = span[1].as<double>();
+      const double value = std::string(key) == "knots" ? knot : time;
+      const double tolerance = std::string(key) == "knots" ? 0.0 : 1e-9;
+      if (value < first - tolerance || value > last + tolerance) return false;
+    } catch (const YAML::Exception&) {
+      return true;
+    }
+  }
+  return true;
 }
 
 void CheckSize(const Eigen::VectorXd& v, int size, const std::string& what) {
@@ -94,8 +115,31 @@ void IkProblem::AddConstraints(const ConstraintRegistry& registry, const YAML::N
     throw SpecError(context.file, entries.Mark().line + 1, "constraints",
                     "expected a list of constraint entries");
   }
+  // Builds one entry into `target`, deferring it (see IkProblemOptions::sequence_times) if it
+  // fails while a later sample of its span is still to come.
+  auto build = [&](const YAML::Node& entry, Problem& target) {
+    if (!SpanIncludes(entry, options_.knot, options_.time)) return;
+    bool later_sample_in_span = false;
+    for (int k = options_.knot + 1; k < static_cast<int>(options_.sequence_times.size()); ++k) {
+      later_sample_in_span =
+          later_sample_in_span || SpanIncludes(entry, k, options_.sequence_times[k]);
+    }
+    if (!later_sample_in_span) {
+      registry.Build(entry, context, postures_, target);
+      return;
+    }
+    // Build into a throw-away problem first so a failed entry leaves `target` untouched.
+    Problem trial;
+    for (BlockId id = 0; id < target.num_blocks(); ++id) trial.AddVariableBlock(target.block(id));
+    try {
+      registry.Build(entry, context, postures_, trial);
+    } catch (const SpecError&) {
+      return;  // deferred to a later sample, which reports the error if it persists
+    }
+    registry.Build(entry, context, postures_, target);
+  };
   if (num_fixed_ == 0) {
-    for (const YAML::Node& entry : entries) registry.Build(entry, context, postures_, problem_);
+    for (const YAML::Node& entry : entries) build(entry, problem_);
     return;
   }
   // Build into a scratch problem with the same blocks, then keep the terms that involve the
@@ -106,7 +150,7 @@ void IkProblem::AddConstraints(const ConstraintRegistry& registry, const YAML::N
     scratch.AddVariableBlock(problem_.block(id));
   }
   const int num_postures = problem_.num_blocks();
-  for (const YAML::Node& entry : entries) registry.Build(entry, context, postures_, scratch);
+  for (const YAML::Node& entry : entries) build(entry, scratch);
   auto keep = [&](const std::vector<BlockId>& blocks) {
     bool touches_fixed = false;
     for (BlockId id : blocks) {

@@ -51,6 +51,10 @@ struct IkProblemOptions {
   int knot = 0;
   /// Earlier postures, fixed (a sequence's already solved samples), in knot order.
   std::vector<FixedPosture> fixed;
+  /// Times (s) of every sample of the sequence this problem belongs to (empty: just this one).
+  /// An entry that fails to build while its span still includes a later sample is deferred:
+  /// types relating several postures need at least 2 of them, which only later samples have.
+  std::vector<double> sequence_times;
 };
 
 /// One IK problem. Blocks: the fixed postures "q@<knot>" in order, then the free posture
@@ -64,8 +68,9 @@ class IkProblem {
   IkProblem(std::shared_ptr<const Model> model, IkProblemOptions options);
 
   /// Adds the constraint entries (a YAML list of registry entries) for the postures in their
-  /// spans. With fixed postures, only the constraint blocks that involve a free variable are
-  /// kept (rows on fixed postures alone are constants, already met when they were solved).
+  /// spans. An entry whose span excludes the free posture is skipped; with fixed postures,
+  /// only the constraint blocks that involve a free variable are kept (rows on fixed postures
+  /// alone are constants, already met when they were solved).
   /// @throws SpecError for a bad entry.
   void AddConstraints(const ConstraintRegistry& registry, const YAML::Node& entries,
                       const SpecContext& context);

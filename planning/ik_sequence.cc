@@ -71,6 +71,7 @@ IkProblem BuildIkProblem(const IkSpec& spec, const ConstraintRegistry& registry,
   options.time = spec.samples.at(sample);
   options.knot = sample;
   options.fixed = fixed;
+  options.sequence_times = spec.samples;
   IkProblem problem(spec.model, std::move(options));
   problem.AddConstraints(registry, spec.constraints, spec.context());
   return problem;

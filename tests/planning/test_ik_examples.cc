@@ -99,6 +99,11 @@ Solved SolveExample(const std::string& name) {
   return solved;
 }
 
+// Types the single-posture checker leaves to the caller (they relate several postures).
+bool RelatesPostures(const std::string& type) {
+  return type == "fixed_position" || type == "fixed_orientation";
+}
+
 void ExpectVerified(const Solved& solved) {
   ASSERT_EQ(solved.solutions.size(), solved.spec.samples.size());
   for (std::size_t k = 0; k < solved.solutions.size(); ++k) {
@@ -106,10 +111,10 @@ void ExpectVerified(const Solved& solved) {
     EXPECT_TRUE(s.ok) << "sample " << k << ": " << ToString(s.result.status) << " "
                       << s.result.message;
     const PostureCheck check = CheckIkPosture(solved.spec, s.q, static_cast<int>(k));
-    EXPECT_TRUE(check.ok(kTolerance)) << "worst " << check.worst();
+    EXPECT_LE(check.worst(), kTolerance);
     EXPECT_LT(check.quaternion_norm_error, 1e-12);
     for (const EntryCheck& e : check.entries) {
-      EXPECT_TRUE(e.checked) << e.name << ": " << e.detail;
+      EXPECT_TRUE(e.checked || RelatesPostures(e.type)) << e.name << ": " << e.detail;
       EXPECT_LE(e.violation, kTolerance) << e.name << ": " << e.detail;
     }
   }
@@ -154,6 +159,27 @@ TEST(IkExamples, FixedBaseArmReach) {
   table.X_BG.translation() = Eigen::Vector3d(0.6, 0.0, 0.2);
   std::string where;
   EXPECT_GE(SmallestDistance(model, q, {table}, &where), 0.02 - kTolerance) << where;
+}
+
+TEST(IkExamples, ArmSequenceWithOrientationKeptAcrossSamples) {
+  const Solved solved = SolveExample("arm_sequence.yaml");
+  ExpectVerified(solved);
+  ASSERT_EQ(solved.solutions.size(), 3u);
+  const Model& model = *solved.spec.model;
+  const std::vector<Eigen::Vector3d> targets = {
+      {0.5, 0.2, 0.35}, {0.55, 0.0, 0.35}, {0.5, -0.2, 0.35}};
+  KinematicsData first(model), data(model);
+  ForwardKinematics(model, first, solved.solutions[0].q);
+  const int tool = model.GetFrame("tool");
+  for (int k = 0; k < 3; ++k) {
+    ForwardKinematics(model, data, solved.solutions[k].q);
+    EXPECT_NEAR((data.X_WF[tool].translation() - targets[k]).norm(), 0.0, kTolerance) << k;
+    // fixed_orientation: the same tool orientation as at the first sample.
+    const Eigen::AngleAxisd change(first.X_WF[tool].linear().transpose() *
+                                   data.X_WF[tool].linear());
+    EXPECT_LE(change.angle(), kTolerance) << k;
+    EXPECT_NEAR(solved.solutions[k].time, 0.5 * k, 1e-12);
+  }
 }
 
 }  // namespace
