@@ -1,7 +1,8 @@
 // Reference values from Pinocchio 4.1.0 (../shared/reference/*_kinematics.json) on real robot
 // URDFs loaded by LoadUrdfModel: total mass, CoM, every listed frame pose, the centroidal
 // momentum matrix A and h = A v, all to 1e-9. Also checks dh/dq by finite differences on the
-// same models. Joints are mapped by name and the base columns permuted to our v convention.
+// same models, and the second-order terms by second differences. Joints are mapped by name and the
+// base columns permuted to our v convention.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 
 #include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
+#include "core/kinematics/second_order.h"
 #include "core/model/urdf_loader.h"
 #include "tests/kinematics/test_models.h"
 
@@ -146,6 +148,50 @@ void CheckAgainstPinocchio(const std::string& robot, const std::string& urdf, bo
           return Eigen::VectorXd(d.A * v);
         });
     EXPECT_LT(testing::RelativeError(data.dh_dq, dh_fd), 1e-6) << where;
+  }
+  // Second order on the real model, first configuration: the centroidal momentum Hessians and
+  // the position Hessian of the last listed frame against second-order central differences.
+  {
+    const auto& config = ref.json["configurations"][0];
+    const Eigen::VectorXd q_ref = ToVector(config["q"]);
+    const Eigen::VectorXd v_ref = ToVector(config["v"]);
+    Eigen::VectorXd q(model.nq), v(model.nv);
+    for (int i = 0; i < model.nq; ++i) q[i] = q_ref[ref.reference_q_index[i]];
+    for (int i = 0; i < model.nv; ++i) v[i] = v_ref[ref.reference_v_index[i]];
+    std::string last_frame;
+    for (const auto& item : config["frames"].items()) last_frame = item.key();
+    const int f = model.GetFrame(last_frame);
+    Vector6d weights;
+    weights << 0.3, -0.6, 0.9, 1.1, -0.2, 0.5;
+    const Eigen::Vector3d point_weights(0.4, 1.0, -0.7);
+    ForwardKinematics(model, data, q);
+    CentroidalMomentumDerivatives(model, data, v);
+    Eigen::MatrixXd H_qq(model.nv, model.nv), H_qv(model.nv, model.nv), H_p(model.nv, model.nv);
+    CentroidalMomentumHessians(model, data, weights, H_qq, H_qv);
+    PointPositionHessian(model, data, f, Eigen::Vector3d::Zero(), point_weights, H_p);
+    const auto values_at = [&](const Eigen::VectorXd& delta) {
+      Eigen::VectorXd x(model.nq);
+      Integrate(model, q, delta, 1.0, x);
+      KinematicsData d(model);
+      ForwardKinematics(model, d, x);
+      CentroidalMomentumMatrix(model, d);
+      return Eigen::Vector2d(weights.dot(d.A * v), point_weights.dot(d.X_WF[f].translation()));
+    };
+    const double step = 1e-4;
+    Eigen::MatrixXd H_qq_fd(model.nv, model.nv), H_p_fd(model.nv, model.nv);
+    for (int i = 0; i < model.nv; ++i) {
+      for (int j = 0; j < model.nv; ++j) {
+        const Eigen::VectorXd ei = Eigen::VectorXd::Unit(model.nv, i) * step;
+        const Eigen::VectorXd ej = Eigen::VectorXd::Unit(model.nv, j) * step;
+        const Eigen::Vector2d d2 =
+            (values_at(ei + ej) - values_at(ei - ej) - values_at(-ei + ej) + values_at(-ei - ej)) /
+            (4 * step * step);
+        H_qq_fd(i, j) = d2[0];
+        H_p_fd(i, j) = d2[1];
+      }
+    }
+    EXPECT_LT(testing::RelativeError(H_qq, H_qq_fd), 1e-6) << robot << " momentum Hessian";
+    EXPECT_LT(testing::RelativeError(H_p, H_p_fd), 1e-6) << robot << " frame " << last_frame;
   }
   std::printf("%s: largest scaled difference to Pinocchio: com %.1e, frames %.1e, A %.1e, h %.1e\n",
               robot.c_str(), worst_com, worst_frame, worst_A, worst_h);
