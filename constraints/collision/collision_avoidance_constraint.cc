@@ -160,8 +160,11 @@ void CollisionAvoidanceConstraint::EvaluateTangent(const PostureKinematics& kine
     const ShapeDistance result = shapes_->Distance(pair.a, X_WGa, pair.b, X_WGb);
     const double s = (d_influence - result.distance) / width;
     if (s <= 0.0) continue;
-    const double s_k1 = std::pow(s, options_.exponent - 1.0);
-    g[row] += s_k1 * s;
+    // phi = s^k up to s = 1 (d = d_min), then its tangent line 1 + k (s - 1): deep overlaps
+    // keep a gradient that pushes apart without s^k amplifying FCL's depth noise.
+    const double k = options_.exponent;
+    const double s_k1 = s < 1.0 ? std::pow(s, k - 1.0) : 1.0;
+    g[row] += s < 1.0 ? s_k1 * s : 1.0 + k * (s - 1.0);
     if (!J_tangent) continue;
     // n: direction in which moving A's witness point increases the distance.
     Eigen::Vector3d n = result.p_WA - result.p_WB;
@@ -172,7 +175,7 @@ void CollisionAvoidanceConstraint::EvaluateTangent(const PostureKinematics& kine
       n = X_WGa * info_a.p_GC - X_WGb * info_b.p_GC;  // touching: between the centres
       n = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
     }
-    const double dphi_dd = -options_.exponent * s_k1 / width;
+    const double dphi_dd = -k * s_k1 / width;
     if (info_a.body >= 0) {
       const Eigen::Vector3d p_BA = data.X_WB[info_a.body].inverse() * result.p_WA;
       PointJacobian(m, data, info_a.body, p_BA, J_a_);

@@ -51,7 +51,9 @@ std::vector<CollisionPair> SelectCollisionPairs(const Model& model, const Collis
 /// distance d (FCL), the scaled penetration of the influence zone
 ///   s = (d_influence - d) / (d_influence - d_min)
 /// (0 at the influence distance, 1 at the minimum distance) enters the hinge penalty
-/// phi(s) = s^k for s > 0, 0 otherwise (k >= 2, so phi is C1 at the influence boundary), and
+/// phi(s) = s^k for 0 < s <= 1, 0 for s <= 0 (k >= 2, so phi is C1 at the influence
+/// boundary) and its tangent line 1 + k (s - 1) for s > 1 (inside the forbidden zone, so deep
+/// overlaps neither blow up the value nor amplify FCL's penetration-depth noise), and
 /// the rows are either phi <= 1, one per pair (exactly d >= d_min), or sum phi <= 1, one row
 /// for all pairs. The sum implies d >= d_min for every pair and is conservative when several
 /// pairs are inside the influence zone at once: with m pairs at the same s it needs

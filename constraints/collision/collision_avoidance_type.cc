@@ -172,13 +172,17 @@ ConstraintType CollisionAvoidanceConstraintType() {
   type.summary =
       "every checked pair of collision shapes (robot-robot, robot-environment) at least "
       "min_distance apart (smooth hinge penalty per pair, FCL signed distances)";
+  // Environment only, with a wide influence zone, so that the registry-wide derivative test
+  // (random humanoid configurations, which overlap themselves deeply) sees active, separated
+  // pairs: FCL's overlap depth is not differentiable consistently (see docs/ik.md).
   type.example_yaml =
       "type: collision_avoidance\n"
-      "name: no_self_collision\n"
+      "name: keep_off_the_floor\n"
+      "self_collision: false\n"
       "min_distance: 0.01\n"
-      "influence_distance: 0.05\n"
+      "influence_distance: 2.5\n"
       "environment:\n"
-      "  - {name: table, box: [0.6, 1.0, 0.05], xyz: [0.9, 0.0, 0.7]}\n";
+      "  - {name: floor, box: [10, 10, 0.1], xyz: [0, 0, -2.2]}\n";
   return type;
 }
 

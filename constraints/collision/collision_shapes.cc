@@ -182,7 +182,8 @@ ShapeDistance CollisionShapes::Distance(int a, const Eigen::Isometry3d& X_WGa, i
   // Overlap: penetration depth, contact normal (from a to b) and point from FCL's collision
   // query (libccd MPR or closed forms). The deepest points are placed half the depth on either
   // side of the contact point, so that (p_WA - p_WB) / distance = -normal.
-  const fcl::CollisionRequestd collision_request(1, true);
+  fcl::CollisionRequestd collision_request(1, true);
+  collision_request.gjk_tolerance = 1e-12;
   fcl::CollisionResultd collision_result;
   fcl::collide(impl_->geometries[a].get(), X_a, impl_->geometries[b].get(), X_b, collision_request,
                collision_result);

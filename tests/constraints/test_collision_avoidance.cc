@@ -107,6 +107,7 @@ double DirectDistance(const Model& model, const KinematicsData& data, int body_a
   fcl::distance(DirectFclShape(ga).get(), T_a, DirectFclShape(gb).get(), T_b, request, result);
   if (result.min_distance > 0.0) return result.min_distance;
   fcl::CollisionRequestd collision_request(1, true);
+  collision_request.gjk_tolerance = 1e-12;
   fcl::CollisionResultd collision;
   fcl::collide(DirectFclShape(ga).get(), T_a, DirectFclShape(gb).get(), T_b, collision_request,
                collision);
@@ -179,11 +180,11 @@ TEST(CollisionAvoidance, ValuesMatchDistancesFromFclDirectly) {
       const double d = DirectDistance(*model, kinematics->data(), body_a, body_b);
       EXPECT_NEAR(reported[i], d, 1e-6) << per_pair.PairName(i);
       const double s = (0.3 - d) / (0.3 - 0.02);
-      const double phi = s > 0.0 ? s * s : 0.0;
+      const double phi = s <= 0.0 ? 0.0 : (s < 1.0 ? s * s : 1.0 + 2.0 * (s - 1.0));
       EXPECT_NEAR(g[i], phi, 1e-5) << per_pair.PairName(i) << " at d = " << d;
       // phi <= 1 exactly when d >= min_distance.
       EXPECT_EQ(g[i] <= 1.0 + 1e-9, d >= 0.02 - 1e-8) << per_pair.PairName(i) << " d = " << d;
-      total += s > 0.0 ? std::pow(s, 8) : 0.0;
+      total += s <= 0.0 ? 0.0 : (s < 1.0 ? std::pow(s, 8) : 1.0 + 8.0 * (s - 1.0));
       active += phi > 0.0 ? 1 : 0;
       overlapping += d < 0.0 ? 1 : 0;
     }
