@@ -250,7 +250,7 @@ IkSpec ParseIkSpec(const std::string& yaml_text, const std::string& file,
   spec.solver_name = kDefaultIkSolver;
   spec.solver_options.max_iterations = 500;
   spec.solver_options.max_seconds = 10.0;
-  spec.restarts.max_restarts = 3;
+  spec.restarts.max_restarts = 8;
   if (const YAML::Node solver = root["solver"]) {
     if (solver.IsScalar()) {
       spec.solver_name = f.String(solver, "solver");

@@ -13,7 +13,7 @@
 /// joint_limits: true                            # default true
 /// constraints: [ {type: position, ...}, ... ]   # registry entries
 /// solver: {name: ceres, max_iterations: 200, max_seconds: 5, feasibility_tolerance: 1e-6,
-///          restarts: 3, random_seed: 1}
+///          restarts: 8, random_seed: 1}
 /// samples: [0.0, 0.5, 1.0]                      # optional: times (s) of a sequence
 /// ```
 /// Inline postures: `{base: {position: [x, y, z], quaternion_wxyz: [w, x, y, z]},
@@ -57,7 +57,7 @@ struct IkSpec {
   YAML::Node constraints;  ///< The `constraints` list (built later, after plugins).
   std::string solver_name = "slsqp";
   CommonSolverOptions solver_options;
-  IkRestartOptions restarts;    ///< `solver.restarts` (default 3) and `solver.random_seed`.
+  IkRestartOptions restarts;    ///< `solver.restarts` (default 8) and `solver.random_seed`.
   std::vector<double> samples;  ///< Times (s); a single posture at t = 0 if absent.
 
   /// The SpecContext of the constraint entries (model, spec file, folder).

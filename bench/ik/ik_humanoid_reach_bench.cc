@@ -12,7 +12,7 @@
 //
 // Usage: ik_humanoid_reach_bench [--targets N] [--backends slsqp,ipopt,ceres+slsqp]
 //                                [--collision on|off|both] [--formulation sum|per_pair]
-//                                [--restarts N (default 3)] [--verbose on]
+//                                [--restarts N (default 8)] [--verbose on]
 
 #include <algorithm>
 #include <chrono>
@@ -49,7 +49,7 @@ std::string ReadFile(const std::string& path) {
 
 // The constraint entries of one reach target (YAML).
 bool g_verbose = false;
-int g_restarts = 3;                 // --restarts
+int g_restarts = 8;                 // --restarts (the spec default)
 std::string g_formulation = "sum";  // collision_avoidance formulation (--formulation)
 
 std::string Entries(const KinematicsData& nominal, const Model& model, const Eigen::Vector3d& t,

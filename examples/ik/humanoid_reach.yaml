@@ -45,4 +45,4 @@ constraints:
                r_foot_toe_left, r_foot_toe_right, r_foot_heel_left, r_foot_heel_right]
   - {type: collision_avoidance, name: no_self_collision, min_distance: 0.01,
      influence_distance: 0.05}
-solver: {name: ceres, max_iterations: 500, feasibility_tolerance: 1.0e-7, restarts: 3}
+solver: {name: ceres, max_iterations: 500, feasibility_tolerance: 1.0e-7}
