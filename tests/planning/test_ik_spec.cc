@@ -21,7 +21,7 @@ TEST(IkSpec, FieldsAreRead) {
 seed: {joints: {l_arm_shz: 0.3}}
 cost: {base_position: 3, base_orientation: 4, joints: 0.5, joint_weights: {back_bkz: 7}}
 joint_limits: false
-solver: {name: ipopt, max_iterations: 77, feasibility_tolerance: 1.0e-7}
+solver: {name: ipopt, max_iterations: 77, feasibility_tolerance: 1.0e-7, restarts: 2}
 samples: [0, 0.5, 1.5]
 constraints:
   - {type: com, upper: [null, null, 2]}
@@ -46,12 +46,14 @@ constraints:
   EXPECT_EQ(spec.solver_name, "ipopt");
   EXPECT_EQ(spec.solver_options.max_iterations, 77);
   EXPECT_EQ(spec.solver_options.feasibility_tolerance, 1e-7);
+  EXPECT_EQ(spec.restarts.max_restarts, 2);
   EXPECT_EQ(spec.samples, (std::vector<double>{0, 0.5, 1.5}));
   EXPECT_EQ(spec.constraints.size(), 1u);
   const IkSpec minimal = ParseIkSpec(kModel, "spec.yaml", kDirectory);
   EXPECT_EQ(minimal.solver_name, kDefaultIkSolver);
   EXPECT_EQ(minimal.samples, std::vector<double>{0.0});
   EXPECT_EQ(minimal.q_seed, minimal.q_nominal);
+  EXPECT_EQ(minimal.restarts.max_restarts, 8);
 }
 
 void ExpectSpecError(const std::string& yaml, int line, const std::string& field,
@@ -86,6 +88,7 @@ TEST(IkSpec, BadSpecsNameFileLineAndField) {
   ExpectSpecError(kModel + "solver: {max_iterations: 2.5}\n", 2, "solver.max_iterations",
                   "positive integer");
   ExpectSpecError(kModel + "samples: [0, 1, 1]\n", 2, "samples[2]", "increase");
+  ExpectSpecError(kModel + "solver: {restarts: -1}\n", 2, "solver.restarts", "integer");
   ExpectSpecError(kModel + "constraints: {type: com}\n", 2, "constraints", "list");
   ExpectSpecError(kModel + "fixed_base: maybe\n", 2, "fixed_base", "true or false");
   ExpectSpecError(kModel + "plugins: [libnothing.so]\n", 2, "plugins[0]", "does not exist");
