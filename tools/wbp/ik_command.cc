@@ -14,6 +14,7 @@
 
 #include "constraints/constraint_registry.h"
 #include "core/model/robot_state.h"
+#include "planning/ik_check.h"
 #include "planning/ik_sequence.h"
 #include "planning/ik_spec.h"
 #include "solvers/solver.h"
@@ -94,6 +95,15 @@ void Run(const IkArguments& arguments) {
   for (const IkSolution& s : solutions) {
     PrintSolution(report, s);
     ok = ok && s.ok;
+    // The independent re-check (planning/ik_check.h), in each entry's natural unit.
+    const PostureCheck check = CheckIkPosture(spec, s.q, s.knot);
+    std::string unchecked;
+    for (const EntryCheck& e : check.entries) {
+      if (!e.checked) unchecked += (unchecked.empty() ? "" : ", ") + e.name;
+    }
+    report << "  independent check: worst " << std::scientific << std::setprecision(3)
+           << check.worst() << std::defaultfloat << " (m or rad)"
+           << (unchecked.empty() ? "" : "; not re-checked: " + unchecked) << "\n";
   }
   if (!ok && solutions.size() < spec.samples.size()) {
     report << "stopped after posture " << solutions.back().knot << " of " << spec.samples.size()
