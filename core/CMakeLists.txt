@@ -11,7 +11,8 @@ target_link_libraries(wbp_core
   PRIVATE $<BUILD_INTERFACE:wbp_options> urdfdom::urdfdom_model tinyxml2::tinyxml2 yaml-cpp
           nlohmann_json::nlohmann_json)
 if(WBP_CHECK_NO_MALLOC)
-  target_compile_definitions(wbp_core PUBLIC EIGEN_RUNTIME_NO_MALLOC WBP_CHECK_NO_MALLOC)
+  target_compile_definitions(wbp_core
+    PUBLIC $<BUILD_INTERFACE:EIGEN_RUNTIME_NO_MALLOC> $<BUILD_INTERFACE:WBP_CHECK_NO_MALLOC>)
 endif()
 
 add_subdirectory(model)

@@ -12,7 +12,8 @@ packages=(
   build-essential cmake ninja-build pkg-config ca-certificates
   libeigen3-dev libnlopt-cxx-dev libceres-dev liburdfdom-dev libtinyxml2-dev libfcl-dev
   libassimp-dev liblcm-dev liblcm-bin libglib2.0-dev libyaml-cpp-dev coinor-libipopt-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev iproute2
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev clang-format
+  python3 iproute2
 )
 
 if [[ "${WBP_SKIP_APT:-0}" != 1 ]]; then

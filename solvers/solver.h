@@ -73,8 +73,7 @@ class Solver {
   virtual ~Solver() = default;
   virtual std::string name() const = 0;
   /// Solves from `x0` (problem.x_initial() if empty). Finalizes the problem if needed.
-  virtual SolveResult Solve(Problem& problem,
-                            const Eigen::VectorXd& x0 = Eigen::VectorXd()) = 0;
+  virtual SolveResult Solve(Problem& problem, const Eigen::VectorXd& x0 = Eigen::VectorXd()) = 0;
 };
 
 /// Names of the backends compiled into this build ("slsqp", "ceres", "ipopt",
@@ -83,7 +82,6 @@ std::vector<std::string> AvailableSolvers();
 /// Creates a backend with default options by name. @throws std::invalid_argument for an
 /// unknown name, listing the known ones; a known backend not built returns a solver whose
 /// Solve reports kNotBuilt.
-std::unique_ptr<Solver> MakeSolver(const std::string& name,
-                                   const CommonSolverOptions& common = {});
+std::unique_ptr<Solver> MakeSolver(const std::string& name, const CommonSolverOptions& common = {});
 
 }  // namespace wbp

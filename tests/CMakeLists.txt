@@ -17,3 +17,12 @@ foreach(area model kinematics nlp solvers constraints planning tools models inst
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# Formatting is part of the suite: every C++ file must match .clang-format.
+find_program(WBP_CLANG_FORMAT NAMES clang-format clang-format-14)
+if(WBP_CLANG_FORMAT)
+  add_test(NAME format_check COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${WBP_CLANG_FORMAT}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+else()
+  message(STATUS "clang-format not found: the format_check test is not registered")
+endif()
