@@ -2,3 +2,24 @@
 wbp_add_test(test_ik_problem SOURCES test_ik_problem.cc LIBS wbp_planning)
 wbp_add_test(test_ik_spec SOURCES test_ik_spec.cc LIBS wbp_planning)
 wbp_add_test(test_ik_examples SOURCES test_ik_examples.cc LIBS wbp_planning fcl)
+
+# `wbp ik` end to end: exit codes 0 (solved, posture written), 1 (bad input, one error line),
+# 2 (failed solve, report printed).
+set(WBP_IK_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/run_wbp_ik.cmake)
+set(WBP_IK_EXAMPLES ${PROJECT_SOURCE_DIR}/examples/ik)
+add_test(NAME wbp_ik_humanoid_reach COMMAND ${CMAKE_COMMAND} -DWBP=$<TARGET_FILE:wbp>
+  "-DARGS=${WBP_IK_EXAMPLES}/humanoid_reach.yaml;-o;${CMAKE_CURRENT_BINARY_DIR}/reach.json"
+  -DCODE=0 "-DREGEX=solved by ceres.*independent check.*wrote" -P ${WBP_IK_SCRIPT})
+add_test(NAME wbp_ik_arm_sequence COMMAND ${CMAKE_COMMAND} -DWBP=$<TARGET_FILE:wbp>
+  "-DARGS=${WBP_IK_EXAMPLES}/arm_sequence.yaml;--solver;ceres+slsqp"
+  -DCODE=0 "-DREGEX=posture 2 \\(t = 1 s\\): solved" -P ${WBP_IK_SCRIPT})
+add_test(NAME wbp_ik_bad_solver COMMAND ${CMAKE_COMMAND} -DWBP=$<TARGET_FILE:wbp>
+  "-DARGS=${WBP_IK_EXAMPLES}/arm_reach.yaml;--solver;snopt" -DCODE=1
+  "-DREGEX=wbp: error: .*unknown solver" -DSTDERR_LINES=1 -P ${WBP_IK_SCRIPT})
+add_test(NAME wbp_ik_bad_spec COMMAND ${CMAKE_COMMAND} -DWBP=$<TARGET_FILE:wbp>
+  "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/specs/bad_field.yaml" -DCODE=1
+  "-DREGEX=wbp: error: .*bad_field.yaml:4: cost.jionts: unknown field" -DSTDERR_LINES=1
+  -P ${WBP_IK_SCRIPT})
+add_test(NAME wbp_ik_unreachable COMMAND ${CMAKE_COMMAND} -DWBP=$<TARGET_FILE:wbp>
+  "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/specs/unreachable.yaml" -DCODE=2
+  "-DREGEX=FAILED.*tool_far_away .*VIOLATED.*wbp: error: IK failed" -P ${WBP_IK_SCRIPT})
