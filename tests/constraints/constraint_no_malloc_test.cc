@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "constraints/constraint_registry.h"
 #include "constraints/spec_error.h"
 #include "core/kinematics/configuration.h"
@@ -16,6 +19,11 @@ namespace {
 using testing::AddPostures;
 using testing::Humanoid;
 using testing::TestContext;
+
+// Types whose evaluation calls FCL's distance queries: FCL 0.7 allocates its GJK/EPA support
+// shapes on the heap on every query (e.g. `new ccd_box_t`), which wbp cannot prevent. wbp's own
+// part of these types preallocates everything; the exemption is checked to be still needed.
+const std::set<std::string> kTypesCallingFcl = {"collision_avoidance"};
 
 TEST(ConstraintNoMalloc, EvaluationOfEveryTypeDoesNotAllocate) {
 #if !defined(WBP_HAVE_ALLOCATION_COUNTER)
@@ -55,7 +63,11 @@ TEST(ConstraintNoMalloc, EvaluationOfEveryTypeDoesNotAllocate) {
         problem.EvaluateJacobian(x, values);
         allocations = fence.Stop();
       }
-      EXPECT_EQ(allocations, 0) << n << " postures";
+      if (kTypesCallingFcl.count(type)) {
+        EXPECT_GT(allocations, 0) << "exemption no longer needed: remove it";
+      } else {
+        EXPECT_EQ(allocations, 0) << n << " postures";
+      }
       EXPECT_TRUE(g.allFinite());
       EXPECT_TRUE(values.allFinite());
     }
