@@ -1,9 +1,25 @@
 #!/usr/bin/env bash
-# The main job on a bundled model: print the humanoid's model summary and the kinematics of its
-# nominal posture.
+# The main job on a bundled model: print the humanoid's model summary, the kinematics of its
+# nominal posture (abridged), then solve the humanoid reach IK example (feet fixed, right hand on
+# a target, gaze, quasi-static balance, self-collision avoidance) and write the posture.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$root/build}"
 wbp="$build/tools/wbp/wbp"
-"$wbp" model-info "$root/models/humanoid/humanoid.urdf"
-"$wbp" kinematics "$root/models/humanoid/humanoid.urdf" "$root/models/humanoid/nominal_state.json"
+humanoid="$root/models/humanoid/humanoid.urdf"
+"$wbp" model-info "$humanoid"
+echo
+echo "== kinematics of the nominal posture (mass, CoM, momentum; all frames: wbp kinematics) =="
+"$wbp" kinematics "$humanoid" "$root/models/humanoid/nominal_state.json" > "$build/nominal_kinematics.json"
+python3 - "$build/nominal_kinematics.json" <<'PY' 2>/dev/null || head -c 600 "$build/nominal_kinematics.json"
+import json, sys
+k = json.load(open(sys.argv[1]))
+print("mass", k["mass"], "kg; com_world", k["com_world"])
+print("centroidal momentum", k["centroidal_momentum"])
+print(len(k["frames"]), "frames, e.g. l_foot_sole at", k["frames"]["l_foot_sole"]["position_world"])
+PY
+echo "(full output: $build/nominal_kinematics.json)"
+echo
+echo "== inverse kinematics: examples/ik/humanoid_reach.yaml =="
+"$wbp" ik "$root/examples/ik/humanoid_reach.yaml" -o "$build/humanoid_reach_posture.json"
+echo "posture written to $build/humanoid_reach_posture.json"
