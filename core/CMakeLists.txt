@@ -18,6 +18,7 @@ endif()
 add_subdirectory(model)
 add_subdirectory(kinematics)
 add_subdirectory(nlp)
+add_subdirectory(util)
 
 install(TARGETS wbp_core EXPORT wbpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -4,26 +4,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/util/edit_distance.h"
+
 namespace wbp {
-namespace {
-
-// Edit distance, used only to suggest names in error messages.
-int EditDistance(const std::string& a, const std::string& b) {
-  std::vector<int> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
-  for (size_t i = 1; i <= a.size(); ++i) {
-    int diagonal = row[0];
-    row[0] = static_cast<int>(i);
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const int up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1] ? 1 : 0)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
-}  // namespace
 
 std::optional<int> Model::FindFrame(const std::string& frame_name) const {
   for (int i = 0; i < num_frames(); ++i) {

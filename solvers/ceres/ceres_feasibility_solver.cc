@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/nlp/violation_report.h"
+#include "solvers/solve_preparation.h"
 
 namespace wbp {
 namespace {
@@ -298,19 +299,10 @@ SolveResult CeresFeasibilitySolver::Solve(Problem& problem, const Eigen::VectorX
 
   std::string error;
   if (!options_.Validate(&error)) return finish(SolveStatus::kInvalidProblem, error);
-  try {
-    if (!problem.finalized()) problem.Finalize();
-  } catch (const std::exception& e) {
-    return finish(SolveStatus::kInvalidProblem, std::string("Problem::Finalize: ") + e.what());
-  }
-  const int n = problem.num_variables();
+  Eigen::VectorXd x;
+  if (!PrepareProblemForSolve(problem, x0, &x, &error))
+    return finish(SolveStatus::kInvalidProblem, error);
   const int m = problem.num_constraints();
-  Eigen::VectorXd x = x0.size() == 0 ? problem.x_initial() : x0;
-  if (x.size() != n)
-    return finish(
-        SolveStatus::kInvalidProblem,
-        "initial point has size " + std::to_string(x.size()) + ", expected " + std::to_string(n));
-  if (n == 0) return finish(SolveStatus::kInvalidProblem, "the problem has no variables");
   if (!x.allFinite())
     return finish(SolveStatus::kInvalidProblem, "the initial point is not finite");
 

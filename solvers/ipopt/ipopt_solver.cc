@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "core/nlp/violation_report.h"
+#include "solvers/solve_preparation.h"
 
 namespace wbp {
 namespace {
@@ -382,18 +383,9 @@ SolveResult IpoptSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
 
   std::string error;
   if (!options_.Validate(&error)) return finish(SolveStatus::kInvalidProblem, error);
-  try {
-    if (!problem.finalized()) problem.Finalize();
-  } catch (const std::exception& e) {
-    return finish(SolveStatus::kInvalidProblem, std::string("Problem::Finalize: ") + e.what());
-  }
-  const Eigen::VectorXd start_x = x0.size() == 0 ? problem.x_initial() : x0;
-  if (start_x.size() != problem.num_variables())
-    return finish(SolveStatus::kInvalidProblem, "initial point has size " +
-                                                    std::to_string(start_x.size()) + ", expected " +
-                                                    std::to_string(problem.num_variables()));
-  if (problem.num_variables() == 0)
-    return finish(SolveStatus::kInvalidProblem, "the problem has no variables");
+  Eigen::VectorXd start_x;
+  if (!PrepareProblemForSolve(problem, x0, &start_x, &error))
+    return finish(SolveStatus::kInvalidProblem, error);
 
   bool exact_hessian = problem.has_exact_hessian();
   if (options_.hessian == "exact" && !exact_hessian)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/nlp/violation_report.h"
+#include "solvers/solve_preparation.h"
 
 namespace wbp {
 namespace {
@@ -272,17 +273,10 @@ SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
 
   std::string error;
   if (!options_.Validate(&error)) return finish(SolveStatus::kInvalidProblem, error);
-  try {
-    if (!problem.finalized()) problem.Finalize();
-  } catch (const std::exception& e) {
-    return finish(SolveStatus::kInvalidProblem, std::string("Finalize failed: ") + e.what());
-  }
+  Eigen::VectorXd start_point;
+  if (!PrepareProblemForSolve(problem, x0, &start_point, &error))
+    return finish(SolveStatus::kInvalidProblem, error);
   const int n = problem.num_variables(), m = problem.num_constraints();
-  if (n == 0) return finish(SolveStatus::kInvalidProblem, "the problem has no variables");
-  if (x0.size() != 0 && x0.size() != n)
-    return finish(SolveStatus::kInvalidProblem, "x0 has size " + std::to_string(x0.size()) +
-                                                    ", the problem has " + std::to_string(n) +
-                                                    " variables");
 
   SlsqpContext context(problem, options_);
   context.n = n;
@@ -327,7 +321,6 @@ SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
 
   // Bounds (+-inf past infinite_bound) and the start, clamped into them.
   std::vector<double> x_lower(n), x_upper(n), x(n);
-  const Eigen::VectorXd& start_point = x0.size() == n ? x0 : problem.x_initial();
   for (int i = 0; i < n; ++i) {
     x_lower[i] = problem.x_lower()[i] <= -inf ? -HUGE_VAL : problem.x_lower()[i];
     x_upper[i] = problem.x_upper()[i] >= inf ? HUGE_VAL : problem.x_upper()[i];

@@ -149,7 +149,8 @@ TEST(SlsqpSolver, RejectsWrongStartSize) {
   TestProblem test = testing::MakeHs071();
   const SolveResult result = SlsqpSolver().Solve(test.problem, Eigen::VectorXd::Zero(3));
   EXPECT_EQ(result.status, SolveStatus::kInvalidProblem);
-  EXPECT_NE(result.message.find("x0 has size 3"), std::string::npos);
+  EXPECT_NE(result.message.find("initial point has size 3, expected 4"), std::string::npos)
+      << result.message;
 }
 
 TEST(SlsqpSolver, SolvesPendulumSwingUp) {
