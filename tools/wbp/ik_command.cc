@@ -28,7 +28,15 @@ struct IkArguments {
   std::string output_path;
   std::string solver;
   std::vector<std::string> plugins;
+  bool progress = false;
 };
+
+// Prints one line per solver iteration on stderr (iteration, cost, worst violation, time).
+bool PrintProgress(const IterationInfo& info) {
+  std::fprintf(stderr, "  iteration %5d  cost %-13.6g  worst violation %-10.3e  %8.3f s\n",
+               info.iteration, info.cost, info.max_violation, info.elapsed_seconds);
+  return true;
+}
 
 void PrintSolution(std::ostream& out, const IkSolution& s) {
   const SolveResult& r = s.result;
@@ -84,6 +92,7 @@ void Run(const IkArguments& arguments) {
   RegisterBuiltinConstraints(registry);
   for (const std::string& plugin : spec.plugins) registry.LoadPlugin(plugin);
   for (const std::string& plugin : arguments.plugins) registry.LoadPlugin(plugin);
+  if (arguments.progress) spec.solver_options.callback = PrintProgress;
   std::unique_ptr<Solver> solver = MakeSolver(spec.solver_name, spec.solver_options);
 
   const std::vector<IkSolution> solutions = SolveIkSequence(spec, registry, *solver);
@@ -136,6 +145,9 @@ void AddIkCommand(CLI::App& app) {
                       "solver backend (overrides the spec's solver.name)");
   command->add_option("--plugin", arguments->plugins,
                       "constraint plugin library to load (repeatable)");
+  command->add_flag(
+      "--progress", arguments->progress,
+      "print each solver iteration (iteration, cost, worst violation, time) on stderr");
   command->callback([arguments]() { Run(*arguments); });
 }
 
