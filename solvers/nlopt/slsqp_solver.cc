@@ -1,5 +1,6 @@
 #include "solvers/nlopt/slsqp_solver.h"
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -112,6 +113,88 @@ double Violation(SlsqpContext& context, const Eigen::Ref<const Eigen::VectorXd>&
     violation = std::max(violation, error);
   }
   return violation;
+}
+
+/// Feasibility polish: up to `max_steps` minimum-norm Gauss-Newton steps x += d, A d = -r, on
+/// the rows that are off (every equality, every violated inequality towards its bound, every
+/// |q|^2 = 1 row), clamped into the variable bounds; variables with equal bounds stay fixed.
+/// Replaces x and returns true only if the result meets every row within the feasibility
+/// tolerance; `steps` counts the steps taken.
+bool PolishFeasibility(SlsqpContext& context, const std::vector<double>& x_lower,
+                       const std::vector<double>& x_upper, int max_steps, std::vector<double>& x,
+                       int* steps) {
+  const int n = context.n;
+  Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+  const std::vector<int>& cols = context.problem.jacobian_cols();
+  const int num_equalities = static_cast<int>(context.equality_rows.size());
+  const int num_inequalities = static_cast<int>(context.inequality_rows.size());
+  const int num_quaternions = static_cast<int>(context.quaternion_offsets.size());
+  std::vector<int> row_of_equality(num_equalities), row_of_inequality(num_inequalities);
+  for (int step = 0; step < max_steps; ++step) {
+    context.Update(y.data(), true);
+    // Residual rows: equalities, then violated inequalities, then quaternion norms.
+    int rows = 0;
+    for (int k = 0; k < num_equalities; ++k) row_of_equality[k] = rows++;
+    for (int k = 0; k < num_inequalities; ++k) {
+      const double value = context.inequality_signs[k] *
+                           (context.g[context.inequality_rows[k]] - context.inequality_bounds[k]);
+      row_of_inequality[k] = value > 0.0 ? rows++ : -1;
+    }
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(rows + num_quaternions, n);
+    Eigen::VectorXd r(rows + num_quaternions);
+    for (int k = 0; k < num_equalities; ++k)
+      r[k] = context.g[context.equality_rows[k]] - context.equality_values[k];
+    for (int k = 0; k < num_inequalities; ++k)
+      if (row_of_inequality[k] >= 0)
+        r[row_of_inequality[k]] =
+            context.inequality_signs[k] *
+            (context.g[context.inequality_rows[k]] - context.inequality_bounds[k]);
+    for (size_t t = 0; t < cols.size(); ++t) {
+      const double value = context.jacobian[static_cast<Eigen::Index>(t)];
+      if (const int k = context.triplet_equality[t]; k >= 0)
+        A(row_of_equality[k], cols[t]) += value;
+      if (const int k = context.triplet_inequality_lower[t]; k >= 0 && row_of_inequality[k] >= 0)
+        A(row_of_inequality[k], cols[t]) -= value;
+      if (const int k = context.triplet_inequality_upper[t]; k >= 0 && row_of_inequality[k] >= 0)
+        A(row_of_inequality[k], cols[t]) += value;
+    }
+    for (int q = 0; q < num_quaternions; ++q) {
+      const int offset = context.quaternion_offsets[q];
+      r[rows + q] = y.segment<4>(offset).squaredNorm() - 1.0;
+      A.block<1, 4>(rows + q, offset) = 2.0 * y.segment<4>(offset).transpose();
+    }
+    // Minimum-norm step within the bounds: a variable the step would push past a bound moves
+    // onto that bound and leaves the least-squares problem; the others are solved again.
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
+    for (int i = 0; i < n; ++i)
+      if (x_lower[i] == x_upper[i]) A.col(i).setZero();
+    for (int pass = 0; pass <= n; ++pass) {
+      const Eigen::VectorXd free_step = A.completeOrthogonalDecomposition().solve(-r);
+      if (!free_step.allFinite()) return false;
+      bool clamped = false;
+      for (int i = 0; i < n; ++i) {
+        if (A.col(i).isZero(0.0)) continue;
+        const double target = std::min(std::max(y[i] + free_step[i], x_lower[i]), x_upper[i]);
+        if (target == y[i] + free_step[i]) continue;
+        d[i] = target - y[i];
+        r += A.col(i) * d[i];
+        A.col(i).setZero();
+        clamped = true;
+      }
+      if (clamped) continue;
+      for (int i = 0; i < n; ++i)
+        if (!A.col(i).isZero(0.0)) d[i] = free_step[i];
+      break;
+    }
+    y += d;
+    for (int i = 0; i < n; ++i) y[i] = std::min(std::max(y[i], x_lower[i]), x_upper[i]);
+    *steps = step + 1;
+    if (Violation(context, y, nullptr) <= context.options.feasibility_tolerance) {
+      std::copy(y.data(), y.data() + n, x.begin());
+      return true;
+    }
+  }
+  return false;
 }
 
 double Objective(unsigned n, const double* x, double* grad, void* data) {
@@ -254,6 +337,7 @@ bool SlsqpOptions::Validate(std::string* error) const {
     return fail("xtol_relative must be finite and >= 0");
   if (!(infinite_bound > 0.0)) return fail("infinite_bound must be positive");
   if (max_evaluations < 0) return fail("max_evaluations must be >= 0 (0: no limit)");
+  if (polish_steps < 0) return fail("polish_steps must be >= 0 (0: no polish)");
   return true;
 }
 
@@ -336,6 +420,8 @@ SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
   double cost = 0.0;
   nlopt::result nlopt_result = nlopt::FAILURE;
   std::string nlopt_message;
+  int polish_steps = 0;
+  bool polished = false;
   try {
     nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n));
     opt.set_lower_bounds(x_lower);
@@ -372,6 +458,22 @@ SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
   } catch (const std::exception& e) {
     return finish(SolveStatus::kInvalidProblem, std::string("NLopt set-up failed: ") + e.what());
   }
+  // NLopt 2.7's ftol/xtol tests ignore feasibility: SLSQP may stop where the cost stalls
+  // while rows are still off by 1e-6..1e-4. Polish such a stop onto the constraints.
+  const bool stalled = nlopt_result == nlopt::FTOL_REACHED || nlopt_result == nlopt::XTOL_REACHED ||
+                       nlopt_result == nlopt::ROUNDOFF_LIMITED;
+  bool finite = true;
+  for (double value : x) finite = finite && std::isfinite(value);
+  if (stalled && finite && options_.polish_steps > 0 && context.stop == StopReason::kNone &&
+      Violation(context, Eigen::Map<const Eigen::VectorXd>(x.data(), n), nullptr) >
+          options_.feasibility_tolerance) {
+    try {
+      polished =
+          PolishFeasibility(context, x_lower, x_upper, options_.polish_steps, x, &polish_steps);
+    } catch (const std::exception&) {
+      polished = false;  // x is untouched; the stop is reported as it is
+    }
+  }
 
   result.iterations = context.iterations;
   result.function_evaluations = context.evaluations;
@@ -399,8 +501,12 @@ SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
     if (!quaternion_note.empty()) return text + quaternion_note;
     return text + MakeViolationReport(problem, result.x, options_.feasibility_tolerance).Summary();
   };
-  const std::string counts = " after " + std::to_string(result.iterations) + " iterations (" +
-                             std::to_string(result.function_evaluations) + " evaluations)";
+  const std::string counts =
+      " after " + std::to_string(result.iterations) + " iterations (" +
+      std::to_string(result.function_evaluations) + " evaluations" +
+      (polished ? ", then " + std::to_string(polish_steps) + " feasibility polish steps"
+                : std::string()) +
+      ")";
 
   switch (nlopt_result) {
     case nlopt::FORCED_STOP:

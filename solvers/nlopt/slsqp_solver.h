@@ -17,10 +17,13 @@
 /// iteration, max_iterations stops the solve (kIterationLimit) before iteration
 /// max_iterations + 1 starts, and SolveResult::function_evaluations counts every objective
 /// evaluation (bounded by SlsqpOptions::max_evaluations, NLopt's maxeval).
-/// Status: converged and feasible -> kSolved; converged (or stopped by NLopt's failure /
-/// round-off) with violation > feasibility_tolerance -> kInfeasible, naming the worst rows;
-/// max_iterations or maxeval -> kIterationLimit; maxtime -> kTimeLimit; callback false ->
-/// kCancelled; a NaN or infinite value or derivative -> kNumericalError naming the term, row and
+/// Feasibility polish: NLopt 2.7's ftol/xtol stop ignores feasibility; a converged stop at an
+/// infeasible point gets up to SlsqpOptions::polish_steps minimum-norm Gauss-Newton steps on
+/// the violated rows (within the bounds), kept only if they end feasible (docs/nlp.md).
+/// Status: converged (after a polish, if needed) and feasible -> kSolved; converged (or stopped by
+/// NLopt's failure / round-off) with violation > feasibility_tolerance -> kInfeasible, naming the
+/// worst rows; max_iterations or maxeval -> kIterationLimit; maxtime -> kTimeLimit; callback false
+/// -> kCancelled; a NaN or infinite value or derivative -> kNumericalError naming the term, row and
 /// variable.
 
 #include <string>
@@ -38,6 +41,12 @@ struct SlsqpOptions : CommonSolverOptions {
   double xtol_relative = 0.0;
   /// NLopt's maxeval: limit on objective evaluations, line-search trials included (0: none).
   int max_evaluations = 0;
+  /// NLopt 2.7 stops by ftol/xtol (or round-off) without looking at feasibility. After such a
+  /// stop at a point that violates a row by more than feasibility_tolerance, up to this many
+  /// minimum-norm Gauss-Newton steps on the violated rows (equalities, violated inequalities,
+  /// |q|^2 = 1) move the point onto the constraints; it is kept only if it ends feasible
+  /// (0: no polish).
+  int polish_steps = 5;
   /// Bounds with |value| >= this are treated as infinite.
   double infinite_bound = 1e19;
 

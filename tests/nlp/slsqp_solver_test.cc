@@ -20,6 +20,10 @@ TEST(SlsqpOptions, Validate) {
   EXPECT_FALSE(options.Validate(&error));
   EXPECT_NE(error.find("xtol_relative"), std::string::npos);
   options = SlsqpOptions();
+  options.polish_steps = -1;
+  EXPECT_FALSE(options.Validate(&error));
+  EXPECT_NE(error.find("polish_steps"), std::string::npos);
+  options = SlsqpOptions();
   options.max_iterations = 0;
   EXPECT_FALSE(options.Validate(&error));
   EXPECT_NE(error.find("max_iterations"), std::string::npos);
@@ -70,6 +74,26 @@ TEST(SlsqpSolver, ReportsInfeasibleWithRowNames) {
   EXPECT_TRUE(result.message.find("disk[0]") != std::string::npos ||
               result.message.find("half_plane[0]") != std::string::npos)
       << result.message;
+}
+
+// A coarse cost tolerance makes NLopt's SLSQP stop (FTOL_REACHED) before the point is feasible:
+// without polish that is reported infeasible, with it the point is moved onto the constraints.
+TEST(SlsqpSolver, PolishesAnInfeasibleStop) {
+  SlsqpOptions options;
+  options.optimality_tolerance = 0.5;
+  options.polish_steps = 0;
+  TestProblem unpolished = testing::MakeHs071();
+  const SolveResult stalled = SlsqpSolver(options).Solve(unpolished.problem);
+  ASSERT_EQ(stalled.status, SolveStatus::kInfeasible) << stalled.message;
+  EXPECT_NE(stalled.message.find("FTOL_REACHED"), std::string::npos) << stalled.message;
+  options.polish_steps = 5;
+  TestProblem polished = testing::MakeHs071();
+  const SolveResult result = SlsqpSolver(options).Solve(polished.problem);
+  ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
+  EXPECT_LE(polished.problem.MaxViolation(result.x), options.feasibility_tolerance);
+  EXPECT_NE(result.message.find("feasibility polish"), std::string::npos) << result.message;
+  // The polish is a small correction: the cost stays near the stalled one.
+  EXPECT_NEAR(result.cost, stalled.cost, 0.1 * std::abs(stalled.cost) + stalled.max_violation);
 }
 
 TEST(SlsqpSolver, ReportsIterationLimit) {
