@@ -14,6 +14,7 @@
 #include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
 #include "core/nlp/derivative_checker.h"
+#include "tests/common/direct_fcl_shape.h"
 
 namespace wbp {
 namespace {
@@ -77,21 +78,6 @@ std::vector<CollisionGeometry> Floor() {
   return {floor};
 }
 
-std::shared_ptr<fcl::CollisionGeometryd> DirectFclShape(const CollisionGeometry& g) {
-  switch (g.type) {
-    case CollisionGeometry::Type::kBox:
-      return std::make_shared<fcl::Boxd>(g.box_size);
-    case CollisionGeometry::Type::kSphere:
-      return std::make_shared<fcl::Sphered>(g.radius);
-    case CollisionGeometry::Type::kCylinder:
-      return std::make_shared<fcl::Cylinderd>(g.radius, g.length);
-    case CollisionGeometry::Type::kCapsule:
-      return std::make_shared<fcl::Capsuled>(g.radius, g.length);
-    default:
-      return nullptr;
-  }
-}
-
 // Signed distance of the shapes on bodies a and b (b = -1: the floor), from FCL directly.
 double DirectDistance(const Model& model, const KinematicsData& data, int body_a, int body_b) {
   const CollisionGeometry& ga = model.bodies[body_a].collisions[0];
@@ -104,13 +90,14 @@ double DirectDistance(const Model& model, const KinematicsData& data, int body_a
   // Separated: FCL's distance at GJK tolerance 1e-10; overlapping: FCL's collision depth.
   fcl::DistanceRequestd request(true, false, 0.0, 0.0, 1e-10);
   fcl::DistanceResultd result;
-  fcl::distance(DirectFclShape(ga).get(), T_a, DirectFclShape(gb).get(), T_b, request, result);
+  fcl::distance(testing::DirectFclShape(ga).get(), T_a, testing::DirectFclShape(gb).get(), T_b,
+                request, result);
   if (result.min_distance > 0.0) return result.min_distance;
   fcl::CollisionRequestd collision_request(1, true);
   collision_request.gjk_tolerance = 1e-12;
   fcl::CollisionResultd collision;
-  fcl::collide(DirectFclShape(ga).get(), T_a, DirectFclShape(gb).get(), T_b, collision_request,
-               collision);
+  fcl::collide(testing::DirectFclShape(ga).get(), T_a, testing::DirectFclShape(gb).get(), T_b,
+               collision_request, collision);
   return collision.numContacts() ? -collision.getContact(0).penetration_depth : 0.0;
 }
 

@@ -11,26 +11,12 @@
 #include "planning/ik_check.h"
 #include "planning/ik_sequence.h"
 #include "planning/ik_spec.h"
+#include "tests/common/direct_fcl_shape.h"
 
 namespace wbp {
 namespace {
 
 constexpr double kTolerance = 1e-5;
-
-std::shared_ptr<fcl::CollisionGeometryd> FclShape(const CollisionGeometry& g) {
-  switch (g.type) {
-    case CollisionGeometry::Type::kBox:
-      return std::make_shared<fcl::Boxd>(g.box_size);
-    case CollisionGeometry::Type::kSphere:
-      return std::make_shared<fcl::Sphered>(g.radius);
-    case CollisionGeometry::Type::kCylinder:
-      return std::make_shared<fcl::Cylinderd>(g.radius, g.length);
-    case CollisionGeometry::Type::kCapsule:
-      return std::make_shared<fcl::Capsuled>(g.radius, g.length);
-    default:
-      return nullptr;
-  }
-}
 
 // Smallest FCL distance over robot-robot shape pairs on bodies that are not parent and child
 // (the examples exclude nothing else), and from each robot shape to `environment`.
@@ -49,13 +35,13 @@ double SmallestDistance(const Model& model, const Eigen::VectorXd& q,
     for (const CollisionGeometry& g : model.bodies[b].collisions) {
       fcl::Transform3d X;
       X.matrix() = (data.X_WB[b] * g.X_BG).matrix();
-      robot.push_back({FclShape(g), X, b, g.name});
+      robot.push_back({testing::DirectFclShape(g), X, b, g.name});
     }
   }
   for (const CollisionGeometry& g : environment) {
     fcl::Transform3d X;
     X.matrix() = g.X_BG.matrix();
-    world.push_back({FclShape(g), X, -1, g.name});
+    world.push_back({testing::DirectFclShape(g), X, -1, g.name});
   }
   auto nearest_geometry_ancestor = [&](int b) {
     for (int a = model.bodies[b].parent; a >= 0; a = model.bodies[a].parent) {
