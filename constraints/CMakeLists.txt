@@ -13,6 +13,7 @@ target_sources(wbp_constraints PRIVATE
   tangent_jacobian_map.cc
   posture_constraint.cc
   two_posture_constraint.cc
+  time_span.cc
   spec_reader.cc
   constraint_registry.cc
   builtin_constraints.cc

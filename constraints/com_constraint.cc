@@ -5,9 +5,9 @@
 
 namespace wbp {
 
-ComConstraint::ComConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
+ComConstraint::ComConstraint(std::string name, std::shared_ptr<const Model> model_ptr,
                              const Eigen::Vector3d& lower, const Eigen::Vector3d& upper)
-    : PostureConstraint(std::move(name), std::move(kinematics), 3) {
+    : PostureConstraint(std::move(name), std::move(model_ptr), 3) {
   SetRowBounds(lower, upper);
   SetRowNames({this->name() + ".p_WCm[x]", this->name() + ".p_WCm[y]", this->name() + ".p_WCm[z]"});
 }
@@ -28,16 +28,15 @@ name: com_box
 lower: [-0.1, -0.1, 0.7]
 upper: [0.1, 0.1, null]
 )";
-  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const KnotSet& knots,
                     Problem& problem) {
     SpecReader reader(node, context);
     const RowBounds bounds = reader.OptionalBounds("lower", "upper", 3);
     reader.CheckNoUnknownFields();
-    AddForEachPosture(reader.entry_name(), postures, problem,
-                      [&](const std::string& name, std::shared_ptr<PostureKinematics> k) {
-                        return std::make_shared<ComConstraint>(name, k, bounds.lower.head<3>(),
-                                                               bounds.upper.head<3>());
-                      });
+    AddForEachPosture(reader.entry_name(), knots, problem, [&](const std::string& name) {
+      return std::make_shared<ComConstraint>(name, context.model, bounds.lower.head<3>(),
+                                             bounds.upper.head<3>());
+    });
   };
   return type;
 }

@@ -15,8 +15,8 @@ namespace wbp {
 /// Jacobian J_com from the shared kinematics.
 class ComConstraint : public PostureConstraint {
  public:
-  ComConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
-                const Eigen::Vector3d& lower, const Eigen::Vector3d& upper);
+  ComConstraint(std::string name, std::shared_ptr<const Model> model, const Eigen::Vector3d& lower,
+                const Eigen::Vector3d& upper);
 
  protected:
   void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,

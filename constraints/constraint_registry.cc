@@ -9,12 +9,10 @@
 
 #include "constraints/spec_error.h"
 #include "constraints/spec_reader.h"
+#include "constraints/time_span.h"
 
 namespace wbp {
 namespace {
-
-// Time tolerance (s) when selecting the postures of a `time: [t0, t1]` span.
-constexpr double kTimeTolerance = 1e-9;
 
 std::string KnownTypes(const ConstraintRegistry& registry) {
   std::string list;
@@ -22,46 +20,20 @@ std::string KnownTypes(const ConstraintRegistry& registry) {
   return list.empty() ? "(none registered)" : list;
 }
 
-// The postures in the entry's optional span (`knots: [first, last]` or `time: [t0, t1]`).
-PostureSet FilterPostures(const SpecReader& reader, const PostureSet& postures) {
-  const YAML::Node knots = reader.node()["knots"];
-  const YAML::Node time = reader.node()["time"];
-  const bool has_knots = knots.IsDefined() && !knots.IsNull();
-  const bool has_time = time.IsDefined() && !time.IsNull();
-  if (has_knots && has_time) {
-    throw reader.Error(time, "time", "give either 'knots' or 'time', not both");
-  }
-  if (!has_knots && !has_time) return postures;
-  const std::string field = has_knots ? "knots" : "time";
-  const YAML::Node span = has_knots ? knots : time;
-  if (!span.IsSequence() || span.size() != 2) {
-    throw reader.Error(span, field,
-                       has_knots ? "expected [first, last] knot indices (inclusive)"
-                                 : "expected [t0, t1] in seconds (inclusive)");
-  }
-  const double first = reader.ReadDouble(span[0], field + "[0]");
-  const double last = reader.ReadDouble(span[1], field + "[1]");
-  if (has_knots && (first != std::floor(first) || last != std::floor(last))) {
-    throw reader.Error(span, field, "knot indices must be integers");
-  }
-  if (first > last) throw reader.Error(span, field, "first must not exceed last");
-  PostureSet selected;
-  for (int i = 0; i < postures.size(); ++i) {
-    const double key =
-        has_knots ? (i < static_cast<int>(postures.knots.size()) ? postures.knots[i] : i)
-                  : (i < static_cast<int>(postures.times.size()) ? postures.times[i] : 0.0);
-    const double tolerance = has_knots ? 0.0 : kTimeTolerance;
-    if (key < first - tolerance || key > last + tolerance) continue;
-    selected.q_blocks.push_back(postures.q_blocks[i]);
-    selected.kinematics.push_back(postures.kinematics[i]);
-    if (i < static_cast<int>(postures.times.size())) selected.times.push_back(postures.times[i]);
-    selected.knots.push_back(i < static_cast<int>(postures.knots.size()) ? postures.knots[i] : i);
-  }
+// The knots in the entry's optional span (`knots: [first, last]` or `time: [t0, t1]`).
+KnotSet FilterKnots(const SpecReader& reader, const KnotSet& knots) {
+  const TimeSpan span = ReadTimeSpan(reader);
+  if (span.kind == TimeSpan::Kind::kAll) return knots;
+  KnotSet selected;
+  selected.all_times = knots.all_times;
+  for (const Knot& knot : knots.knots)
+    if (span.Includes(knot.index, knot.time)) selected.knots.push_back(knot);
   if (selected.size() == 0) {
+    const std::string field = span.kind == TimeSpan::Kind::kKnots ? "knots" : "time";
     std::ostringstream message;
-    message << "no posture in the span [" << first << ", " << last << "] (the problem has "
-            << postures.size() << " posture(s))";
-    throw reader.Error(span, field, message.str());
+    message << "no posture in the span [" << span.first << ", " << span.last
+            << "] (the problem has " << knots.size() << " posture(s))";
+    throw reader.Error(reader.node()[field], field, message.str());
   }
   return selected;
 }
@@ -101,7 +73,7 @@ std::vector<std::string> ConstraintRegistry::type_names() const {
 }
 
 void ConstraintRegistry::Build(const YAML::Node& node, const SpecContext& context,
-                               const PostureSet& postures, Problem& problem) const {
+                               const KnotSet& knots, Problem& problem) const {
   const SpecReader reader(node, context);
   const YAML::Node type = node["type"];
   if (!type.IsDefined() || type.IsNull()) {
@@ -117,12 +89,7 @@ void ConstraintRegistry::Build(const YAML::Node& node, const SpecContext& contex
   if (name.IsDefined() && !name.IsNull() && (!name.IsScalar() || name.Scalar().empty())) {
     throw reader.Error(name, "name", "expected a non-empty string");
   }
-  if (static_cast<int>(postures.kinematics.size()) != postures.size()) {
-    throw std::invalid_argument(context.file + ": PostureSet has " +
-                                std::to_string(postures.size()) + " q blocks but " +
-                                std::to_string(postures.kinematics.size()) + " kinematics");
-  }
-  const PostureSet selected = FilterPostures(reader, postures);
+  const KnotSet selected = FilterKnots(reader, knots);
   try {
     Get(type.Scalar()).factory(node, context, selected, problem);
   } catch (const SpecError&) {
@@ -131,6 +98,40 @@ void ConstraintRegistry::Build(const YAML::Node& node, const SpecContext& contex
     // Errors from constructors or the problem (e.g. a duplicate block name) still name the entry.
     throw reader.Error(node, reader.entry_name(), e.what());
   }
+}
+
+std::optional<BlockId> Knot::Find(const std::string& role) const {
+  const auto it = blocks.find(role);
+  if (it == blocks.end()) return std::nullopt;
+  return it->second;
+}
+
+BlockId Knot::Get(const std::string& role) const {
+  const auto it = blocks.find(role);
+  if (it != blocks.end()) return it->second;
+  std::string roles;
+  for (const auto& [name, id] : blocks) roles += (roles.empty() ? "" : ", ") + name;
+  throw std::invalid_argument("knot " + std::to_string(index) + " has no '" + role +
+                              "' block (it has: " + (roles.empty() ? "none" : roles) + ")");
+}
+
+KnotSet KnotSet::Postures(const std::vector<BlockId>& q_blocks, const std::vector<double>& times) {
+  KnotSet set;
+  for (size_t i = 0; i < q_blocks.size(); ++i) {
+    Knot knot;
+    knot.index = static_cast<int>(i);
+    knot.time = i < times.size() ? times[i] : 0.0;
+    knot.blocks["q"] = q_blocks[i];
+    set.knots.push_back(knot);
+    set.all_times.push_back(knot.time);
+  }
+  return set;
+}
+
+std::string PluginAbi::ToString() const {
+  return "interface " + std::to_string(interface_version) + ", GCC C++ ABI " +
+         std::to_string(gxx_abi_version) + ", libstdc++ CXX11 string ABI " +
+         std::to_string(cxx11_string_abi);
 }
 
 void ConstraintRegistry::LoadPlugin(const std::string& library_path) {
@@ -146,6 +147,23 @@ void ConstraintRegistry::LoadPlugin(const std::string& library_path) {
     const char* error = dlerror();
     throw std::runtime_error("constraint plugin '" + library_path +
                              "': cannot load: " + (error ? error : "unknown dlopen error"));
+  }
+  dlerror();
+  const void* abi_symbol = dlsym(handle, kPluginAbiSymbol);
+  const PluginAbi expected = PluginAbi::Current();
+  if (!abi_symbol) {
+    throw std::runtime_error("constraint plugin '" + library_path + "': exports no '" +
+                             kPluginAbiSymbol + "' record (put WBP_DEFINE_PLUGIN_ABI(); in its " +
+                             "source and rebuild it against this wbp: " + expected.ToString() +
+                             ")");
+  }
+  const PluginAbi found = *static_cast<const PluginAbi*>(abi_symbol);
+  if (found.interface_version != expected.interface_version ||
+      found.gxx_abi_version != expected.gxx_abi_version ||
+      found.cxx11_string_abi != expected.cxx11_string_abi) {
+    throw std::runtime_error("constraint plugin '" + library_path + "': built for " +
+                             found.ToString() + ", this wbp has " + expected.ToString() +
+                             "; rebuild the plugin against this wbp");
   }
   dlerror();
   void* symbol = dlsym(handle, kPluginRegistrationSymbol);

@@ -8,10 +8,10 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "constraints/posture_kinematics.h"
 #include "core/model/model.h"
 #include "core/nlp/problem.h"
 
@@ -25,26 +25,46 @@ struct SpecContext {
   std::string directory = ".";  ///< Folder of the spec file (relative paths start here).
 };
 
-/// The postures (decision q blocks) of a problem that a spec entry may constrain: one for an
-/// IK problem, one per knot for a trajectory; `times` in seconds. The registry filters them by
-/// the entry's optional time span (`knots: [first, last]` or `time: [t0, t1]`) before calling
-/// the factory. Blocks that a sequence of solves has already fixed stay listed (with lower ==
-/// upper), so multi-posture constraints can refer to them.
-struct PostureSet {
-  std::vector<BlockId> q_blocks;
-  std::vector<std::shared_ptr<PostureKinematics>> kinematics;
-  std::vector<double> times;
-  std::vector<int> knots;  ///< Knot index of each entry (after filtering).
-  int size() const { return static_cast<int>(q_blocks.size()); }
+/// One knot (sample) of a problem as a spec entry sees it: its index, its time (s) and its
+/// variable blocks by role. Every knot has a "q" block (the posture, size nq, with its
+/// PostureKinematics shared computation bound to it); trajectory problems add the others
+/// (docs/constraints.md lists the roles, e.g. "v", "h", "com", "com_velocity",
+/// "angular_momentum", "contact/<name>/force"). Blocks that a sequence of solves has already
+/// fixed stay listed (with lower == upper), so multi-knot constraints can refer to them.
+struct Knot {
+  int index = 0;
+  double time = 0.0;
+  std::map<std::string, BlockId> blocks;
+
+  /// The block with this role, if the knot has one.
+  std::optional<BlockId> Find(const std::string& role) const;
+  /// @throws std::invalid_argument naming the role and the knot if absent.
+  BlockId Get(const std::string& role) const;
+  BlockId q() const { return Get("q"); }
+};
+
+/// The knots a spec entry may constrain: the registry filters the problem's knots by the
+/// entry's optional time span (`knots: [first, last]` or `time: [t0, t1]`) before calling the
+/// factory. `all_times` holds the time of every knot of the problem (unfiltered), in order.
+struct KnotSet {
+  std::vector<Knot> knots;
+  std::vector<double> all_times;
+
+  int size() const { return static_cast<int>(knots.size()); }
+  const Knot& operator[](int i) const { return knots[i]; }
+  /// A set of posture knots: knot i has block "q" = q_blocks[i] and time times[i] (or 0).
+  static KnotSet Postures(const std::vector<BlockId>& q_blocks,
+                          const std::vector<double>& times = {});
 };
 
 /// Builds one constraint type from its YAML node: reads the fields (throwing SpecError naming
 /// file, line and field for anything missing, mistyped or unknown, e.g. a frame the model does
 /// not have), then adds its constraint blocks (and any auxiliary variable blocks) to `problem`,
-/// bound to the postures' q blocks. Each block's name starts with the entry's `name` field
-/// (default: the type name) so reports can name it.
+/// bound to the knots' blocks (Problem::AddConstraint binds each term's shared inputs, such as
+/// the posture kinematics of a q block). Each block's name starts with the entry's `name`
+/// field (default: the type name) so reports can name it.
 using ConstraintFactory = std::function<void(const YAML::Node& node, const SpecContext& context,
-                                             const PostureSet& postures, Problem& problem)>;
+                                             const KnotSet& knots, Problem& problem)>;
 
 /// One registered type: its factory, a one-line summary, and an example YAML entry valid for
 /// the bundled humanoid (models/humanoid/humanoid.urdf), used by the documentation and by the
@@ -66,15 +86,18 @@ class ConstraintRegistry {
   const ConstraintType& Get(const std::string& type_name) const;
   std::vector<std::string> type_names() const;
 
-  /// Adds the constraint described by `node` (a map with a `type` field) for the postures in
-  /// its time span. @throws SpecError (unknown type, listing the known ones; bad fields).
-  void Build(const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+  /// Adds the constraint described by `node` (a map with a `type` field) for the knots in its
+  /// time span. @throws SpecError (unknown type, listing the known ones; bad fields).
+  void Build(const YAML::Node& node, const SpecContext& context, const KnotSet& knots,
              Problem& problem) const;
 
-  /// dlopen()s a shared library and calls its exported
+  /// dlopen()s a shared library, checks that it was built against this plugin interface and
+  /// C++ ABI (its exported `wbp_plugin_abi` must equal PluginAbi::Current(), see
+  /// WBP_DEFINE_PLUGIN_ABI), then calls its exported
   /// `extern "C" void wbp_register_constraints(wbp::ConstraintRegistry&)`. A loaded library
   /// stays loaded for the life of the process (constraints it made may outlive the registry).
-  /// @throws std::runtime_error naming the file (missing, not loadable, symbol absent).
+  /// @throws std::runtime_error naming the file (missing, not loadable, no ABI record or a
+  /// different one, naming both versions; registration symbol absent).
   void LoadPlugin(const std::string& library_path);
 
  private:
@@ -88,4 +111,37 @@ void RegisterBuiltinConstraints(ConstraintRegistry& registry);
 using RegisterConstraintsFunction = void (*)(ConstraintRegistry&);
 constexpr const char* kPluginRegistrationSymbol = "wbp_register_constraints";
 
+/// The version of the plugin interface (ConstraintFactory, KnotSet, Problem, the term base
+/// classes). Raised whenever a change breaks plugins built against an earlier one.
+constexpr int kPluginInterfaceVersion = 2;
+
+/// What a plugin was compiled against: the plugin interface and the compiler's C++ ABI
+/// (std::string, std::map, std::function and YAML::Node cross the boundary).
+struct PluginAbi {
+  int interface_version = 0;
+  int gxx_abi_version = 0;    ///< __GXX_ABI_VERSION (0 if not GCC-compatible)
+  int cxx11_string_abi = -1;  ///< _GLIBCXX_USE_CXX11_ABI (-1 if not libstdc++)
+  /// The values of the code that includes this header (inline: evaluated in the plugin when
+  /// the plugin calls it, through WBP_DEFINE_PLUGIN_ABI).
+  static constexpr PluginAbi Current() {
+    PluginAbi abi{kPluginInterfaceVersion, 0, -1};
+#if defined(__GXX_ABI_VERSION)
+    abi.gxx_abi_version = __GXX_ABI_VERSION;
+#endif
+#if defined(_GLIBCXX_USE_CXX11_ABI)
+    abi.cxx11_string_abi = _GLIBCXX_USE_CXX11_ABI;
+#endif
+    return abi;
+  }
+  /// "interface 2, GCC C++ ABI 1017, libstdc++ CXX11 string ABI 1".
+  std::string ToString() const;
+};
+constexpr const char* kPluginAbiSymbol = "wbp_plugin_abi";
+
 }  // namespace wbp
+
+/// Put once in a plugin's source file (outside any namespace): exports the ABI record that
+/// ConstraintRegistry::LoadPlugin checks before calling the registration function.
+#define WBP_DEFINE_PLUGIN_ABI()                                                             \
+  extern "C" __attribute__((visibility("default"))) const ::wbp::PluginAbi wbp_plugin_abi = \
+      ::wbp::PluginAbi::Current()

@@ -7,11 +7,10 @@
 namespace wbp {
 
 FixedOrientationConstraint::FixedOrientationConstraint(std::string name,
-                                                       std::shared_ptr<const PostureKinematics> a,
-                                                       std::shared_ptr<const PostureKinematics> b,
+                                                       std::shared_ptr<const Model> model_ptr,
                                                        int frame)
-    : TwoPostureConstraint(name, a, b, 3, CheckedFrameDependencies(a, name, {frame}),
-                           CheckedFrameDependencies(b, name, {frame})),
+    : TwoPostureConstraint(name, model_ptr, 3, CheckedFrameDependencies(model_ptr, name, {frame}),
+                           CheckedFrameDependencies(model_ptr, name, {frame})),
       frame_(frame) {
   SetRowNames({this->name() + ".dR[x]", this->name() + ".dR[y]", this->name() + ".dR[z]"});
   J_F_ = Matrix6Xd::Zero(6, model().nv);
@@ -42,16 +41,14 @@ ConstraintType FixedOrientationConstraintType() {
 name: left_foot_stance_orientation
 frame: l_foot_sole
 )";
-  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const KnotSet& knots,
                     Problem& problem) {
     SpecReader reader(node, context);
     const int frame = reader.RequiredFrame("frame");
     reader.CheckNoUnknownFields();
-    AddForEachLaterPosture(reader, postures, problem,
-                           [&](const std::string& name, std::shared_ptr<PostureKinematics> a,
-                               std::shared_ptr<PostureKinematics> b) {
-                             return std::make_shared<FixedOrientationConstraint>(name, a, b, frame);
-                           });
+    AddForEachLaterPosture(reader, knots, problem, [&](const std::string& name) {
+      return std::make_shared<FixedOrientationConstraint>(name, context.model, frame);
+    });
   };
   return type;
 }

@@ -19,8 +19,7 @@ namespace wbp {
 /// dg = (trace(M) I - M) u / 2.
 class FixedOrientationConstraint : public TwoPostureConstraint {
  public:
-  FixedOrientationConstraint(std::string name, std::shared_ptr<const PostureKinematics> a,
-                             std::shared_ptr<const PostureKinematics> b, int frame);
+  FixedOrientationConstraint(std::string name, std::shared_ptr<const Model> model, int frame);
 
  protected:
   void EvaluateTangent(const PostureKinematics& a, const PostureKinematics& b,

@@ -7,11 +7,10 @@
 namespace wbp {
 
 FixedPositionConstraint::FixedPositionConstraint(std::string name,
-                                                 std::shared_ptr<const PostureKinematics> a,
-                                                 std::shared_ptr<const PostureKinematics> b,
-                                                 int frame, const Eigen::Vector3d& p_FP)
-    : TwoPostureConstraint(name, a, b, 3, CheckedFrameDependencies(a, name, {frame}),
-                           CheckedFrameDependencies(b, name, {frame})),
+                                                 std::shared_ptr<const Model> model_ptr, int frame,
+                                                 const Eigen::Vector3d& p_FP)
+    : TwoPostureConstraint(name, model_ptr, 3, CheckedFrameDependencies(model_ptr, name, {frame}),
+                           CheckedFrameDependencies(model_ptr, name, {frame})),
       frame_(frame),
       p_FP_(p_FP) {
   SetRowNames({this->name() + ".dp_W[x]", this->name() + ".dp_W[y]", this->name() + ".dp_W[z]"});
@@ -39,18 +38,15 @@ name: left_foot_stance
 frame: l_foot_sole
 point: [0, 0, 0]
 )";
-  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const KnotSet& knots,
                     Problem& problem) {
     SpecReader reader(node, context);
     const int frame = reader.RequiredFrame("frame");
     const Eigen::Vector3d point = reader.OptionalVector3("point", Eigen::Vector3d::Zero());
     reader.CheckNoUnknownFields();
-    AddForEachLaterPosture(reader, postures, problem,
-                           [&](const std::string& name, std::shared_ptr<PostureKinematics> a,
-                               std::shared_ptr<PostureKinematics> b) {
-                             return std::make_shared<FixedPositionConstraint>(name, a, b, frame,
-                                                                              point);
-                           });
+    AddForEachLaterPosture(reader, knots, problem, [&](const std::string& name) {
+      return std::make_shared<FixedPositionConstraint>(name, context.model, frame, point);
+    });
   };
   return type;
 }

@@ -15,8 +15,7 @@ namespace wbp {
 /// g = p_WP(q_b) - p_WP(q_a) = 0 (3 rows "<name>.dp_W[x]"); J_a = -J_WP(q_a), J_b = J_WP(q_b).
 class FixedPositionConstraint : public TwoPostureConstraint {
  public:
-  FixedPositionConstraint(std::string name, std::shared_ptr<const PostureKinematics> a,
-                          std::shared_ptr<const PostureKinematics> b, int frame,
+  FixedPositionConstraint(std::string name, std::shared_ptr<const Model> model, int frame,
                           const Eigen::Vector3d& p_FP);
 
  protected:

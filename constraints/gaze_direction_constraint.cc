@@ -9,10 +9,12 @@
 
 namespace wbp {
 
-GazeDirectionConstraint::GazeDirectionConstraint(
-    std::string name, std::shared_ptr<const PostureKinematics> kinematics, int frame,
-    const Eigen::Vector3d& axis_F, const Eigen::Vector3d& target_direction_W, double half_angle)
-    : PostureConstraint(name, kinematics, 1, CheckedFrameDependencies(kinematics, name, {frame})),
+GazeDirectionConstraint::GazeDirectionConstraint(std::string name,
+                                                 std::shared_ptr<const Model> model_ptr, int frame,
+                                                 const Eigen::Vector3d& axis_F,
+                                                 const Eigen::Vector3d& target_direction_W,
+                                                 double half_angle)
+    : PostureConstraint(name, model_ptr, 1, CheckedFrameDependencies(model_ptr, name, {frame})),
       frame_(frame),
       axis_F_(axis_F),
       direction_W_(target_direction_W) {
@@ -52,7 +54,7 @@ axis: [0, 0, 1]
 target_direction: [1, 0, -1]
 half_angle_deg: 20
 )";
-  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const KnotSet& knots,
                     Problem& problem) {
     SpecReader reader(node, context);
     const int frame = reader.RequiredFrame("frame");
@@ -60,11 +62,10 @@ half_angle_deg: 20
     const Eigen::Vector3d direction = reader.RequiredDirection("target_direction");
     const double half_angle = reader.RequiredAngleDeg("half_angle_deg", 0.0, 180.0);
     reader.CheckNoUnknownFields();
-    AddForEachPosture(reader.entry_name(), postures, problem,
-                      [&](const std::string& name, std::shared_ptr<PostureKinematics> k) {
-                        return std::make_shared<GazeDirectionConstraint>(name, k, frame, axis,
-                                                                         direction, half_angle);
-                      });
+    AddForEachPosture(reader.entry_name(), knots, problem, [&](const std::string& name) {
+      return std::make_shared<GazeDirectionConstraint>(name, context.model, frame, axis, direction,
+                                                       half_angle);
+    });
   };
   return type;
 }

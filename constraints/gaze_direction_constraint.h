@@ -16,9 +16,9 @@ namespace wbp {
 /// Derivative: dg = ((a_W x d_W) . J_wWF) v, J_wWF the world angular rows of F's Jacobian.
 class GazeDirectionConstraint : public PostureConstraint {
  public:
-  GazeDirectionConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
-                          int frame, const Eigen::Vector3d& axis_F,
-                          const Eigen::Vector3d& target_direction_W, double half_angle);
+  GazeDirectionConstraint(std::string name, std::shared_ptr<const Model> model, int frame,
+                          const Eigen::Vector3d& axis_F, const Eigen::Vector3d& target_direction_W,
+                          double half_angle);
 
  protected:
   void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,

@@ -9,12 +9,11 @@
 
 namespace wbp {
 
-GazeTargetConstraint::GazeTargetConstraint(std::string name,
-                                           std::shared_ptr<const PostureKinematics> kinematics,
+GazeTargetConstraint::GazeTargetConstraint(std::string name, std::shared_ptr<const Model> model_ptr,
                                            int frame, const Eigen::Vector3d& axis_F,
                                            const Eigen::Vector3d& p_FO,
                                            const Eigen::Vector3d& target_W, double half_angle)
-    : PostureConstraint(name, kinematics, 1, CheckedFrameDependencies(kinematics, name, {frame})),
+    : PostureConstraint(name, model_ptr, 1, CheckedFrameDependencies(model_ptr, name, {frame})),
       frame_(frame),
       axis_F_(axis_F),
       p_FO_(p_FO),
@@ -61,7 +60,7 @@ origin: [0, 0, 0]
 target: [1.0, 0.2, 0.5]
 half_angle_deg: 10
 )";
-  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const KnotSet& knots,
                     Problem& problem) {
     SpecReader reader(node, context);
     const int frame = reader.RequiredFrame("frame");
@@ -70,11 +69,10 @@ half_angle_deg: 10
     const Eigen::Vector3d target = reader.RequiredVector3("target");
     const double half_angle = reader.RequiredAngleDeg("half_angle_deg", 0.0, 180.0);
     reader.CheckNoUnknownFields();
-    AddForEachPosture(reader.entry_name(), postures, problem,
-                      [&](const std::string& name, std::shared_ptr<PostureKinematics> k) {
-                        return std::make_shared<GazeTargetConstraint>(name, k, frame, axis, origin,
-                                                                      target, half_angle);
-                      });
+    AddForEachPosture(reader.entry_name(), knots, problem, [&](const std::string& name) {
+      return std::make_shared<GazeTargetConstraint>(name, context.model, frame, axis, origin,
+                                                    target, half_angle);
+    });
   };
   return type;
 }

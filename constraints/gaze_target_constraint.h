@@ -21,8 +21,8 @@ class GazeTargetConstraint : public PostureConstraint {
  public:
   static constexpr double kGazeTargetEpsilon = 1e-6;  ///< m
 
-  GazeTargetConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
-                       int frame, const Eigen::Vector3d& axis_F, const Eigen::Vector3d& p_FO,
+  GazeTargetConstraint(std::string name, std::shared_ptr<const Model> model, int frame,
+                       const Eigen::Vector3d& axis_F, const Eigen::Vector3d& p_FO,
                        const Eigen::Vector3d& target_W, double half_angle);
 
  protected:

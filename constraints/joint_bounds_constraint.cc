@@ -16,9 +16,9 @@ bool IsOneDof(const Body& body) {
   return body.joint_type == JointType::kRevolute || body.joint_type == JointType::kPrismatic;
 }
 
-std::vector<int> JointDependencies(const std::shared_ptr<const PostureKinematics>& kinematics,
+std::vector<int> JointDependencies(const std::shared_ptr<const Model>& model_ptr,
                                    const std::string& owner, const std::vector<int>& bodies) {
-  const Model& model = PostureConstraint::ModelOf(kinematics, owner);
+  const Model& model = PostureConstraint::ModelOf(model_ptr, owner);
   std::vector<int> deps;
   for (int b : bodies) {
     if (b < 0 || b >= model.num_bodies() || !IsOneDof(model.bodies[b])) {
@@ -34,12 +34,12 @@ std::vector<int> JointDependencies(const std::shared_ptr<const PostureKinematics
 }  // namespace
 
 JointBoundsConstraint::JointBoundsConstraint(std::string name,
-                                             std::shared_ptr<const PostureKinematics> kinematics,
+                                             std::shared_ptr<const Model> model_ptr,
                                              std::vector<int> joint_bodies,
                                              const Eigen::VectorXd& lower,
                                              const Eigen::VectorXd& upper)
-    : PostureConstraint(name, kinematics, static_cast<int>(joint_bodies.size()),
-                        JointDependencies(kinematics, name, joint_bodies)) {
+    : PostureConstraint(name, model_ptr, static_cast<int>(joint_bodies.size()),
+                        JointDependencies(model_ptr, name, joint_bodies)) {
   if (joint_bodies.empty()) throw std::invalid_argument(this->name() + ": no joints");
   std::vector<std::string> names;
   for (int b : joint_bodies) {
@@ -53,8 +53,8 @@ JointBoundsConstraint::JointBoundsConstraint(std::string name,
 }
 
 std::shared_ptr<JointBoundsConstraint> JointBoundsConstraint::UrdfLimits(
-    std::string name, std::shared_ptr<const PostureKinematics> kinematics) {
-  const Model& model = ModelOf(kinematics, name);
+    std::string name, std::shared_ptr<const Model> model_ptr) {
+  const Model& model = ModelOf(model_ptr, name);
   std::vector<int> bodies;
   std::vector<double> lower, upper;
   for (int b = 0; b < model.num_bodies(); ++b) {
@@ -67,7 +67,7 @@ std::shared_ptr<JointBoundsConstraint> JointBoundsConstraint::UrdfLimits(
   }
   if (bodies.empty()) return nullptr;
   return std::make_shared<JointBoundsConstraint>(
-      std::move(name), std::move(kinematics), std::move(bodies),
+      std::move(name), std::move(model_ptr), std::move(bodies),
       Eigen::Map<const Eigen::VectorXd>(lower.data(), static_cast<int>(lower.size())),
       Eigen::Map<const Eigen::VectorXd>(upper.data(), static_cast<int>(upper.size())));
 }
@@ -94,7 +94,7 @@ joints_deg:
 joints:
   back_bky: [-0.1, 0.1]
 )";
-  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const KnotSet& knots,
                     Problem& problem) {
     SpecReader reader(node, context);
     const Model& model = reader.model();
@@ -158,11 +158,9 @@ joints:
       upper[bodies.size()] = range.second;
       bodies.push_back(body);
     }
-    AddForEachPosture(reader.entry_name(), postures, problem,
-                      [&](const std::string& name, std::shared_ptr<PostureKinematics> k) {
-                        return std::make_shared<JointBoundsConstraint>(name, k, bodies, lower,
-                                                                       upper);
-                      });
+    AddForEachPosture(reader.entry_name(), knots, problem, [&](const std::string& name) {
+      return std::make_shared<JointBoundsConstraint>(name, context.model, bodies, lower, upper);
+    });
   };
   return type;
 }
@@ -172,14 +170,13 @@ ConstraintType JointLimitsConstraintType() {
   type.name = "joint_limits";
   type.summary = "every joint within its URDF limits";
   type.example_yaml = "type: joint_limits\n";
-  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const KnotSet& knots,
                     Problem& problem) {
     SpecReader reader(node, context);
     reader.CheckNoUnknownFields();
-    AddForEachPosture(reader.entry_name(), postures, problem,
-                      [&](const std::string& name, std::shared_ptr<PostureKinematics> k) {
-                        return JointBoundsConstraint::UrdfLimits(name, k);
-                      });
+    AddForEachPosture(reader.entry_name(), knots, problem, [&](const std::string& name) {
+      return JointBoundsConstraint::UrdfLimits(name, context.model);
+    });
   };
   return type;
 }

@@ -18,14 +18,14 @@ namespace wbp {
 class JointBoundsConstraint : public PostureConstraint {
  public:
   /// @throws std::invalid_argument if a body has no 1-dof joint or sizes differ.
-  JointBoundsConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
+  JointBoundsConstraint(std::string name, std::shared_ptr<const Model> model,
                         std::vector<int> joint_bodies, const Eigen::VectorXd& lower,
                         const Eigen::VectorXd& upper);
 
   /// All 1-dof joints with at least one finite URDF limit, with those limits (the `joint_limits`
   /// type). Returns null if no joint has a limit.
-  static std::shared_ptr<JointBoundsConstraint> UrdfLimits(
-      std::string name, std::shared_ptr<const PostureKinematics> kinematics);
+  static std::shared_ptr<JointBoundsConstraint> UrdfLimits(std::string name,
+                                                           std::shared_ptr<const Model> model);
 
  protected:
   void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,

@@ -11,11 +11,11 @@
 
 namespace wbp {
 OrientationConstraint::OrientationConstraint(std::string name,
-                                             std::shared_ptr<const PostureKinematics> kinematics,
-                                             int frame, const Eigen::Matrix3d& R_target,
-                                             int relative_to, double tolerance)
-    : PostureConstraint(name, kinematics, 1,
-                        CheckedFrameDependencies(kinematics, name, {frame}, {relative_to})),
+                                             std::shared_ptr<const Model> model_ptr, int frame,
+                                             const Eigen::Matrix3d& R_target, int relative_to,
+                                             double tolerance)
+    : PostureConstraint(name, model_ptr, 1,
+                        CheckedFrameDependencies(model_ptr, name, {frame}, {relative_to})),
       frame_(frame),
       R_target_(R_target),
       relative_to_(relative_to) {
@@ -85,7 +85,7 @@ frame: l_foot_sole
 rpy_deg: [0, 0, 10]
 tolerance_deg: 5
 )";
-  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const KnotSet& knots,
                     Problem& problem) {
     SpecReader reader(node, context);
     const int frame = reader.RequiredFrame("frame");
@@ -93,11 +93,10 @@ tolerance_deg: 5
     const int relative_to = reader.OptionalFrameOrWorld("relative_to");
     const double tolerance = reader.RequiredAngleDeg("tolerance_deg", 0.0, 180.0);
     reader.CheckNoUnknownFields();
-    AddForEachPosture(reader.entry_name(), postures, problem,
-                      [&](const std::string& name, std::shared_ptr<PostureKinematics> k) {
-                        return std::make_shared<OrientationConstraint>(name, k, frame, R_target,
-                                                                       relative_to, tolerance);
-                      });
+    AddForEachPosture(reader.entry_name(), knots, problem, [&](const std::string& name) {
+      return std::make_shared<OrientationConstraint>(name, context.model, frame, R_target,
+                                                     relative_to, tolerance);
+    });
   };
   return type;
 }

@@ -19,9 +19,8 @@ namespace wbp {
 /// vanishes (g is at its maximum): use a tolerance > 0 (e.g. 0.5 deg) for a well-posed problem.
 class OrientationConstraint : public PostureConstraint {
  public:
-  OrientationConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
-                        int frame, const Eigen::Matrix3d& R_target, int relative_to,
-                        double tolerance);
+  OrientationConstraint(std::string name, std::shared_ptr<const Model> model, int frame,
+                        const Eigen::Matrix3d& R_target, int relative_to, double tolerance);
 
  protected:
   void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,

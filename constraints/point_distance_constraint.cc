@@ -9,12 +9,13 @@
 
 namespace wbp {
 
-PointDistanceConstraint::PointDistanceConstraint(
-    std::string name, std::shared_ptr<const PostureKinematics> kinematics, int frame_a,
-    const Eigen::Vector3d& p_AP, int frame_b, const Eigen::Vector3d& p_BQ, double lower,
-    double upper)
-    : PostureConstraint(name, kinematics, 1,
-                        CheckedFrameDependencies(kinematics, name, {frame_a, frame_b})),
+PointDistanceConstraint::PointDistanceConstraint(std::string name,
+                                                 std::shared_ptr<const Model> model_ptr,
+                                                 int frame_a, const Eigen::Vector3d& p_AP,
+                                                 int frame_b, const Eigen::Vector3d& p_BQ,
+                                                 double lower, double upper)
+    : PostureConstraint(name, model_ptr, 1,
+                        CheckedFrameDependencies(model_ptr, name, {frame_a, frame_b})),
       frame_a_(frame_a),
       p_AP_(p_AP),
       frame_b_(frame_b),
@@ -53,7 +54,7 @@ frame_b: r_hand_grasp
 lower: 0.3
 upper: 0.6
 )";
-  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const KnotSet& knots,
                     Problem& problem) {
     SpecReader reader(node, context);
     const int frame_a = reader.RequiredFrame("frame_a");
@@ -69,11 +70,10 @@ upper: 0.6
       throw reader.Error("upper", message.str());
     }
     reader.CheckNoUnknownFields();
-    AddForEachPosture(reader.entry_name(), postures, problem,
-                      [&](const std::string& name, std::shared_ptr<PostureKinematics> k) {
-                        return std::make_shared<PointDistanceConstraint>(
-                            name, k, frame_a, point_a, frame_b, point_b, lower, upper);
-                      });
+    AddForEachPosture(reader.entry_name(), knots, problem, [&](const std::string& name) {
+      return std::make_shared<PointDistanceConstraint>(name, context.model, frame_a, point_a,
+                                                       frame_b, point_b, lower, upper);
+    });
   };
   return type;
 }

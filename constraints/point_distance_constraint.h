@@ -16,9 +16,9 @@ namespace wbp {
 /// g = |p_WQ - p_WP|^2 in [lower^2, upper^2], dg = 2 (p_WQ - p_WP)^T (J_WQ - J_WP) v.
 class PointDistanceConstraint : public PostureConstraint {
  public:
-  PointDistanceConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
-                          int frame_a, const Eigen::Vector3d& p_AP, int frame_b,
-                          const Eigen::Vector3d& p_BQ, double lower, double upper);
+  PointDistanceConstraint(std::string name, std::shared_ptr<const Model> model, int frame_a,
+                          const Eigen::Vector3d& p_AP, int frame_b, const Eigen::Vector3d& p_BQ,
+                          double lower, double upper);
 
  protected:
   void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,

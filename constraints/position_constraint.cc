@@ -6,13 +6,12 @@
 #include "core/kinematics/kinematics.h"
 
 namespace wbp {
-PositionConstraint::PositionConstraint(std::string name,
-                                       std::shared_ptr<const PostureKinematics> kinematics,
+PositionConstraint::PositionConstraint(std::string name, std::shared_ptr<const Model> model_ptr,
                                        int frame, std::vector<Eigen::Vector3d> p_FP,
                                        int relative_to, const Eigen::Vector3d& lower,
                                        const Eigen::Vector3d& upper)
-    : PostureConstraint(name, kinematics, 3 * static_cast<int>(p_FP.size()),
-                        CheckedFrameDependencies(kinematics, name, {frame}, {relative_to})),
+    : PostureConstraint(name, model_ptr, 3 * static_cast<int>(p_FP.size()),
+                        CheckedFrameDependencies(model_ptr, name, {frame}, {relative_to})),
       frame_(frame),
       p_FP_(std::move(p_FP)),
       relative_to_(relative_to) {
@@ -80,7 +79,7 @@ points: [[0, 0, 0]]
 lower: [0.2, null, 0.9]
 upper: [0.6, 0.5, 1.3]
 )";
-  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const KnotSet& knots,
                     Problem& problem) {
     SpecReader reader(node, context);
     const int frame = reader.RequiredFrame("frame");
@@ -89,12 +88,10 @@ upper: [0.6, 0.5, 1.3]
     const int relative_to = reader.OptionalFrameOrWorld("relative_to");
     const RowBounds bounds = reader.OptionalBounds("lower", "upper", 3);
     reader.CheckNoUnknownFields();
-    AddForEachPosture(reader.entry_name(), postures, problem,
-                      [&](const std::string& name, std::shared_ptr<PostureKinematics> k) {
-                        return std::make_shared<PositionConstraint>(
-                            name, k, frame, points, relative_to, bounds.lower.head<3>(),
-                            bounds.upper.head<3>());
-                      });
+    AddForEachPosture(reader.entry_name(), knots, problem, [&](const std::string& name) {
+      return std::make_shared<PositionConstraint>(name, context.model, frame, points, relative_to,
+                                                  bounds.lower.head<3>(), bounds.upper.head<3>());
+    });
   };
   return type;
 }

@@ -19,8 +19,8 @@ namespace wbp {
 /// point Jacobian of P and [J_wWR; J_vWR] the world frame Jacobian of R.
 class PositionConstraint : public PostureConstraint {
  public:
-  PositionConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
-                     int frame, std::vector<Eigen::Vector3d> p_FP, int relative_to,
+  PositionConstraint(std::string name, std::shared_ptr<const Model> model, int frame,
+                     std::vector<Eigen::Vector3d> p_FP, int relative_to,
                      const Eigen::Vector3d& lower, const Eigen::Vector3d& upper);
 
  protected:

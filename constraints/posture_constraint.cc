@@ -5,24 +5,38 @@
 namespace wbp {
 namespace {
 
-const PostureKinematics& CheckedKinematics(const std::shared_ptr<const PostureKinematics>& k,
-                                           const std::string& name) {
-  if (!k) throw std::invalid_argument(name + ": null PostureKinematics");
-  return *k;
+const Model& CheckedModel(const std::shared_ptr<const Model>& model, const std::string& name) {
+  if (!model) throw std::invalid_argument(name + ": null model");
+  return *model;
 }
 
 }  // namespace
 
-PostureConstraint::PostureConstraint(std::string name,
-                                     std::shared_ptr<const PostureKinematics> kinematics,
+PostureConstraint::PostureConstraint(std::string name, std::shared_ptr<const Model> model,
                                      int num_rows, std::vector<int> tangent_dependencies)
     : ConstraintBlock(std::move(name)),
-      kinematics_(std::move(kinematics)),
+      model_(std::move(model)),
       num_rows_(num_rows),
-      jacobian_map_(CheckedKinematics(kinematics_, this->name()).model(), num_rows,
-                    std::move(tangent_dependencies), this->name()) {
-  J_tangent_ = Eigen::MatrixXd::Zero(num_rows_, kinematics_->model().nv);
+      jacobian_map_(CheckedModel(model_, this->name()), num_rows, std::move(tangent_dependencies),
+                    this->name()) {
   lower_ = upper_ = Eigen::VectorXd::Zero(num_rows_);
+}
+
+std::vector<SharedInput> PostureConstraint::shared_inputs() const {
+  return {SharedInput::Of<PostureKinematics>({0})};
+}
+
+std::unique_ptr<TermData> PostureConstraint::CreateData() const {
+  auto data = std::make_unique<Data>();
+  data->J_tangent = Eigen::MatrixXd::Zero(num_rows_, model_->nv);
+  data->workspace = CreateWorkspace();
+  return data;
+}
+
+void PostureConstraint::EvaluateTangent(const PostureKinematics&, Eigen::Ref<Eigen::VectorXd>,
+                                        Eigen::MatrixXd*) const {
+  throw std::logic_error(name() + ": a PostureConstraint must override EvaluateTangent or " +
+                         "EvaluateTangentIn");
 }
 
 void PostureConstraint::SetRowBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
@@ -53,9 +67,9 @@ std::vector<int> PostureConstraint::FrameDependencies(const Model& model, int fr
   return TangentJacobianMap::FrameDependencies(model, frame_index);
 }
 
-const Model& PostureConstraint::ModelOf(const std::shared_ptr<const PostureKinematics>& kinematics,
+const Model& PostureConstraint::ModelOf(const std::shared_ptr<const Model>& model,
                                         const std::string& owner) {
-  return CheckedKinematics(kinematics, owner).model();
+  return CheckedModel(model, owner);
 }
 
 void PostureConstraint::CheckFrameIndex(const Model& model, int frame, bool allow_world,
@@ -70,15 +84,18 @@ std::vector<SparsityPattern> PostureConstraint::jacobian_structure() const {
   return {jacobian_map_.Pattern()};
 }
 
-void PostureConstraint::Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+void PostureConstraint::Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                                  const BlockOutputs* jacobian) const {
+  const PostureKinematics& kinematics = x.shared<PostureKinematics>(0);
+  Data& data = x.data<Data>();
   if (!jacobian) {
-    EvaluateTangent(*kinematics_, g, nullptr);
+    EvaluateTangentIn(kinematics, data.workspace.get(), g, nullptr);
     return;
   }
-  J_tangent_.setZero();
-  EvaluateTangent(*kinematics_, g, &J_tangent_);
-  jacobian_map_.Convert(J_tangent_, kinematics_->tangent_map(), (*jacobian)[0]);
+  Eigen::MatrixXd& J_tangent = data.J_tangent;
+  J_tangent.setZero();
+  EvaluateTangentIn(kinematics, data.workspace.get(), g, &J_tangent);
+  jacobian_map_.Convert(J_tangent, kinematics.tangent_map(), (*jacobian)[0]);
 }
 
 }  // namespace wbp

@@ -13,13 +13,27 @@ PostureKinematics::PostureKinematics(std::shared_ptr<const Model> model)
   UpdateFromConfiguration(q_);
 }
 
-void PostureKinematics::Update(const BlockValues& x) { UpdateFromConfiguration(x[0]); }
+void PostureKinematics::Update(const BlockValues& x, DerivativeLevel level) {
+  const Eigen::Map<const Eigen::VectorXd> q = x[0];
+  if (!(q == q_) || !has_values_) {
+    q_ = q;
+    ForwardKinematics(*model_, data_, q_);
+    CenterOfMass(*model_, data_);
+    has_values_ = true;
+    has_tangent_map_ = false;
+  }
+  if (level != DerivativeLevel::kValues && !has_tangent_map_) {
+    ConfigurationTangentMap(*model_, q_, G_);
+    has_tangent_map_ = true;
+  }
+}
 
 void PostureKinematics::UpdateFromConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q) {
   q_ = q;
   ForwardKinematics(*model_, data_, q_);
   CenterOfMass(*model_, data_);
   ConfigurationTangentMap(*model_, q_, G_);
+  has_values_ = has_tangent_map_ = true;
 }
 
 }  // namespace wbp

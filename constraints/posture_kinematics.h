@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "core/kinematics/kinematics_data.h"
 #include "core/model/model.h"
@@ -18,11 +20,15 @@ namespace wbp {
 /// `data()` and `q()`; none recomputes kinematics. Not thread-safe: one per problem.
 class PostureKinematics : public SharedComputation {
  public:
+  static constexpr const char* kKind = "posture_kinematics";
   explicit PostureKinematics(std::shared_ptr<const Model> model);
 
+  std::string kind() const override { return kKind; }
   std::vector<int> block_sizes() const override { return {model_->nq}; }
-  void Update(const BlockValues& x) override;
-  /// Same as Update, from a plain vector (tests, tools).
+  /// Values: forward kinematics and CoM; first and second level: also the tangent map G.
+  /// Forward kinematics is not re-run when only the level rises at the same q.
+  void Update(const BlockValues& x, DerivativeLevel level) override;
+  /// Everything (all levels), from a plain vector (tests, tools).
   void UpdateFromConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q);
 
   const Model& model() const { return *model_; }
@@ -38,6 +44,8 @@ class PostureKinematics : public SharedComputation {
   KinematicsData data_;
   Eigen::VectorXd q_;
   Eigen::MatrixXd G_;
+  bool has_values_ = false;
+  bool has_tangent_map_ = false;
 };
 
 }  // namespace wbp

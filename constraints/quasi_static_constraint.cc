@@ -10,24 +10,23 @@
 namespace wbp {
 namespace {
 
-const Model& CheckedModel(const std::shared_ptr<const PostureKinematics>& kinematics,
-                          const std::string& name) {
-  if (!kinematics) throw std::invalid_argument(name + ": null PostureKinematics");
-  return kinematics->model();
+const Model& CheckedModel(const std::shared_ptr<const Model>& model, const std::string& name) {
+  if (!model) throw std::invalid_argument(name + ": null model");
+  return *model;
 }
 
 }  // namespace
 
 QuasiStaticConstraint::QuasiStaticConstraint(std::string name,
-                                             std::shared_ptr<const PostureKinematics> kinematics,
+                                             std::shared_ptr<const Model> model_ptr,
                                              std::vector<std::pair<int, Eigen::Vector3d>> contacts,
                                              double shrink_factor)
     : ConstraintBlock(std::move(name)),
-      kinematics_(std::move(kinematics)),
+      model_(std::move(model_ptr)),
       contacts_(std::move(contacts)),
       shrink_(shrink_factor),
-      q_map_(CheckedModel(kinematics_, this->name()), 2, {}, this->name()) {
-  const Model& model = kinematics_->model();
+      q_map_(CheckedModel(model_, this->name()), 2, {}, this->name()) {
+  const Model& model = *model_;
   if (contacts_.empty()) throw std::invalid_argument(this->name() + ": no contact points");
   if (!(shrink_ > 0.0 && shrink_ <= 1.0)) {
     throw std::invalid_argument(this->name() + ": shrink factor must be in (0, 1]");
@@ -37,14 +36,21 @@ QuasiStaticConstraint::QuasiStaticConstraint(std::string name,
       throw std::invalid_argument(this->name() + ": contact frame index out of range");
     }
   }
-  J_C_ = Eigen::Matrix3Xd::Zero(3, model.nv);
-  J_tangent_ = Eigen::MatrixXd::Zero(2, model.nv);
-  p_C_ = Eigen::Matrix2Xd::Zero(2, num_contacts());
 }
 
-std::vector<int> QuasiStaticConstraint::block_sizes() const {
-  return {kinematics_->model().nq, num_contacts()};
+std::vector<SharedInput> QuasiStaticConstraint::shared_inputs() const {
+  return {SharedInput::Of<PostureKinematics>({0})};
 }
+
+std::unique_ptr<TermData> QuasiStaticConstraint::CreateData() const {
+  auto data = std::make_unique<Data>();
+  data->J_C = Eigen::Matrix3Xd::Zero(3, model_->nv);
+  data->J_tangent = Eigen::MatrixXd::Zero(2, model_->nv);
+  data->p_C = Eigen::Matrix2Xd::Zero(2, num_contacts());
+  return data;
+}
+
+std::vector<int> QuasiStaticConstraint::block_sizes() const { return {model_->nq, num_contacts()}; }
 
 std::string QuasiStaticConstraint::row_name(int row) const {
   static const char* suffix[] = {".com_xy[x]", ".com_xy[y]", ".sum_weights"};
@@ -61,32 +67,37 @@ VariableBlock QuasiStaticConstraint::MakeWeightBlock(const std::string& block_na
                                 Eigen::VectorXd::Constant(n, 1.0 / n));
 }
 
-void QuasiStaticConstraint::Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+void QuasiStaticConstraint::Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                                      const BlockOutputs* jacobian) const {
-  const Model& model = kinematics_->model();
-  const KinematicsData& data = kinematics_->data();
+  const PostureKinematics& kinematics = x.shared<PostureKinematics>(0);
+  const Model& model = *model_;
+  const KinematicsData& data = kinematics.data();
+  Data& work = x.data<Data>();
+  Eigen::Matrix2Xd& p_C = work.p_C;
+  Eigen::MatrixXd& J_tangent = work.J_tangent;
+  Eigen::Matrix3Xd& J_C = work.J_C;
   const Eigen::Map<const Eigen::VectorXd> w = x[1];
   const int n = num_contacts();
   for (int i = 0; i < n; ++i) {
-    p_C_.col(i) = (data.X_WF[contacts_[i].first] * contacts_[i].second).head<2>();
+    p_C.col(i) = (data.X_WF[contacts_[i].first] * contacts_[i].second).head<2>();
   }
-  const Eigen::Vector2d c = p_C_.rowwise().mean();
+  const Eigen::Vector2d c = p_C.rowwise().mean();
   const double sum_w = w.sum();
   // com_xy - c - s sum_i w_i (p_i - c) = com_xy - (1 - s sum w) c - s P w.
   g.head<2>() = data.p_WCm.head<2>() - (1.0 - shrink_ * sum_w) * c;
-  g.head<2>().noalias() -= shrink_ * p_C_ * w;
+  g.head<2>().noalias() -= shrink_ * p_C * w;
   g[2] = sum_w - 1.0;
   if (!jacobian) return;
-  J_tangent_ = data.J_com.topRows<2>();
+  J_tangent = data.J_com.topRows<2>();
   for (int i = 0; i < n; ++i) {
-    PointJacobian(model, data, contacts_[i].first, contacts_[i].second, J_C_);
+    PointJacobian(model, data, contacts_[i].first, contacts_[i].second, J_C);
     const double factor = (1.0 - shrink_ * sum_w) / n + shrink_ * w[i];
-    J_tangent_ -= factor * J_C_.topRows<2>();
+    J_tangent -= factor * J_C.topRows<2>();
   }
-  q_map_.Convert(J_tangent_, kinematics_->tangent_map(), (*jacobian)[0]);
+  q_map_.Convert(J_tangent, kinematics.tangent_map(), (*jacobian)[0]);
   auto J_w = jacobian->Dense(1, 3, n);
   for (int i = 0; i < n; ++i) {
-    J_w.block<2, 1>(0, i) = -shrink_ * (p_C_.col(i) - c);
+    J_w.block<2, 1>(0, i) = -shrink_ * (p_C.col(i) - c);
     J_w(2, i) = 1.0;
   }
 }
@@ -101,7 +112,7 @@ contacts: [l_foot_toe_left, l_foot_toe_right, l_foot_heel_left, l_foot_heel_righ
            r_foot_toe_left, r_foot_toe_right, r_foot_heel_left, r_foot_heel_right]
 shrink_factor: 0.9
 )";
-  type.factory = [](const YAML::Node& node, const SpecContext& context, const PostureSet& postures,
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const KnotSet& knots,
                     Problem& problem) {
     SpecReader reader(node, context);
     const YAML::Node list = reader.Get("contacts");
@@ -154,13 +165,13 @@ shrink_factor: 0.9
       throw reader.Error("shrink_factor", message.str());
     }
     reader.CheckNoUnknownFields();
-    for (int i = 0; i < postures.size(); ++i) {
-      const std::string name = PostureEntryName(reader.entry_name(), postures, i);
+    for (int i = 0; i < knots.size(); ++i) {
+      const std::string name = PostureEntryName(reader.entry_name(), knots, i);
       auto constraint =
-          std::make_shared<QuasiStaticConstraint>(name, postures.kinematics[i], contacts, shrink);
+          std::make_shared<QuasiStaticConstraint>(name, context.model, contacts, shrink);
       const BlockId weights =
           problem.AddVariableBlock(constraint->MakeWeightBlock(name + ".weights"));
-      problem.AddConstraint(constraint, {postures.q_blocks[i], weights});
+      problem.AddConstraint(constraint, {knots[i].q(), weights});
     }
   };
   return type;

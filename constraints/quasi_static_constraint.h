@@ -28,7 +28,7 @@ namespace wbp {
 class QuasiStaticConstraint : public ConstraintBlock {
  public:
   /// @param contacts (frame index, p_FC) pairs, at least 1.
-  QuasiStaticConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
+  QuasiStaticConstraint(std::string name, std::shared_ptr<const Model> model,
                         std::vector<std::pair<int, Eigen::Vector3d>> contacts,
                         double shrink_factor);
 
@@ -38,7 +38,10 @@ class QuasiStaticConstraint : public ConstraintBlock {
   Eigen::VectorXd upper_bounds() const override { return Eigen::VectorXd::Zero(3); }
   std::string row_name(int row) const override;
   std::vector<SparsityPattern> jacobian_structure() const override;
-  void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+  /// The posture kinematics of the q block (binding position 0).
+  std::vector<SharedInput> shared_inputs() const override;
+  std::unique_ptr<TermData> CreateData() const override;
+  void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const override;
 
   int num_contacts() const { return static_cast<int>(contacts_.size()); }
@@ -46,13 +49,17 @@ class QuasiStaticConstraint : public ConstraintBlock {
   VariableBlock MakeWeightBlock(const std::string& block_name) const;
 
  private:
-  std::shared_ptr<const PostureKinematics> kinematics_;
+  /// Per-binding workspace.
+  struct Data : TermData {
+    Eigen::Matrix3Xd J_C;       // 3 x nv, one contact point
+    Eigen::MatrixXd J_tangent;  // 2 x nv
+    Eigen::Matrix2Xd p_C;       // xy of each contact point
+  };
+
+  std::shared_ptr<const Model> model_;
   std::vector<std::pair<int, Eigen::Vector3d>> contacts_;
   double shrink_;
   TangentJacobianMap q_map_;
-  mutable Eigen::Matrix3Xd J_C_;
-  mutable Eigen::MatrixXd J_tangent_;  // 2 x nv
-  mutable Eigen::Matrix2Xd p_C_;       // xy of each contact point
 };
 
 /// The registry entry of `quasi_static`. Fields: contacts (list; each a frame name, meaning

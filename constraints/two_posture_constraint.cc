@@ -5,33 +5,33 @@
 namespace wbp {
 namespace {
 
-const Model& CheckedModel(const std::shared_ptr<const PostureKinematics>& a,
-                          const std::shared_ptr<const PostureKinematics>& b,
-                          const std::string& name) {
-  if (!a || !b) throw std::invalid_argument(name + ": null PostureKinematics");
-  if (a->model().nq != b->model().nq || a->model().nv != b->model().nv) {
-    throw std::invalid_argument(name + ": the two postures have different models");
-  }
-  return a->model();
+const Model& CheckedModel(const std::shared_ptr<const Model>& model, const std::string& name) {
+  if (!model) throw std::invalid_argument(name + ": null model");
+  return *model;
 }
 
 }  // namespace
 
-TwoPostureConstraint::TwoPostureConstraint(std::string name,
-                                           std::shared_ptr<const PostureKinematics> kinematics_a,
-                                           std::shared_ptr<const PostureKinematics> kinematics_b,
+TwoPostureConstraint::TwoPostureConstraint(std::string name, std::shared_ptr<const Model> model,
                                            int num_rows, std::vector<int> dependencies_a,
                                            std::vector<int> dependencies_b)
     : ConstraintBlock(std::move(name)),
-      kinematics_a_(std::move(kinematics_a)),
-      kinematics_b_(std::move(kinematics_b)),
+      model_(std::move(model)),
       num_rows_(num_rows),
-      map_a_(CheckedModel(kinematics_a_, kinematics_b_, this->name()), num_rows,
-             std::move(dependencies_a), this->name()),
-      map_b_(kinematics_b_->model(), num_rows, std::move(dependencies_b), this->name()) {
-  J_a_ = Eigen::MatrixXd::Zero(num_rows_, model().nv);
-  J_b_ = Eigen::MatrixXd::Zero(num_rows_, model().nv);
+      map_a_(CheckedModel(model_, this->name()), num_rows, std::move(dependencies_a), this->name()),
+      map_b_(*model_, num_rows, std::move(dependencies_b), this->name()) {
   lower_ = upper_ = Eigen::VectorXd::Zero(num_rows_);
+}
+
+std::vector<SharedInput> TwoPostureConstraint::shared_inputs() const {
+  return {SharedInput::Of<PostureKinematics>({0}), SharedInput::Of<PostureKinematics>({1})};
+}
+
+std::unique_ptr<TermData> TwoPostureConstraint::CreateData() const {
+  auto data = std::make_unique<Data>();
+  data->J_a = Eigen::MatrixXd::Zero(num_rows_, model_->nv);
+  data->J_b = Eigen::MatrixXd::Zero(num_rows_, model_->nv);
+  return data;
 }
 
 std::vector<int> TwoPostureConstraint::block_sizes() const { return {model().nq, model().nq}; }
@@ -40,17 +40,20 @@ std::vector<SparsityPattern> TwoPostureConstraint::jacobian_structure() const {
   return {map_a_.Pattern(), map_b_.Pattern()};
 }
 
-void TwoPostureConstraint::Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+void TwoPostureConstraint::Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                                     const BlockOutputs* jacobian) const {
+  const PostureKinematics& a = x.shared<PostureKinematics>(0);
+  const PostureKinematics& b = x.shared<PostureKinematics>(1);
   if (!jacobian) {
-    EvaluateTangent(*kinematics_a_, *kinematics_b_, g, nullptr, nullptr);
+    EvaluateTangent(a, b, g, nullptr, nullptr);
     return;
   }
-  J_a_.setZero();
-  J_b_.setZero();
-  EvaluateTangent(*kinematics_a_, *kinematics_b_, g, &J_a_, &J_b_);
-  map_a_.Convert(J_a_, kinematics_a_->tangent_map(), (*jacobian)[0]);
-  map_b_.Convert(J_b_, kinematics_b_->tangent_map(), (*jacobian)[1]);
+  Data& data = x.data<Data>();
+  data.J_a.setZero();
+  data.J_b.setZero();
+  EvaluateTangent(a, b, g, &data.J_a, &data.J_b);
+  map_a_.Convert(data.J_a, a.tangent_map(), (*jacobian)[0]);
+  map_b_.Convert(data.J_b, b.tangent_map(), (*jacobian)[1]);
 }
 
 void TwoPostureConstraint::SetRowBounds(const Eigen::VectorXd& lower,

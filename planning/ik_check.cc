@@ -153,14 +153,11 @@ EntryCheck CheckCollision(const Reader& r, const Eigen::VectorXd& q, EntryCheck 
   ConstraintRegistry registry;
   RegisterBuiltinConstraints(registry);
   Problem scratch;
-  PostureSet postures;
-  postures.q_blocks.push_back(
-      scratch.AddVariableBlock(VariableBlock::Free("q", r.spec.model->nq, q)));
+  const BlockId q_block = scratch.AddVariableBlock(VariableBlock::Free("q", r.spec.model->nq, q));
   auto kinematics = std::make_shared<PostureKinematics>(r.spec.model);
   kinematics->UpdateFromConfiguration(q);
-  postures.kinematics.push_back(kinematics);
-  postures.times.push_back(0.0);
-  postures.knots.push_back(0);
+  scratch.AddSharedComputation(kinematics, {q_block});
+  const KnotSet postures = KnotSet::Postures({q_block});
   YAML::Node entry = YAML::Clone(r.entry);
   entry.remove("knots");
   entry.remove("time");

@@ -5,6 +5,8 @@
 #include <string>
 
 #include "constraints/spec_error.h"
+#include "constraints/spec_reader.h"
+#include "constraints/time_span.h"
 #include "planning/posture_cost.h"
 
 namespace wbp {
@@ -29,23 +31,22 @@ void PostureBounds(const Model& model, bool joint_limits, Eigen::VectorXd& lower
 }
 
 // False only when the entry has a well-formed span (`knots: [a, b]` or `time: [t0, t1]`) that
-// excludes the free posture: its terms would involve fixed postures only. Anything else goes
-// to the registry, which reports malformed spans.
-bool SpanIncludes(const YAML::Node& entry, int knot, double time) {
+// excludes the free posture: its terms would involve fixed postures only. A malformed span goes
+// to the registry, which reports it.
+// A problem with `from`'s blocks and shared computations (the same objects), for trial builds.
+void CopyBlocksAndSharedComputations(const Problem& from, Problem& to) {
+  for (BlockId id = 0; id < from.num_blocks(); ++id) to.AddVariableBlock(from.block(id));
+  for (const Problem::SharedBinding& shared : from.shared_computations())
+    to.AddSharedComputation(shared.computation, shared.blocks);
+}
+
+bool SpanIncludes(const YAML::Node& entry, const SpecContext& context, int knot, double time) {
   if (!entry.IsMap()) return true;
-  for (const char* key : {"knots", "time"}) {
-    const YAML::Node span = entry[key];
-    if (!span || !span.IsSequence() || span.size() != 2) continue;
-    try {
-      const double first = span[0].as<double>(), last = span[1].as<double>();
-      const double value = std::string(key) == "knots" ? knot : time;
-      const double tolerance = std::string(key) == "knots" ? 0.0 : 1e-9;
-      if (value < first - tolerance || value > last + tolerance) return false;
-    } catch (const YAML::Exception&) {
-      return true;
-    }
+  try {
+    return ReadTimeSpan(SpecReader(entry, context)).Includes(knot, time);
+  } catch (const SpecError&) {
+    return true;
   }
-  return true;
 }
 
 void CheckSize(const Eigen::VectorXd& v, int size, const std::string& what) {
@@ -85,10 +86,13 @@ IkProblem::IkProblem(std::shared_ptr<const Model> model, IkProblemOptions option
     const BlockId id = problem_.AddVariableBlock(std::move(block));
     auto kinematics = std::make_shared<PostureKinematics>(model_);
     problem_.AddSharedComputation(kinematics, {id});
-    postures_.q_blocks.push_back(id);
-    postures_.kinematics.push_back(kinematics);
-    postures_.times.push_back(time);
-    postures_.knots.push_back(knot);
+    kinematics_.push_back(kinematics);
+    Knot entry;
+    entry.index = knot;
+    entry.time = time;
+    entry.blocks["q"] = id;
+    postures_.knots.push_back(entry);
+    postures_.all_times.push_back(time);
     return id;
   };
   for (const FixedPosture& fixed : options_.fixed) {
@@ -118,11 +122,11 @@ void IkProblem::AddConstraints(const ConstraintRegistry& registry, const YAML::N
   // Builds one entry into `target`, deferring it (see IkProblemOptions::sequence_times) if it
   // fails while a later sample of its span is still to come.
   auto build = [&](const YAML::Node& entry, Problem& target) {
-    if (!SpanIncludes(entry, options_.knot, options_.time)) return;
+    if (!SpanIncludes(entry, context, options_.knot, options_.time)) return;
     bool later_sample_in_span = false;
     for (int k = options_.knot + 1; k < static_cast<int>(options_.sequence_times.size()); ++k) {
       later_sample_in_span =
-          later_sample_in_span || SpanIncludes(entry, k, options_.sequence_times[k]);
+          later_sample_in_span || SpanIncludes(entry, context, k, options_.sequence_times[k]);
     }
     if (!later_sample_in_span) {
       registry.Build(entry, context, postures_, target);
@@ -130,7 +134,7 @@ void IkProblem::AddConstraints(const ConstraintRegistry& registry, const YAML::N
     }
     // Build into a throw-away problem first so a failed entry leaves `target` untouched.
     Problem trial;
-    for (BlockId id = 0; id < target.num_blocks(); ++id) trial.AddVariableBlock(target.block(id));
+    CopyBlocksAndSharedComputations(target, trial);
     try {
       registry.Build(entry, context, postures_, trial);
     } catch (const SpecError&) {
@@ -146,9 +150,7 @@ void IkProblem::AddConstraints(const ConstraintRegistry& registry, const YAML::N
   // free posture or only auxiliary blocks (a factory's extra variables), and the auxiliary
   // blocks those terms use (renumbered in order).
   Problem scratch;
-  for (BlockId id = 0; id < problem_.num_blocks(); ++id) {
-    scratch.AddVariableBlock(problem_.block(id));
-  }
+  CopyBlocksAndSharedComputations(problem_, scratch);
   const int num_postures = problem_.num_blocks();
   for (const YAML::Node& entry : entries) build(entry, scratch);
   auto keep = [&](const std::vector<BlockId>& blocks) {

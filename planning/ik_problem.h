@@ -81,11 +81,9 @@ class IkProblem {
   const std::shared_ptr<const Model>& model_ptr() const { return model_; }
   BlockId q_block() const { return q_block_; }
   /// The kinematics of the free posture (updated at every evaluation of the problem).
-  const std::shared_ptr<PostureKinematics>& kinematics() const {
-    return postures_.kinematics.back();
-  }
-  /// Every posture (fixed ones first, the free one last).
-  const PostureSet& postures() const { return postures_; }
+  const std::shared_ptr<PostureKinematics>& kinematics() const { return kinematics_.back(); }
+  /// Every posture (fixed ones first, the free one last), as knots with a "q" block.
+  const KnotSet& postures() const { return postures_; }
   const IkProblemOptions& options() const { return options_; }
 
   /// The free posture's q within a solution vector x, with the quaternion normalised.
@@ -95,7 +93,8 @@ class IkProblem {
   std::shared_ptr<const Model> model_;
   IkProblemOptions options_;
   Problem problem_;
-  PostureSet postures_;
+  KnotSet postures_;
+  std::vector<std::shared_ptr<PostureKinematics>> kinematics_;  // one per posture
   BlockId q_block_ = -1;
   int num_fixed_ = 0;
 };

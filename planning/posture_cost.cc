@@ -24,7 +24,7 @@ QuadraticPostureCost::QuadraticPostureCost(std::string name, Eigen::VectorXd q_n
   }
 }
 
-double QuadraticPostureCost::Evaluate(const BlockValues& x, const BlockOutputs* gradient) const {
+double QuadraticPostureCost::Evaluate(const TermContext& x, const BlockOutputs* gradient) const {
   const auto q = x[0];
   double cost = 0.0;
   for (int i = 0; i < q.size(); ++i) {
@@ -44,7 +44,7 @@ std::vector<HessianBlockPattern> QuadraticPostureCost::hessian_structure() const
   return {block};
 }
 
-void QuadraticPostureCost::EvaluateHessian(const BlockValues& x, double sigma,
+void QuadraticPostureCost::EvaluateHessian(const TermContext& x, double sigma,
                                            const BlockOutputs& hessian) const {
   auto h = hessian[0];
   for (int i = 0; i < weights_.size(); ++i) h[i] = 2.0 * sigma * weights_[i];

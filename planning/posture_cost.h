@@ -18,10 +18,10 @@ class QuadraticPostureCost : public CostTerm {
   QuadraticPostureCost(std::string name, Eigen::VectorXd q_nominal, Eigen::VectorXd weights);
 
   std::vector<int> block_sizes() const override { return {static_cast<int>(q_nominal_.size())}; }
-  double Evaluate(const BlockValues& x, const BlockOutputs* gradient) const override;
+  double Evaluate(const TermContext& x, const BlockOutputs* gradient) const override;
   bool has_hessian() const override { return true; }
   std::vector<HessianBlockPattern> hessian_structure() const override;
-  void EvaluateHessian(const BlockValues& x, double sigma,
+  void EvaluateHessian(const TermContext& x, double sigma,
                        const BlockOutputs& hessian) const override;
 
  private:

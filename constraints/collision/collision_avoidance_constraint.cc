@@ -79,17 +79,16 @@ std::vector<int> CollisionAvoidanceConstraint::Dependencies(
 }
 
 CollisionAvoidanceConstraint::CollisionAvoidanceConstraint(
-    std::string name, std::shared_ptr<const PostureKinematics> kinematics,
+    std::string name, std::shared_ptr<const Model> model,
     std::shared_ptr<const CollisionShapes> shapes, std::vector<CollisionPair> pairs,
     const CollisionAvoidanceOptions& options)
-    : PostureConstraint(std::move(name), kinematics,
-                        options.one_row_per_pair ? static_cast<int>(pairs.size()) : 1,
-                        Dependencies(kinematics->model(), *shapes, pairs)),
+    : PostureConstraint(name, model, options.one_row_per_pair ? static_cast<int>(pairs.size()) : 1,
+                        Dependencies(ModelOf(model, name), *shapes, pairs)),
       shapes_(std::move(shapes)),
       pairs_(std::move(pairs)),
       options_(options),
-      J_a_(Eigen::Matrix3Xd::Zero(3, kinematics->model().nv)),
-      J_b_(Eigen::Matrix3Xd::Zero(3, kinematics->model().nv)) {
+      J_a_(Eigen::Matrix3Xd::Zero(3, model->nv)),
+      J_b_(Eigen::Matrix3Xd::Zero(3, model->nv)) {
   if (!std::isfinite(options_.min_distance)) {
     throw std::invalid_argument(this->name() + ": min_distance must be finite");
   }

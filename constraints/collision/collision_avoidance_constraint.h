@@ -70,8 +70,7 @@ class CollisionAvoidanceConstraint : public PostureConstraint {
  public:
   /// @throws std::invalid_argument if min_distance is not finite, influence_distance is not
   /// greater than it, exponent < 2, or `pairs` is empty or indexes outside `shapes`.
-  CollisionAvoidanceConstraint(std::string name,
-                               std::shared_ptr<const PostureKinematics> kinematics,
+  CollisionAvoidanceConstraint(std::string name, std::shared_ptr<const Model> model,
                                std::shared_ptr<const CollisionShapes> shapes,
                                std::vector<CollisionPair> pairs,
                                const CollisionAvoidanceOptions& options);

@@ -88,7 +88,7 @@ CollisionGeometry ReadEnvironmentShape(const YAML::Node& node, const SpecContext
 }
 
 void BuildCollisionAvoidance(const YAML::Node& node, const SpecContext& context,
-                             const PostureSet& postures, Problem& problem) {
+                             const KnotSet& knots, Problem& problem) {
   SpecReader reader(node, context);
   const Model& model = reader.model();
   const std::string name = reader.entry_name();
@@ -155,12 +155,10 @@ void BuildCollisionAvoidance(const YAML::Node& node, const SpecContext& context,
                            std::to_string(shapes->num_model_shapes()) +
                            " collision shapes; the others were excluded or adjacent)");
   }
-  AddForEachPosture(
-      name, postures, problem,
-      [&](const std::string& posture_name, const std::shared_ptr<PostureKinematics>& kinematics) {
-        return std::make_shared<const CollisionAvoidanceConstraint>(posture_name, kinematics,
-                                                                    shapes, pairs, options);
-      });
+  AddForEachPosture(name, knots, problem, [&](const std::string& posture_name) {
+    return std::make_shared<const CollisionAvoidanceConstraint>(posture_name, context.model, shapes,
+                                                                pairs, options);
+  });
 }
 
 }  // namespace

@@ -3,11 +3,14 @@
 /// A block of constraint rows lower <= g(x) <= upper over the variable blocks it is bound to.
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/nlp/block_views.h"
+#include "core/nlp/shared_computation.h"
 #include "core/nlp/sparsity_pattern.h"
+#include "core/nlp/term_context.h"
 
 namespace wbp {
 
@@ -22,7 +25,8 @@ struct HessianBlockPattern {
 
 /// A block of constraint rows g(x) with bounds, bound to variable blocks when added to a
 /// `Problem` (Drake-style evaluator/binding split: one instance may be bound many times).
-/// Structure (sizes, bounds, sparsity) is declared once; evaluation is const, writes into the
+/// Structure (sizes, bounds, sparsity, shared inputs) is declared once; evaluation is const,
+/// reads its shared inputs and per-binding workspace from the TermContext, writes into the
 /// given buffers and must not allocate.
 class ConstraintBlock {
  public:
@@ -44,9 +48,16 @@ class ConstraintBlock {
   /// empty pattern for a block the rows do not depend on).
   virtual std::vector<SparsityPattern> jacobian_structure() const = 0;
 
+  /// The shared computations this constraint reads, in the order `TermContext::shared` indexes
+  /// them. Default: none.
+  virtual std::vector<SharedInput> shared_inputs() const { return {}; }
+  /// A new workspace for one binding (nullptr: none needed). Called when the constraint is
+  /// added to a problem; may allocate.
+  virtual std::unique_ptr<TermData> CreateData() const { return nullptr; }
+
   /// Writes g(x) into `g` (size num_rows()) and, if `jacobian` is non-null, the values of the
   /// declared Jacobian entries, one output per bound block, in declared order.
-  virtual void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+  virtual void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                         const BlockOutputs* jacobian) const = 0;
 
   /// True if this block provides the second derivatives of g.
@@ -54,7 +65,7 @@ class ConstraintBlock {
   /// Structure of sum_i lambda_i d2g_i/dx dx' (see HessianBlockPattern).
   virtual std::vector<HessianBlockPattern> hessian_structure() const { return {}; }
   /// Writes the values of sum_i lambda_i d2g_i/dx dx' for the declared patterns.
-  virtual void EvaluateHessian(const BlockValues& x,
+  virtual void EvaluateHessian(const TermContext& x,
                                const Eigen::Ref<const Eigen::VectorXd>& lambda,
                                const BlockOutputs& hessian) const {}
 
@@ -71,28 +82,22 @@ class CostTerm {
   const std::string& name() const { return name_; }
   /// Size of each variable block this term expects to be bound to, in binding order.
   virtual std::vector<int> block_sizes() const = 0;
+  /// As ConstraintBlock::shared_inputs and CreateData.
+  virtual std::vector<SharedInput> shared_inputs() const { return {}; }
+  virtual std::unique_ptr<TermData> CreateData() const { return nullptr; }
+
   /// Returns f(x); if `gradient` is non-null writes df/dx_b (dense, size of block b) for each
   /// bound block b.
-  virtual double Evaluate(const BlockValues& x, const BlockOutputs* gradient) const = 0;
+  virtual double Evaluate(const TermContext& x, const BlockOutputs* gradient) const = 0;
 
   virtual bool has_hessian() const { return false; }
   virtual std::vector<HessianBlockPattern> hessian_structure() const { return {}; }
   /// Writes sigma * d2f/dx dx' for the declared patterns.
-  virtual void EvaluateHessian(const BlockValues& x, double sigma,
+  virtual void EvaluateHessian(const TermContext& x, double sigma,
                                const BlockOutputs& hessian) const {}
 
  private:
   std::string name_;
-};
-
-/// Work shared by several terms at one point x (for example the kinematics of one knot,
-/// computed once and read by every constraint of that knot). The problem calls Update before
-/// evaluating any term whenever x has changed; terms hold a pointer to it and read its results.
-class SharedComputation {
- public:
-  virtual ~SharedComputation() = default;
-  virtual std::vector<int> block_sizes() const = 0;
-  virtual void Update(const BlockValues& x) = 0;
 };
 
 }  // namespace wbp

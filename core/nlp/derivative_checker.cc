@@ -17,6 +17,7 @@ struct Direction {
   int column = -1;  // Raw column, or -1 for a quaternion direction.
   int offset = -1;  // Quaternion offset in x.
   int axis = 0;     // 0, 1, 2 for rotations about local x, y, z.
+  int block = -1;   // The variable block the direction moves.
 };
 
 /// Hamilton product of (w, x, y, z) quaternions.
@@ -28,18 +29,24 @@ Eigen::Vector4d Multiply(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
   return result;
 }
 
-/// x moved by `amount` along `direction`.
-Eigen::VectorXd Perturb(const Eigen::VectorXd& x, const Direction& direction, double amount) {
-  Eigen::VectorXd moved = x;
+/// Writes into `moved` (a copy of x) x moved by `amount` along `direction`, touching only the
+/// entries the direction moves; Restore undoes it.
+void Perturb(const Eigen::VectorXd& x, const Direction& direction, double amount,
+             Eigen::VectorXd& moved) {
   if (direction.column >= 0) {
-    moved[direction.column] += amount;
-    return moved;
+    moved[direction.column] = x[direction.column] + amount;
+    return;
   }
   Eigen::Vector4d rotation = Eigen::Vector4d::Zero();
   rotation[0] = std::cos(amount / 2);
   rotation[1 + direction.axis] = std::sin(amount / 2);
   moved.segment<4>(direction.offset) = Multiply(x.segment<4>(direction.offset), rotation);
-  return moved;
+}
+void Restore(const Eigen::VectorXd& x, const Direction& direction, Eigen::VectorXd& moved) {
+  if (direction.column >= 0)
+    moved[direction.column] = x[direction.column];
+  else
+    moved.segment<4>(direction.offset) = x.segment<4>(direction.offset);
 }
 
 /// dq/dtheta = q * (0, e_axis) / 2 for a quaternion direction.
@@ -69,7 +76,8 @@ class Checker {
                bool declared);
   void Trim(size_t keep);
   std::string DirectionName(int direction) const;
-  Eigen::VectorXd LagrangianGradient(const Eigen::VectorXd& x);
+  /// Adds to `out` the gradient of sigma f + lambda' g of the terms that read block `block`.
+  void LagrangianGradientOfBlock(const Eigen::VectorXd& x, int block, Eigen::VectorXd& out);
 
   Problem& problem_;
   const Eigen::VectorXd x_;
@@ -79,6 +87,8 @@ class Checker {
   DerivativeCheckResult result_;
   double sigma_ = 1.0;
   Eigen::VectorXd lambda_;
+  // Buffers of the per-block evaluations (sized once).
+  Eigen::VectorXd term_g_, term_jacobian_, cost_gradient_;
 };
 
 void Checker::Compare(DerivativeEntry::Kind kind, int row, int direction, double analytic,
@@ -132,15 +142,23 @@ std::string Checker::DirectionName(int direction) const {
   return "quaternion " + problem_.variable_name(d.offset) + " " + kAxes[d.axis];
 }
 
-Eigen::VectorXd Checker::LagrangianGradient(const Eigen::VectorXd& x) {
-  Eigen::VectorXd gradient;
-  problem_.EvaluateCost(x, &gradient);
-  gradient *= sigma_;
-  Eigen::VectorXd values(problem_.jacobian_rows().size());
-  problem_.EvaluateJacobian(x, values);
-  for (int k = 0; k < values.size(); ++k)
-    gradient[problem_.jacobian_cols()[k]] += values[k] * lambda_[problem_.jacobian_rows()[k]];
-  return gradient;
+void Checker::LagrangianGradientOfBlock(const Eigen::VectorXd& x, int block, Eigen::VectorXd& out) {
+  const std::vector<int>& jrows = problem_.jacobian_rows();
+  const std::vector<int>& jcols = problem_.jacobian_cols();
+  for (const ConstraintId id : problem_.constraints_of_block(block)) {
+    const Problem::ConstraintBinding& binding = problem_.constraints()[id.index];
+    const int rows = binding.constraint->num_rows();
+    problem_.EvaluateConstraintTerm(id, x, term_g_.head(rows), &term_jacobian_);
+    const int start = problem_.constraint_jacobian_start(id);
+    for (int k = 0; k < term_jacobian_.size(); ++k)
+      out[jcols[start + k]] += term_jacobian_[k] * lambda_[jrows[start + k]];
+  }
+  if (sigma_ == 0.0) return;
+  for (const CostId id : problem_.costs_of_block(block)) {
+    cost_gradient_.setZero();
+    problem_.EvaluateCostTerm(id, x, &cost_gradient_);
+    out += sigma_ * cost_gradient_;
+  }
 }
 
 DerivativeCheckResult Checker::Run() {
@@ -148,13 +166,37 @@ DerivativeCheckResult Checker::Run() {
   const double h = options_.step;
 
   // Directions: every raw column outside quaternions, three rotations per quaternion.
-  std::vector<int> quaternion_of_column(n, -1);
+  std::vector<int> quaternion_of_column(n, -1), block_of_column(n, -1);
+  for (int b = 0; b < problem_.num_blocks(); ++b)
+    for (int i = 0; i < problem_.block(b).size(); ++i)
+      block_of_column[problem_.block_offset(b) + i] = b;
   for (int offset : problem_.unit_quaternion_offsets())
     for (int i = 0; i < 4; ++i) quaternion_of_column[offset + i] = offset;
   for (int j = 0; j < n; ++j)
-    if (quaternion_of_column[j] < 0) directions_.push_back({j, -1, 0});
+    if (quaternion_of_column[j] < 0) directions_.push_back({j, -1, 0, block_of_column[j]});
   for (int offset : problem_.unit_quaternion_offsets())
-    for (int axis = 0; axis < 3; ++axis) directions_.push_back({-1, offset, axis});
+    for (int axis = 0; axis < 3; ++axis)
+      directions_.push_back({-1, offset, axis, block_of_column[offset]});
+  int max_rows = 0, max_nnz = 0;
+  for (int c = 0; c < static_cast<int>(problem_.constraints().size()); ++c) {
+    max_rows = std::max(max_rows, problem_.constraints()[c].constraint->num_rows());
+    max_nnz = std::max(max_nnz, problem_.constraint_jacobian_nnz(ConstraintId{c}));
+  }
+  term_g_.resize(max_rows);
+  term_jacobian_.resize(max_nnz);
+  cost_gradient_.resize(n);
+  // Which blocks each block shares a term with (the entries a perturbation can change).
+  std::vector<std::vector<int>> neighbours(problem_.num_blocks());
+  for (int b = 0; b < problem_.num_blocks(); ++b) {
+    std::vector<char> seen(problem_.num_blocks(), 0);
+    seen[b] = 1;
+    for (const ConstraintId id : problem_.constraints_of_block(b))
+      for (BlockId other : problem_.constraints()[id.index].blocks) seen[other] = 1;
+    for (const CostId id : problem_.costs_of_block(b))
+      for (BlockId other : problem_.costs()[id.index].blocks) seen[other] = 1;
+    for (int other = 0; other < problem_.num_blocks(); ++other)
+      if (seen[other]) neighbours[b].push_back(other);
+  }
 
   // Analytic derivatives at x, indexed by column.
   const std::vector<int>& jrows = problem_.jacobian_rows();
@@ -228,61 +270,85 @@ DerivativeCheckResult Checker::Run() {
     }
   }
 
-  Eigen::VectorXd g_plus(m), g_minus(m), analytic(m), analytic_h(n);
-  std::vector<char> declared(m), declared_h(n);
+  Eigen::VectorXd analytic = Eigen::VectorXd::Zero(m), analytic_h = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd numeric_h(n), minus_h(n);
+  Eigen::VectorXd g_plus(std::max(max_rows, 1)), g_minus(std::max(max_rows, 1));
+  std::vector<char> declared(m, 0), declared_h(n, 0);
+  Eigen::VectorXd x_plus = x_, x_minus = x_;
   for (int dir = 0; dir < static_cast<int>(directions_.size()); ++dir) {
     const Direction& d = directions_[dir];
     // Columns this direction moves and their weights (1 for raw, dq/dtheta for quaternions).
-    std::vector<std::pair<int, double>> weights;
+    std::pair<int, double> weights[4];
+    int num_weights = 0;
     if (d.column >= 0) {
-      weights.push_back({d.column, 1.0});
+      weights[num_weights++] = {d.column, 1.0};
     } else {
       const Eigen::Vector4d tangent = Tangent(x_, d);
-      for (int i = 0; i < 4; ++i) weights.push_back({d.offset + i, tangent[i]});
+      for (int i = 0; i < 4; ++i) weights[num_weights++] = {d.offset + i, tangent[i]};
     }
-    const Eigen::VectorXd x_plus = Perturb(x_, d, h), x_minus = Perturb(x_, d, -h);
+    Perturb(x_, d, h, x_plus);
+    Perturb(x_, d, -h, x_minus);
 
-    // Constraint Jacobian times the direction.
-    problem_.EvaluateConstraints(x_plus, g_plus);
-    problem_.EvaluateConstraints(x_minus, g_minus);
-    analytic.setZero();
-    std::fill(declared.begin(), declared.end(), 0);
-    for (const auto& [column, weight] : weights)
-      for (int k : jacobian_by_column[column]) {
-        analytic[jrows[k]] += jacobian[k] * weight;
+    // Jacobian times the direction, for the constraints that read the moved block (the others
+    // cannot depend on it).
+    for (int w = 0; w < num_weights; ++w)
+      for (int k : jacobian_by_column[weights[w].first]) {
+        analytic[jrows[k]] += jacobian[k] * weights[w].second;
         declared[jrows[k]] = 1;
       }
-    for (int r = 0; r < m; ++r)
-      Compare(declared[r] ? DerivativeEntry::Kind::kJacobian
-                          : DerivativeEntry::Kind::kMissingJacobianStructure,
-              r, dir, analytic[r], (g_plus[r] - g_minus[r]) / (2 * h), declared[r] != 0);
+    for (const ConstraintId id : problem_.constraints_of_block(d.block)) {
+      const Problem::ConstraintBinding& binding = problem_.constraints()[id.index];
+      const int rows = binding.constraint->num_rows();
+      problem_.EvaluateConstraintTerm(id, x_plus, g_plus.head(rows), nullptr);
+      problem_.EvaluateConstraintTerm(id, x_minus, g_minus.head(rows), nullptr);
+      for (int r = 0; r < rows; ++r) {
+        const int row = binding.first_row + r;
+        Compare(declared[row] ? DerivativeEntry::Kind::kJacobian
+                              : DerivativeEntry::Kind::kMissingJacobianStructure,
+                row, dir, analytic[row], (g_plus[r] - g_minus[r]) / (2 * h), declared[row] != 0);
+        analytic[row] = 0.0;
+        declared[row] = 0;
+      }
+    }
 
     // Cost gradient along the direction.
     if (!problem_.costs().empty()) {
       double directional = 0.0;
-      for (const auto& [column, weight] : weights) directional += gradient[column] * weight;
-      const double numeric =
-          (problem_.EvaluateCost(x_plus, nullptr) - problem_.EvaluateCost(x_minus, nullptr)) /
-          (2 * h);
+      for (int w = 0; w < num_weights; ++w)
+        directional += gradient[weights[w].first] * weights[w].second;
+      double numeric = 0.0;
+      for (const CostId id : problem_.costs_of_block(d.block))
+        numeric += (problem_.EvaluateCostTerm(id, x_plus, nullptr) -
+                    problem_.EvaluateCostTerm(id, x_minus, nullptr)) /
+                   (2 * h);
       Compare(DerivativeEntry::Kind::kGradient, -1, dir, directional, numeric, true);
     }
 
-    // Hessian of the Lagrangian times the direction vs differences of its gradient.
+    // Hessian of the Lagrangian times the direction vs differences of its gradient, over the
+    // blocks that share a term with the moved one.
     if (result_.hessian_checked) {
-      const Eigen::VectorXd numeric =
-          (LagrangianGradient(x_plus) - LagrangianGradient(x_minus)) / (2 * h);
-      analytic_h.setZero();
-      std::fill(declared_h.begin(), declared_h.end(), 0);
-      for (const auto& [column, weight] : weights)
-        for (const auto& [row, k] : hessian_by_column[column]) {
-          analytic_h[row] += hessian[k] * weight;
+      numeric_h.setZero();
+      minus_h.setZero();
+      LagrangianGradientOfBlock(x_plus, d.block, numeric_h);
+      LagrangianGradientOfBlock(x_minus, d.block, minus_h);
+      for (int w = 0; w < num_weights; ++w)
+        for (const auto& [row, k] : hessian_by_column[weights[w].first]) {
+          analytic_h[row] += hessian[k] * weights[w].second;
           declared_h[row] = 1;
         }
-      for (int i = 0; i < n; ++i)
-        Compare(declared_h[i] ? DerivativeEntry::Kind::kHessian
-                              : DerivativeEntry::Kind::kMissingHessianStructure,
-                i, dir, analytic_h[i], numeric[i], declared_h[i] != 0);
+      for (int b : neighbours[d.block]) {
+        const int offset = problem_.block_offset(b);
+        for (int i = offset; i < offset + problem_.block(b).size(); ++i) {
+          Compare(declared_h[i] ? DerivativeEntry::Kind::kHessian
+                                : DerivativeEntry::Kind::kMissingHessianStructure,
+                  i, dir, analytic_h[i], (numeric_h[i] - minus_h[i]) / (2 * h), declared_h[i] != 0);
+          analytic_h[i] = 0.0;
+          declared_h[i] = 0;
+        }
+      }
     }
+    Restore(x_, d, x_plus);
+    Restore(x_, d, x_minus);
   }
 
   Trim(static_cast<size_t>(std::max(options_.max_reported, 0)));
@@ -396,14 +462,45 @@ DerivativeCheckResult CheckProblemDerivatives(Problem& problem,
   return checker.Run();
 }
 
+namespace {
+
+/// Binds the shared computations of a single-term check to the blocks at their positions.
+std::vector<SharedId> AddSharedForCheck(Problem& problem, const std::vector<BlockId>& ids,
+                                        const std::vector<SharedForCheck>& shared) {
+  std::vector<SharedId> shared_ids;
+  for (const SharedForCheck& entry : shared) {
+    std::vector<BlockId> blocks;
+    for (int position : entry.positions) {
+      if (position < 0 || position >= static_cast<int>(ids.size()))
+        throw std::invalid_argument("derivative check: shared computation position " +
+                                    std::to_string(position) + " outside the " +
+                                    std::to_string(ids.size()) + " blocks");
+      blocks.push_back(ids[position]);
+    }
+    shared_ids.push_back(problem.AddSharedComputation(entry.computation, blocks));
+  }
+  return shared_ids;
+}
+
+}  // namespace
+
 DerivativeCheckResult CheckConstraintDerivatives(const ConstraintBlock& constraint,
                                                  const std::vector<VariableBlock>& blocks_at_point,
                                                  const DerivativeCheckOptions& options) {
+  return CheckConstraintDerivatives(constraint, blocks_at_point, {}, options);
+}
+
+DerivativeCheckResult CheckConstraintDerivatives(const ConstraintBlock& constraint,
+                                                 const std::vector<VariableBlock>& blocks_at_point,
+                                                 const std::vector<SharedForCheck>& shared,
+                                                 const DerivativeCheckOptions& options) {
   std::vector<BlockId> ids;
   Problem problem = SingleTermProblem(blocks_at_point, &ids);
+  const std::vector<SharedId> shared_ids = AddSharedForCheck(problem, ids, shared);
   // Non-owning pointer: the problem lives only inside this call.
   problem.AddConstraint(
-      std::shared_ptr<const ConstraintBlock>(std::shared_ptr<void>(), &constraint), ids);
+      std::shared_ptr<const ConstraintBlock>(std::shared_ptr<void>(), &constraint), ids,
+      shared_ids);
   problem.Finalize();
   const Eigen::VectorXd x = problem.x_initial();
   return CheckProblemDerivatives(problem, x, options);
@@ -412,9 +509,17 @@ DerivativeCheckResult CheckConstraintDerivatives(const ConstraintBlock& constrai
 DerivativeCheckResult CheckCostDerivatives(const CostTerm& cost,
                                            const std::vector<VariableBlock>& blocks_at_point,
                                            const DerivativeCheckOptions& options) {
+  return CheckCostDerivatives(cost, blocks_at_point, {}, options);
+}
+
+DerivativeCheckResult CheckCostDerivatives(const CostTerm& cost,
+                                           const std::vector<VariableBlock>& blocks_at_point,
+                                           const std::vector<SharedForCheck>& shared,
+                                           const DerivativeCheckOptions& options) {
   std::vector<BlockId> ids;
   Problem problem = SingleTermProblem(blocks_at_point, &ids);
-  problem.AddCost(std::shared_ptr<const CostTerm>(std::shared_ptr<void>(), &cost), ids);
+  const std::vector<SharedId> shared_ids = AddSharedForCheck(problem, ids, shared);
+  problem.AddCost(std::shared_ptr<const CostTerm>(std::shared_ptr<void>(), &cost), ids, shared_ids);
   problem.Finalize();
   const Eigen::VectorXd x = problem.x_initial();
   return CheckProblemDerivatives(problem, x, options);

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -89,13 +90,30 @@ DerivativeCheckResult CheckProblemDerivatives(Problem& problem,
                                               const Eigen::Ref<const Eigen::VectorXd>& x,
                                               const DerivativeCheckOptions& options = {});
 
+/// A shared computation for a single-term check, bound to the blocks at `positions` of
+/// `blocks_at_point`.
+struct SharedForCheck {
+  std::shared_ptr<SharedComputation> computation;
+  std::vector<int> positions;
+};
+
 /// Checks one constraint block bound to `blocks_at_point` (their `initial` is the point;
-/// their `unit_quaternions` are perturbed on the manifold; names must be distinct).
+/// their `unit_quaternions` are perturbed on the manifold; names must be distinct) and to the
+/// shared computations it reads (`shared`, one per declared shared input, in order).
+DerivativeCheckResult CheckConstraintDerivatives(const ConstraintBlock& constraint,
+                                                 const std::vector<VariableBlock>& blocks_at_point,
+                                                 const std::vector<SharedForCheck>& shared,
+                                                 const DerivativeCheckOptions& options = {});
+/// The same for a constraint that reads no shared computation.
 DerivativeCheckResult CheckConstraintDerivatives(const ConstraintBlock& constraint,
                                                  const std::vector<VariableBlock>& blocks_at_point,
                                                  const DerivativeCheckOptions& options = {});
 
 /// Checks one cost term bound to `blocks_at_point`, as CheckConstraintDerivatives.
+DerivativeCheckResult CheckCostDerivatives(const CostTerm& cost,
+                                           const std::vector<VariableBlock>& blocks_at_point,
+                                           const std::vector<SharedForCheck>& shared,
+                                           const DerivativeCheckOptions& options = {});
 DerivativeCheckResult CheckCostDerivatives(const CostTerm& cost,
                                            const std::vector<VariableBlock>& blocks_at_point,
                                            const DerivativeCheckOptions& options = {});

@@ -34,11 +34,30 @@ struct BindingData {
   Eigen::VectorXd lower;
   Eigen::VectorXd upper;
   int num_rows = 0;
+  // True if the same evaluator is bound more than once (row names then name the first block).
+  bool evaluator_reused = false;
+  // Shared inputs (indices into Impl::shared and their pointers, in declared order) and the
+  // binding's workspace.
+  std::vector<int> shared_index;
+  std::vector<const SharedComputation*> shared_pointers;
+  std::unique_ptr<TermData> term_data;
+};
+
+/// The lazy-update state of one shared computation: the values of its blocks it last saw and
+/// the level it reached there (-1: never updated).
+struct SharedState {
+  Eigen::VectorXd seen;
+  int level = -1;
 };
 
 BlockValues MakeValues(const double* x, const BindingData& data) {
   return BlockValues(x, data.x_offsets.data(), data.x_sizes.data(),
                      static_cast<int>(data.x_offsets.size()));
+}
+
+TermContext MakeContext(const double* x, const BindingData& data, DerivativeLevel level) {
+  return TermContext(MakeValues(x, data), data.shared_pointers.data(),
+                     static_cast<int>(data.shared_pointers.size()), data.term_data.get(), level);
 }
 
 }  // namespace
@@ -55,9 +74,14 @@ struct Problem::Impl {
   std::vector<BindingData> constraint_data;
   std::vector<CostBinding> costs;
   std::vector<BindingData> cost_data;
-  std::vector<std::shared_ptr<SharedComputation>> shared;
+  std::vector<SharedBinding> shared;
   std::vector<BindingData> shared_data;
+  std::vector<SharedState> shared_state;
+  long long shared_updates = 0;
   int num_constraints = 0;
+  // Bindings reading each block.
+  std::vector<std::vector<ConstraintId>> constraints_of_block;
+  std::vector<std::vector<CostId>> costs_of_block;
 
   // Built by Finalize.
   bool finalized = false;
@@ -70,10 +94,6 @@ struct Problem::Impl {
   Eigen::VectorXd gradient_term_values;
   Eigen::VectorXd g_scratch;
   bool exact_hessian = true;
-
-  // Shared-computation cache: the last x the shared computations were updated at.
-  Eigen::VectorXd last_x;
-  bool has_last_x = false;
 
   void CheckBlockId(BlockId id, const std::string& context) const {
     if (id < 0 || id >= static_cast<int>(blocks.size()))
@@ -150,21 +170,111 @@ struct Problem::Impl {
     }
   }
 
-  /// Updates the shared computations if x differs from the last x they saw.
-  void UpdateShared(const double* x) {
-    if (shared.empty()) return;
-    bool same = has_last_x;
-    if (same) {
-      for (int i = 0; i < num_variables; ++i)
-        if (!(last_x[i] == x[i])) {
+  /// Brings shared computation `s` up to `level` at x: re-runs it only if the values of its
+  /// own blocks changed since it last ran, or it ran at a lower level.
+  void UpdateShared(int s, const double* x, DerivativeLevel level) {
+    const BindingData& data = shared_data[s];
+    SharedState& state = shared_state[s];
+    bool same = state.level >= 0;
+    for (size_t b = 0, k = 0; same && b < data.x_offsets.size(); ++b)
+      for (int i = 0; i < data.x_sizes[b]; ++i, ++k)
+        if (!(state.seen[k] == x[data.x_offsets[b] + i])) {
           same = false;
           break;
         }
+    if (same && state.level >= static_cast<int>(level)) return;
+    if (!same)
+      for (size_t b = 0, k = 0; b < data.x_offsets.size(); ++b)
+        for (int i = 0; i < data.x_sizes[b]; ++i, ++k) state.seen[k] = x[data.x_offsets[b] + i];
+    state.level = static_cast<int>(level);
+    ++shared_updates;
+    shared[s].computation->Update(MakeValues(x, data), level);
+  }
+  void UpdateAllShared(const double* x, DerivativeLevel level) {
+    for (size_t s = 0; s < shared.size(); ++s) UpdateShared(static_cast<int>(s), x, level);
+  }
+  void UpdateSharedOf(const BindingData& data, const double* x, DerivativeLevel level) {
+    for (int s : data.shared_index) UpdateShared(s, x, level);
+  }
+
+  /// Resolves and checks the shared inputs a term declares; fills data->shared_*.
+  void BindShared(const std::string& context, const std::vector<SharedInput>& inputs,
+                  const std::vector<BlockId>& term_blocks, const std::vector<SharedId>& given,
+                  BindingData* data) const {
+    if (!given.empty() && given.size() != inputs.size())
+      throw std::invalid_argument(context + ": declares " + std::to_string(inputs.size()) +
+                                  " shared inputs (shared_inputs()), " +
+                                  std::to_string(given.size()) + " given");
+    for (size_t i = 0; i < inputs.size(); ++i) {
+      const SharedInput& input = inputs[i];
+      const std::string where =
+          context + " shared input " + std::to_string(i) + " ('" + input.kind + "')";
+      std::vector<BlockId> required;
+      for (int position : input.positions) {
+        if (position < 0 || position >= static_cast<int>(term_blocks.size()))
+          throw std::invalid_argument(where + ": binding position " + std::to_string(position) +
+                                      " out of range [0, " + std::to_string(term_blocks.size()) +
+                                      ")");
+        required.push_back(term_blocks[position]);
+      }
+      auto describe_blocks = [&](const std::vector<BlockId>& ids) {
+        std::string names;
+        for (size_t k = 0; k < ids.size(); ++k)
+          names += (k ? ", " : "") + Quote(blocks[ids[k]].name);
+        return "(" + names + ")";
+      };
+      auto matches = [&](int s) {
+        return shared[s].computation->kind() == input.kind &&
+               (!input.is_instance || input.is_instance(shared[s].computation.get()));
+      };
+      int chosen = -1;
+      if (!given.empty()) {
+        chosen = given[i].index;
+        if (chosen < 0 || chosen >= static_cast<int>(shared.size()))
+          throw std::invalid_argument(where + ": shared id " + std::to_string(chosen) +
+                                      " does not exist (the problem has " +
+                                      std::to_string(shared.size()) + ")");
+        if (!matches(chosen))
+          throw std::invalid_argument(where + ": shared computation " + std::to_string(chosen) +
+                                      " is a '" + shared[chosen].computation->kind() +
+                                      "', not a '" + input.kind + "'");
+        if (shared[chosen].blocks != required)
+          throw std::invalid_argument(where + ": shared computation " + std::to_string(chosen) +
+                                      " is bound to " + describe_blocks(shared[chosen].blocks) +
+                                      ", the term requires it on " + describe_blocks(required));
+      } else {
+        for (size_t s = 0; s < shared.size(); ++s) {
+          if (!matches(static_cast<int>(s)) || shared[s].blocks != required) continue;
+          if (chosen >= 0)
+            throw std::invalid_argument(where + ": more than one '" + input.kind +
+                                        "' is bound to " + describe_blocks(required) +
+                                        "; pass the one to use");
+          chosen = static_cast<int>(s);
+        }
+        if (chosen < 0)
+          throw std::invalid_argument(where + ": no '" + input.kind + "' is bound to " +
+                                      describe_blocks(required) +
+                                      "; add one with Problem::AddSharedComputation");
+      }
+      data->shared_index.push_back(chosen);
+      data->shared_pointers.push_back(shared[chosen].computation.get());
     }
-    if (same) return;
-    for (int i = 0; i < num_variables; ++i) last_x[i] = x[i];
-    has_last_x = true;
-    for (size_t s = 0; s < shared.size(); ++s) shared[s]->Update(MakeValues(x, shared_data[s]));
+  }
+  BindingData DeclareConstraint(const std::string& context, const ConstraintBlock& constraint,
+                                const std::vector<BlockId>& ids) const;
+  BindingData DeclareCost(const std::string& context, const CostTerm& cost,
+                          const std::vector<BlockId>& ids) const;
+  void CheckConstraintId(ConstraintId id, const std::string& context) const {
+    if (id.index < 0 || id.index >= static_cast<int>(constraints.size()))
+      throw std::invalid_argument(context + ": constraint id " + std::to_string(id.index) +
+                                  " does not exist (the problem has " +
+                                  std::to_string(constraints.size()) + " constraints)");
+  }
+  void CheckCostId(CostId id, const std::string& context) const {
+    if (id.index < 0 || id.index >= static_cast<int>(costs.size()))
+      throw std::invalid_argument(context + ": cost id " + std::to_string(id.index) +
+                                  " does not exist (the problem has " +
+                                  std::to_string(costs.size()) + " costs)");
   }
 
   void CheckReady(const char* function, Eigen::Index x_size) const {
@@ -221,6 +331,8 @@ BlockId Problem::AddVariableBlock(VariableBlock block) {
   d.block_offsets.push_back(d.num_variables);
   d.num_variables += n;
   d.blocks.push_back(std::move(block));
+  d.constraints_of_block.emplace_back();
+  d.costs_of_block.emplace_back();
   d.finalized = false;
   return id;
 }
@@ -244,85 +356,253 @@ int Problem::block_offset(BlockId id) const {
   return impl_->block_offsets[id];
 }
 
-void Problem::AddConstraint(std::shared_ptr<const ConstraintBlock> constraint,
-                            std::vector<BlockId> blocks) {
+namespace {
+
+/// Row bounds checks shared by AddConstraint, SetConstraintBounds and ReplaceConstraint.
+void CheckRowBounds(const std::string& context, const ConstraintBlock& constraint,
+                    const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, int num_rows) {
+  if (lower.size() != num_rows || upper.size() != num_rows)
+    throw std::invalid_argument(context + ": lower bounds have size " +
+                                std::to_string(lower.size()) + " and upper bounds " +
+                                std::to_string(upper.size()) + ", num_rows() is " +
+                                std::to_string(num_rows));
+  for (int r = 0; r < num_rows; ++r) {
+    if (std::isnan(lower[r]) || std::isnan(upper[r]))
+      throw std::invalid_argument(context + " row " + Quote(constraint.row_name(r)) +
+                                  ": bound is NaN");
+    if (lower[r] > upper[r])
+      throw std::invalid_argument(context + " row " + Quote(constraint.row_name(r)) +
+                                  ": lower bound " + std::to_string(lower[r]) + " > upper bound " +
+                                  std::to_string(upper[r]));
+  }
+}
+
+bool SamePattern(const SparsityPattern& a, const SparsityPattern& b) {
+  return a.rows == b.rows && a.cols == b.cols;
+}
+
+bool SameHessianPatterns(const std::vector<HessianBlockPattern>& a,
+                         const std::vector<HessianBlockPattern>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i].block_a != b[i].block_a || a[i].block_b != b[i].block_b ||
+        !SamePattern(a[i].pattern, b[i].pattern))
+      return false;
+  return true;
+}
+
+bool SameInputs(const std::vector<SharedInput>& a, const std::vector<SharedInput>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i].kind != b[i].kind || a[i].positions != b[i].positions) return false;
+  return true;
+}
+
+}  // namespace
+
+BindingData Problem::Impl::DeclareConstraint(const std::string& context,
+                                             const ConstraintBlock& constraint,
+                                             const std::vector<BlockId>& ids) const {
+  BindingData data;
+  BindBlocks(context, constraint.block_sizes(), ids, &data);
+  data.num_rows = constraint.num_rows();
+  if (data.num_rows < 0) throw std::invalid_argument(context + ": num_rows() is negative");
+  data.lower = constraint.lower_bounds();
+  data.upper = constraint.upper_bounds();
+  CheckRowBounds(context, constraint, data.lower, data.upper, data.num_rows);
+  data.jacobian_patterns = constraint.jacobian_structure();
+  if (data.jacobian_patterns.size() != ids.size())
+    throw std::invalid_argument(context + ": jacobian_structure() returned " +
+                                std::to_string(data.jacobian_patterns.size()) + " patterns for " +
+                                std::to_string(ids.size()) +
+                                " bound blocks (one per block expected)");
+  for (size_t b = 0; b < ids.size(); ++b)
+    CheckPattern(context + " Jacobian pattern for block " + Quote(blocks[ids[b]].name),
+                 data.jacobian_patterns[b], data.num_rows, data.x_sizes[b], false);
+  data.has_hessian = constraint.has_hessian();
+  if (data.has_hessian) {
+    data.hessian_patterns = constraint.hessian_structure();
+    CheckHessianPatterns(context, data.hessian_patterns, data.x_sizes);
+  }
+  return data;
+}
+
+BindingData Problem::Impl::DeclareCost(const std::string& context, const CostTerm& cost,
+                                       const std::vector<BlockId>& ids) const {
+  BindingData data;
+  BindBlocks(context, cost.block_sizes(), ids, &data);
+  data.has_hessian = cost.has_hessian();
+  if (data.has_hessian) {
+    data.hessian_patterns = cost.hessian_structure();
+    CheckHessianPatterns(context, data.hessian_patterns, data.x_sizes);
+  }
+  return data;
+}
+
+ConstraintId Problem::AddConstraint(std::shared_ptr<const ConstraintBlock> constraint,
+                                    std::vector<BlockId> blocks, std::vector<SharedId> shared) {
   Impl& d = *impl_;
   if (!constraint) throw std::invalid_argument("Problem::AddConstraint: null constraint");
   const std::string context = "constraint " + Quote(constraint->name());
-  BindingData data;
-  d.BindBlocks(context, constraint->block_sizes(), blocks, &data);
-  data.num_rows = constraint->num_rows();
-  if (data.num_rows < 0) throw std::invalid_argument(context + ": num_rows() is negative");
-  data.lower = constraint->lower_bounds();
-  data.upper = constraint->upper_bounds();
-  if (data.lower.size() != data.num_rows || data.upper.size() != data.num_rows)
-    throw std::invalid_argument(context + ": lower_bounds() has size " +
-                                std::to_string(data.lower.size()) + " and upper_bounds() " +
-                                std::to_string(data.upper.size()) + ", num_rows() is " +
-                                std::to_string(data.num_rows));
-  for (int r = 0; r < data.num_rows; ++r) {
-    if (std::isnan(data.lower[r]) || std::isnan(data.upper[r]))
-      throw std::invalid_argument(context + " row " + Quote(constraint->row_name(r)) +
-                                  ": bound is NaN");
-    if (data.lower[r] > data.upper[r])
-      throw std::invalid_argument(context + " row " + Quote(constraint->row_name(r)) +
-                                  ": lower bound " + std::to_string(data.lower[r]) +
-                                  " > upper bound " + std::to_string(data.upper[r]));
-  }
-  data.jacobian_patterns = constraint->jacobian_structure();
-  if (data.jacobian_patterns.size() != blocks.size())
-    throw std::invalid_argument(context + ": jacobian_structure() returned " +
-                                std::to_string(data.jacobian_patterns.size()) + " patterns for " +
-                                std::to_string(blocks.size()) +
-                                " bound blocks (one per block expected)");
-  for (size_t b = 0; b < blocks.size(); ++b)
-    Impl::CheckPattern(context + " Jacobian pattern for block " + Quote(d.blocks[blocks[b]].name),
-                       data.jacobian_patterns[b], data.num_rows, data.x_sizes[b], false);
-  data.has_hessian = constraint->has_hessian();
-  if (data.has_hessian) {
-    data.hessian_patterns = constraint->hessian_structure();
-    Impl::CheckHessianPatterns(context, data.hessian_patterns, data.x_sizes);
-  }
+  BindingData data = d.DeclareConstraint(context, *constraint, blocks);
+  d.BindShared(context, constraint->shared_inputs(), blocks, shared, &data);
+  data.term_data = constraint->CreateData();
+  for (size_t c = 0; c < d.constraints.size(); ++c)
+    if (d.constraints[c].constraint == constraint)
+      data.evaluator_reused = d.constraint_data[c].evaluator_reused = true;
+  const ConstraintId id{static_cast<int>(d.constraints.size())};
   ConstraintBinding binding;
   binding.constraint = std::move(constraint);
   binding.blocks = std::move(blocks);
+  for (int s : data.shared_index) binding.shared.push_back(SharedId{s});
   binding.first_row = d.num_constraints;
+  for (BlockId b : binding.blocks) d.constraints_of_block[b].push_back(id);
   d.num_constraints += data.num_rows;
   d.constraints.push_back(std::move(binding));
   d.constraint_data.push_back(std::move(data));
   d.finalized = false;
+  return id;
 }
 
-void Problem::AddCost(std::shared_ptr<const CostTerm> cost, std::vector<BlockId> blocks) {
+CostId Problem::AddCost(std::shared_ptr<const CostTerm> cost, std::vector<BlockId> blocks,
+                        std::vector<SharedId> shared) {
   Impl& d = *impl_;
   if (!cost) throw std::invalid_argument("Problem::AddCost: null cost term");
   const std::string context = "cost " + Quote(cost->name());
-  BindingData data;
-  d.BindBlocks(context, cost->block_sizes(), blocks, &data);
-  data.has_hessian = cost->has_hessian();
-  if (data.has_hessian) {
-    data.hessian_patterns = cost->hessian_structure();
-    Impl::CheckHessianPatterns(context, data.hessian_patterns, data.x_sizes);
-  }
+  BindingData data = d.DeclareCost(context, *cost, blocks);
+  d.BindShared(context, cost->shared_inputs(), blocks, shared, &data);
+  data.term_data = cost->CreateData();
+  const CostId id{static_cast<int>(d.costs.size())};
   CostBinding binding;
   binding.cost = std::move(cost);
   binding.blocks = std::move(blocks);
+  for (int s : data.shared_index) binding.shared.push_back(SharedId{s});
+  for (BlockId b : binding.blocks) d.costs_of_block[b].push_back(id);
   d.costs.push_back(std::move(binding));
   d.cost_data.push_back(std::move(data));
   d.finalized = false;
+  return id;
 }
 
-void Problem::AddSharedComputation(std::shared_ptr<SharedComputation> computation,
-                                   std::vector<BlockId> blocks) {
+SharedId Problem::AddSharedComputation(std::shared_ptr<SharedComputation> computation,
+                                       std::vector<BlockId> blocks) {
   Impl& d = *impl_;
   if (!computation)
     throw std::invalid_argument("Problem::AddSharedComputation: null shared computation");
   BindingData data;
-  d.BindBlocks("shared computation " + std::to_string(d.shared.size()), computation->block_sizes(),
-               blocks, &data);
-  d.shared.push_back(std::move(computation));
+  d.BindBlocks(
+      "shared computation " + std::to_string(d.shared.size()) + " ('" + computation->kind() + "')",
+      computation->block_sizes(), blocks, &data);
+  SharedState state;
+  int size = 0;
+  for (int s : data.x_sizes) size += s;
+  state.seen = Eigen::VectorXd::Zero(size);
+  const SharedId id{static_cast<int>(d.shared.size())};
+  d.shared.push_back({std::move(computation), std::move(blocks)});
   d.shared_data.push_back(std::move(data));
+  d.shared_state.push_back(std::move(state));
   d.finalized = false;
+  return id;
+}
+
+void Problem::SetConstraintBounds(ConstraintId id, const Eigen::VectorXd& lower,
+                                  const Eigen::VectorXd& upper) {
+  Impl& d = *impl_;
+  d.CheckConstraintId(id, "Problem::SetConstraintBounds");
+  BindingData& data = d.constraint_data[id.index];
+  const ConstraintBinding& binding = d.constraints[id.index];
+  CheckRowBounds("constraint " + Quote(binding.constraint->name()), *binding.constraint, lower,
+                 upper, data.num_rows);
+  data.lower = lower;
+  data.upper = upper;
+  if (d.finalized) {
+    d.g_lower.segment(binding.first_row, data.num_rows) = lower;
+    d.g_upper.segment(binding.first_row, data.num_rows) = upper;
+  }
+}
+
+void Problem::SetVariableBounds(BlockId id, const Eigen::VectorXd& lower,
+                                const Eigen::VectorXd& upper) {
+  Impl& d = *impl_;
+  d.CheckBlockId(id, "Problem::SetVariableBounds");
+  VariableBlock& block = d.blocks[id];
+  const std::string context = "variable block " + Quote(block.name);
+  if (lower.size() != block.size() || upper.size() != block.size())
+    throw std::invalid_argument(context + ": bounds must have size " +
+                                std::to_string(block.size()));
+  for (int i = 0; i < block.size(); ++i) {
+    if (std::isnan(lower[i]) || std::isnan(upper[i]))
+      throw std::invalid_argument(context + " entry " + std::to_string(i) + ": bound is NaN");
+    if (lower[i] > upper[i])
+      throw std::invalid_argument(context + " entry " + std::to_string(i) + ": lower bound " +
+                                  std::to_string(lower[i]) + " > upper bound " +
+                                  std::to_string(upper[i]));
+  }
+  block.lower = lower;
+  block.upper = upper;
+  if (d.finalized) {
+    d.x_lower.segment(d.block_offsets[id], block.size()) = lower;
+    d.x_upper.segment(d.block_offsets[id], block.size()) = upper;
+  }
+}
+
+void Problem::SetInitialValues(BlockId id, const Eigen::VectorXd& initial) {
+  Impl& d = *impl_;
+  d.CheckBlockId(id, "Problem::SetInitialValues");
+  VariableBlock& block = d.blocks[id];
+  if (initial.size() != block.size())
+    throw std::invalid_argument("variable block " + Quote(block.name) +
+                                ": initial values must have size " + std::to_string(block.size()));
+  if (!initial.allFinite())
+    throw std::invalid_argument("variable block " + Quote(block.name) +
+                                ": initial values must be finite");
+  block.initial = initial;
+  if (d.finalized) d.x_initial.segment(d.block_offsets[id], block.size()) = initial;
+}
+
+void Problem::ReplaceConstraint(ConstraintId id,
+                                std::shared_ptr<const ConstraintBlock> constraint) {
+  Impl& d = *impl_;
+  d.CheckConstraintId(id, "Problem::ReplaceConstraint");
+  if (!constraint) throw std::invalid_argument("Problem::ReplaceConstraint: null constraint");
+  ConstraintBinding& binding = d.constraints[id.index];
+  BindingData& data = d.constraint_data[id.index];
+  const std::string context = "constraint " + Quote(binding.constraint->name()) + " replaced by " +
+                              Quote(constraint->name());
+  BindingData fresh = d.DeclareConstraint(context, *constraint, binding.blocks);
+  if (fresh.num_rows != data.num_rows)
+    throw std::invalid_argument(context + ": has " + std::to_string(fresh.num_rows) +
+                                " rows, the binding " + std::to_string(data.num_rows));
+  for (size_t b = 0; b < fresh.jacobian_patterns.size(); ++b)
+    if (!SamePattern(fresh.jacobian_patterns[b], data.jacobian_patterns[b]))
+      throw std::invalid_argument(context + ": Jacobian pattern for block " +
+                                  Quote(d.blocks[binding.blocks[b]].name) + " differs");
+  if (fresh.has_hessian != data.has_hessian ||
+      (fresh.has_hessian && !SameHessianPatterns(fresh.hessian_patterns, data.hessian_patterns)))
+    throw std::invalid_argument(context + ": Hessian structure differs");
+  if (!SameInputs(constraint->shared_inputs(), binding.constraint->shared_inputs()))
+    throw std::invalid_argument(context + ": shared inputs differ");
+  data.term_data = constraint->CreateData();
+  binding.constraint = std::move(constraint);
+  SetConstraintBounds(id, fresh.lower, fresh.upper);
+}
+
+void Problem::ReplaceCost(CostId id, std::shared_ptr<const CostTerm> cost) {
+  Impl& d = *impl_;
+  d.CheckCostId(id, "Problem::ReplaceCost");
+  if (!cost) throw std::invalid_argument("Problem::ReplaceCost: null cost term");
+  CostBinding& binding = d.costs[id.index];
+  BindingData& data = d.cost_data[id.index];
+  const std::string context =
+      "cost " + Quote(binding.cost->name()) + " replaced by " + Quote(cost->name());
+  const BindingData fresh = d.DeclareCost(context, *cost, binding.blocks);
+  if (fresh.has_hessian != data.has_hessian ||
+      (fresh.has_hessian && !SameHessianPatterns(fresh.hessian_patterns, data.hessian_patterns)))
+    throw std::invalid_argument(context + ": Hessian structure differs");
+  if (!SameInputs(cost->shared_inputs(), binding.cost->shared_inputs()))
+    throw std::invalid_argument(context + ": shared inputs differ");
+  data.term_data = cost->CreateData();
+  binding.cost = std::move(cost);
 }
 
 void Problem::Finalize() {
@@ -432,8 +712,7 @@ void Problem::Finalize() {
   }
   d.hessian_term_values = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hessian_entries.size()));
 
-  d.last_x = Eigen::VectorXd::Zero(n);
-  d.has_last_x = false;
+  for (SharedState& state : d.shared_state) state.level = -1;
   d.finalized = true;
 }
 
@@ -477,7 +756,10 @@ std::string Problem::constraint_row_name(int row) const {
   while (d.constraint_data[lo].num_rows == 0 ||
          row >= d.constraints[lo].first_row + d.constraint_data[lo].num_rows)
     --lo;
-  return d.constraints[lo].constraint->row_name(row - d.constraints[lo].first_row);
+  const std::string name =
+      d.constraints[lo].constraint->row_name(row - d.constraints[lo].first_row);
+  if (!d.constraint_data[lo].evaluator_reused || d.constraints[lo].blocks.empty()) return name;
+  return name + " @" + d.blocks[d.constraints[lo].blocks[0]].name;
 }
 
 const std::vector<Problem::ConstraintBinding>& Problem::constraints() const {
@@ -489,7 +771,8 @@ double Problem::EvaluateCost(const Eigen::Ref<const Eigen::VectorXd>& x,
                              Eigen::VectorXd* gradient) {
   Impl& d = *impl_;
   d.CheckReady("EvaluateCost", x.size());
-  d.UpdateShared(x.data());
+  const DerivativeLevel level = gradient ? DerivativeLevel::kFirst : DerivativeLevel::kValues;
+  d.UpdateAllShared(x.data(), level);
   double cost = 0.0;
   if (gradient) {
     if (gradient->size() != d.num_variables) gradient->resize(d.num_variables);
@@ -498,7 +781,7 @@ double Problem::EvaluateCost(const Eigen::Ref<const Eigen::VectorXd>& x,
   }
   for (size_t c = 0; c < d.costs.size(); ++c) {
     const BindingData& data = d.cost_data[c];
-    const BlockValues values = MakeValues(x.data(), data);
+    const TermContext values = MakeContext(x.data(), data, level);
     if (!gradient) {
       cost += d.costs[c].cost->Evaluate(values, nullptr);
       continue;
@@ -522,11 +805,12 @@ void Problem::EvaluateConstraints(const Eigen::Ref<const Eigen::VectorXd>& x,
     throw std::invalid_argument("Problem::EvaluateConstraints: g has size " +
                                 std::to_string(g.size()) + ", expected " +
                                 std::to_string(d.num_constraints));
-  d.UpdateShared(x.data());
+  d.UpdateAllShared(x.data(), DerivativeLevel::kValues);
   for (size_t c = 0; c < d.constraints.size(); ++c) {
     const BindingData& data = d.constraint_data[c];
-    d.constraints[c].constraint->Evaluate(
-        MakeValues(x.data(), data), g.segment(d.constraints[c].first_row, data.num_rows), nullptr);
+    d.constraints[c].constraint->Evaluate(MakeContext(x.data(), data, DerivativeLevel::kValues),
+                                          g.segment(d.constraints[c].first_row, data.num_rows),
+                                          nullptr);
   }
 }
 
@@ -541,7 +825,7 @@ void Problem::EvaluateJacobian(const Eigen::Ref<const Eigen::VectorXd>& x,
     throw std::invalid_argument("Problem::EvaluateJacobian: values has size " +
                                 std::to_string(values.size()) + ", expected " +
                                 std::to_string(d.jacobian_rows.size()));
-  d.UpdateShared(x.data());
+  d.UpdateAllShared(x.data(), DerivativeLevel::kFirst);
   values.setZero();
   for (size_t c = 0; c < d.constraints.size(); ++c) {
     const BindingData& data = d.constraint_data[c];
@@ -549,9 +833,86 @@ void Problem::EvaluateJacobian(const Eigen::Ref<const Eigen::VectorXd>& x,
                                data.first_sizes.data(),
                                static_cast<int>(data.first_offsets.size()));
     d.constraints[c].constraint->Evaluate(
-        MakeValues(x.data(), data), d.g_scratch.segment(d.constraints[c].first_row, data.num_rows),
-        &outputs);
+        MakeContext(x.data(), data, DerivativeLevel::kFirst),
+        d.g_scratch.segment(d.constraints[c].first_row, data.num_rows), &outputs);
   }
+}
+
+const std::vector<Problem::SharedBinding>& Problem::shared_computations() const {
+  return impl_->shared;
+}
+
+const std::vector<ConstraintId>& Problem::constraints_of_block(BlockId id) const {
+  impl_->CheckBlockId(id, "Problem::constraints_of_block");
+  return impl_->constraints_of_block[id];
+}
+
+const std::vector<CostId>& Problem::costs_of_block(BlockId id) const {
+  impl_->CheckBlockId(id, "Problem::costs_of_block");
+  return impl_->costs_of_block[id];
+}
+
+long long Problem::num_shared_updates() const { return impl_->shared_updates; }
+
+int Problem::constraint_jacobian_start(ConstraintId id) const {
+  impl_->CheckConstraintId(id, "Problem::constraint_jacobian_start");
+  return impl_->constraint_data[id.index].first_start;
+}
+
+int Problem::constraint_jacobian_nnz(ConstraintId id) const {
+  impl_->CheckConstraintId(id, "Problem::constraint_jacobian_nnz");
+  int nnz = 0;
+  for (int size : impl_->constraint_data[id.index].first_sizes) nnz += size;
+  return nnz;
+}
+
+void Problem::EvaluateConstraintTerm(ConstraintId id, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                     Eigen::Ref<Eigen::VectorXd> g, Eigen::VectorXd* jacobian) {
+  Impl& d = *impl_;
+  d.CheckReady("EvaluateConstraintTerm", x.size());
+  d.CheckConstraintId(id, "Problem::EvaluateConstraintTerm");
+  const BindingData& data = d.constraint_data[id.index];
+  if (g.size() != data.num_rows)
+    throw std::invalid_argument("Problem::EvaluateConstraintTerm: g has size " +
+                                std::to_string(g.size()) + ", the constraint has " +
+                                std::to_string(data.num_rows) + " rows");
+  const DerivativeLevel level = jacobian ? DerivativeLevel::kFirst : DerivativeLevel::kValues;
+  d.UpdateSharedOf(data, x.data(), level);
+  const ConstraintBlock& constraint = *d.constraints[id.index].constraint;
+  if (!jacobian) {
+    constraint.Evaluate(MakeContext(x.data(), data, level), g, nullptr);
+    return;
+  }
+  const int nnz = constraint_jacobian_nnz(id);
+  if (jacobian->size() != nnz) jacobian->resize(nnz);
+  jacobian->setZero();
+  const BlockOutputs outputs(jacobian->data(), data.first_offsets.data(), data.first_sizes.data(),
+                             static_cast<int>(data.first_offsets.size()));
+  constraint.Evaluate(MakeContext(x.data(), data, level), g, &outputs);
+}
+
+double Problem::EvaluateCostTerm(CostId id, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                 Eigen::VectorXd* gradient) {
+  Impl& d = *impl_;
+  d.CheckReady("EvaluateCostTerm", x.size());
+  d.CheckCostId(id, "Problem::EvaluateCostTerm");
+  const BindingData& data = d.cost_data[id.index];
+  const DerivativeLevel level = gradient ? DerivativeLevel::kFirst : DerivativeLevel::kValues;
+  d.UpdateSharedOf(data, x.data(), level);
+  const CostTerm& cost = *d.costs[id.index].cost;
+  if (!gradient) return cost.Evaluate(MakeContext(x.data(), data, level), nullptr);
+  if (gradient->size() != d.num_variables)
+    throw std::invalid_argument("Problem::EvaluateCostTerm: gradient has size " +
+                                std::to_string(gradient->size()) + ", expected " +
+                                std::to_string(d.num_variables));
+  const BlockOutputs outputs(d.gradient_term_values.data() + data.first_start,
+                             data.first_offsets.data(), data.first_sizes.data(),
+                             static_cast<int>(data.first_offsets.size()));
+  for (size_t b = 0; b < data.x_offsets.size(); ++b) outputs[static_cast<int>(b)].setZero();
+  const double value = cost.Evaluate(MakeContext(x.data(), data, level), &outputs);
+  for (size_t b = 0; b < data.x_offsets.size(); ++b)
+    gradient->segment(data.x_offsets[b], data.x_sizes[b]) += outputs[static_cast<int>(b)];
+  return value;
 }
 
 bool Problem::has_exact_hessian() const { return impl_->exact_hessian; }
@@ -571,7 +932,7 @@ void Problem::EvaluateHessian(const Eigen::Ref<const Eigen::VectorXd>& x, double
     throw std::invalid_argument("Problem::EvaluateHessian: values has size " +
                                 std::to_string(values.size()) + ", expected " +
                                 std::to_string(d.hessian_rows.size()));
-  d.UpdateShared(x.data());
+  d.UpdateAllShared(x.data(), DerivativeLevel::kSecond);
   d.hessian_term_values.setZero();
   for (size_t c = 0; c < d.constraints.size(); ++c) {
     const BindingData& data = d.constraint_data[c];
@@ -580,8 +941,8 @@ void Problem::EvaluateHessian(const Eigen::Ref<const Eigen::VectorXd>& x, double
                                data.hessian_offsets.data(), data.hessian_sizes.data(),
                                static_cast<int>(data.hessian_offsets.size()));
     d.constraints[c].constraint->EvaluateHessian(
-        MakeValues(x.data(), data), lambda.segment(d.constraints[c].first_row, data.num_rows),
-        outputs);
+        MakeContext(x.data(), data, DerivativeLevel::kSecond),
+        lambda.segment(d.constraints[c].first_row, data.num_rows), outputs);
   }
   for (size_t c = 0; c < d.costs.size(); ++c) {
     const BindingData& data = d.cost_data[c];
@@ -589,7 +950,8 @@ void Problem::EvaluateHessian(const Eigen::Ref<const Eigen::VectorXd>& x, double
     const BlockOutputs outputs(d.hessian_term_values.data() + data.hessian_start,
                                data.hessian_offsets.data(), data.hessian_sizes.data(),
                                static_cast<int>(data.hessian_offsets.size()));
-    d.costs[c].cost->EvaluateHessian(MakeValues(x.data(), data), sigma, outputs);
+    d.costs[c].cost->EvaluateHessian(MakeContext(x.data(), data, DerivativeLevel::kSecond), sigma,
+                                     outputs);
   }
   values.setZero();
   for (size_t k = 0; k < d.hessian_scatter.size(); ++k)
@@ -624,7 +986,7 @@ std::string Problem::DescribeNonFinite(const Eigen::Ref<const Eigen::VectorXd>& 
   for (int i = 0; i < d.num_variables; ++i)
     if (!std::isfinite(x[i]))
       return "variable " + Quote(variable_name(i)) + " is " + std::to_string(x[i]);
-  d.UpdateShared(x.data());
+  d.UpdateAllShared(x.data(), DerivativeLevel::kSecond);
   auto describe = [](double value) { return std::isnan(value) ? "nan" : "infinite"; };
   for (size_t c = 0; c < d.costs.size(); ++c) {
     const BindingData& data = d.cost_data[c];
@@ -633,7 +995,7 @@ std::string Problem::DescribeNonFinite(const Eigen::Ref<const Eigen::VectorXd>& 
     const BlockOutputs outputs(gradient.data() + data.first_start, data.first_offsets.data(),
                                data.first_sizes.data(),
                                static_cast<int>(data.first_offsets.size()));
-    const BlockValues values = MakeValues(x.data(), data);
+    const TermContext values = MakeContext(x.data(), data, DerivativeLevel::kSecond);
     const double value = d.costs[c].cost->Evaluate(values, &outputs);
     if (!std::isfinite(value)) return term + ": value is " + describe(value);
     for (size_t b = 0; b < data.x_offsets.size(); ++b)
@@ -663,7 +1025,7 @@ std::string Problem::DescribeNonFinite(const Eigen::Ref<const Eigen::VectorXd>& 
     const BlockOutputs outputs(jacobian.data() + data.first_start, data.first_offsets.data(),
                                data.first_sizes.data(),
                                static_cast<int>(data.first_offsets.size()));
-    const BlockValues values = MakeValues(x.data(), data);
+    const TermContext values = MakeContext(x.data(), data, DerivativeLevel::kSecond);
     constraint.Evaluate(values, g, &outputs);
     for (int r = 0; r < data.num_rows; ++r)
       if (!std::isfinite(g[r]))

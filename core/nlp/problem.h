@@ -12,9 +12,26 @@
 #include <vector>
 
 #include "core/nlp/constraint_block.h"
+#include "core/nlp/shared_computation.h"
 #include "core/nlp/variable_block.h"
 
 namespace wbp {
+
+/// Handle of a constraint binding in one Problem (its index in order of addition).
+struct ConstraintId {
+  int index = -1;
+  bool operator==(const ConstraintId& other) const { return index == other.index; }
+};
+/// Handle of a cost binding in one Problem.
+struct CostId {
+  int index = -1;
+  bool operator==(const CostId& other) const { return index == other.index; }
+};
+/// Handle of a shared computation in one Problem.
+struct SharedId {
+  int index = -1;
+  bool operator==(const SharedId& other) const { return index == other.index; }
+};
 
 /// A sparse NLP built from blocks. Not thread-safe: one Problem per thread (it owns the
 /// evaluation buffers and the shared computations' state).
@@ -35,15 +52,41 @@ class Problem {
   /// Offset of block `id` in the stacked x.
   int block_offset(BlockId id) const;
 
-  /// Binds a constraint to blocks. @throws std::invalid_argument if the sizes do not match its
-  /// block_sizes(), a block is bound twice, bounds are inconsistent, or a pattern entry falls
-  /// outside its block.
-  void AddConstraint(std::shared_ptr<const ConstraintBlock> constraint,
-                     std::vector<BlockId> blocks);
-  void AddCost(std::shared_ptr<const CostTerm> cost, std::vector<BlockId> blocks);
-  /// Shared computations are updated in order of addition, before the terms are evaluated.
-  void AddSharedComputation(std::shared_ptr<SharedComputation> computation,
-                            std::vector<BlockId> blocks);
+  /// Adds a shared computation bound to `blocks`. Shared computations are updated lazily: only
+  /// when the values of their own blocks changed, or a higher derivative level is needed.
+  /// @throws std::invalid_argument if the sizes do not match its block_sizes().
+  SharedId AddSharedComputation(std::shared_ptr<SharedComputation> computation,
+                                std::vector<BlockId> blocks);
+
+  /// Binds a constraint to blocks and to the shared computations it declares in
+  /// shared_inputs(): `shared` lists them in that order; if empty, each input is the one
+  /// shared computation of that kind bound to exactly the required blocks. Creates the
+  /// binding's workspace (CreateData). @throws std::invalid_argument if the sizes do not match
+  /// its block_sizes(), a block is bound twice, bounds are inconsistent, a pattern entry falls
+  /// outside its block, or a shared input is missing, ambiguous, of the wrong type or bound to
+  /// other blocks than the ones the constraint requires.
+  ConstraintId AddConstraint(std::shared_ptr<const ConstraintBlock> constraint,
+                             std::vector<BlockId> blocks, std::vector<SharedId> shared = {});
+  /// As AddConstraint, for a cost term.
+  CostId AddCost(std::shared_ptr<const CostTerm> cost, std::vector<BlockId> blocks,
+                 std::vector<SharedId> shared = {});
+
+  // ---- Updates of a built problem: the structure stays, no new Finalize is needed. --------
+  /// New row bounds of one constraint binding (sizes num_rows). @throws std::invalid_argument
+  /// on a size mismatch, NaN or lower > upper.
+  void SetConstraintBounds(ConstraintId id, const Eigen::VectorXd& lower,
+                           const Eigen::VectorXd& upper);
+  /// New bounds of a variable block (initial values are left as they are).
+  void SetVariableBounds(BlockId id, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
+  /// New initial values of a variable block (must be finite).
+  void SetInitialValues(BlockId id, const Eigen::VectorXd& initial);
+  /// Replaces the evaluator of a constraint binding by one with the same structure (block
+  /// sizes, rows, Jacobian and Hessian patterns, shared inputs): e.g. a new target. Takes the
+  /// new evaluator's bounds and creates a new workspace. @throws std::invalid_argument naming
+  /// what differs.
+  void ReplaceConstraint(ConstraintId id, std::shared_ptr<const ConstraintBlock> constraint);
+  /// As ReplaceConstraint, for a cost binding.
+  void ReplaceCost(CostId id, std::shared_ptr<const CostTerm> cost);
 
   /// Fixes the structure and allocates every buffer. Called by the solvers; calling it again
   /// after adding more terms is allowed.
@@ -63,18 +106,31 @@ class Problem {
   std::string variable_name(int index) const;
   std::string constraint_row_name(int row) const;
 
-  /// The constraint blocks as bound, with their first global row.
+  /// The constraint blocks as bound, with their shared inputs and first global row.
   struct ConstraintBinding {
     std::shared_ptr<const ConstraintBlock> constraint;
     std::vector<BlockId> blocks;
+    std::vector<SharedId> shared;
     int first_row = 0;
   };
   const std::vector<ConstraintBinding>& constraints() const;
   struct CostBinding {
     std::shared_ptr<const CostTerm> cost;
     std::vector<BlockId> blocks;
+    std::vector<SharedId> shared;
   };
   const std::vector<CostBinding>& costs() const;
+  /// The shared computations as bound.
+  struct SharedBinding {
+    std::shared_ptr<SharedComputation> computation;
+    std::vector<BlockId> blocks;
+  };
+  const std::vector<SharedBinding>& shared_computations() const;
+  /// The constraint and cost bindings that read block `id` (in order of addition).
+  const std::vector<ConstraintId>& constraints_of_block(BlockId id) const;
+  const std::vector<CostId>& costs_of_block(BlockId id) const;
+  /// Number of shared-computation updates run so far (for tests and benchmarks of laziness).
+  long long num_shared_updates() const;
 
   // ---- Evaluation at x (size num_variables()); @pre Finalize() was called. -----------------
   /// Cost; writes the dense gradient (size num_variables()) if `gradient` is non-null (resized
@@ -97,6 +153,18 @@ class Problem {
   void EvaluateHessian(const Eigen::Ref<const Eigen::VectorXd>& x, double sigma,
                        const Eigen::Ref<const Eigen::VectorXd>& lambda,
                        Eigen::Ref<Eigen::VectorXd> values);
+
+  // ---- One term at x (derivative checks, reports); shared inputs updated as needed. --------
+  /// g of one constraint binding (size its num_rows) and, if `jacobian` is non-null, its
+  /// Jacobian values: the entries jacobian_rows/cols()[constraint_jacobian_start(id) + k],
+  /// k < constraint_jacobian_nnz(id).
+  void EvaluateConstraintTerm(ConstraintId id, const Eigen::Ref<const Eigen::VectorXd>& x,
+                              Eigen::Ref<Eigen::VectorXd> g, Eigen::VectorXd* jacobian);
+  int constraint_jacobian_start(ConstraintId id) const;
+  int constraint_jacobian_nnz(ConstraintId id) const;
+  /// f of one cost binding; if `gradient` is non-null (size num_variables) ADDS its gradient.
+  double EvaluateCostTerm(CostId id, const Eigen::Ref<const Eigen::VectorXd>& x,
+                          Eigen::VectorXd* gradient);
 
   /// Evaluates every term on its own at x and describes the first whose value or first
   /// derivatives (or Hessian, if it provides one) are not finite, naming the term, the row and

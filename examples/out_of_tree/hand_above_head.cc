@@ -22,34 +22,39 @@ namespace {
 
 class HandAboveHeadConstraint : public wbp::PostureConstraint {
  public:
-  HandAboveHeadConstraint(std::shared_ptr<const wbp::PostureKinematics> kinematics,
-                          double clearance)
-      : PostureConstraint("hand_above_head", kinematics, 1),
-        hand_(model().GetFrame("l_hand_grasp")),
-        head_(model().GetFrame("head_camera")),
-        J_hand_(Eigen::Matrix3Xd::Zero(3, model().nv)),
-        J_head_(Eigen::Matrix3Xd::Zero(3, model().nv)) {
+  HandAboveHeadConstraint(std::shared_ptr<const wbp::Model> model, double clearance)
+      : PostureConstraint("hand_above_head", model, 1),
+        hand_(this->model().GetFrame("l_hand_grasp")),
+        head_(this->model().GetFrame("head_camera")) {
     SetRowBounds(Eigen::VectorXd::Constant(1, clearance),
                  Eigen::VectorXd::Constant(1, std::numeric_limits<double>::infinity()));
     SetRowNames({"hand_above_head.dz"});
   }
 
  protected:
-  void EvaluateTangent(const wbp::PostureKinematics& k, Eigen::Ref<Eigen::VectorXd> g,
-                       Eigen::MatrixXd* J_tangent) const override {
+  // Per-binding scratch space: the two point Jacobians, sized once.
+  struct Workspace : wbp::TermData {
+    Eigen::Matrix3Xd J_hand, J_head;
+  };
+  std::unique_ptr<wbp::TermData> CreateWorkspace() const override {
+    auto workspace = std::make_unique<Workspace>();
+    workspace->J_hand = workspace->J_head = Eigen::Matrix3Xd::Zero(3, model().nv);
+    return workspace;
+  }
+  void EvaluateTangentIn(const wbp::PostureKinematics& k, wbp::TermData* workspace,
+                         Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* J_tangent) const override {
     const auto& X_WF = k.data().X_WF;
     g[0] = X_WF[hand_].translation().z() - X_WF[head_].translation().z();
     if (!J_tangent) return;
-    wbp::PointJacobian(k.model(), k.data(), hand_, Eigen::Vector3d::Zero(), J_hand_);
-    wbp::PointJacobian(k.model(), k.data(), head_, Eigen::Vector3d::Zero(), J_head_);
-    J_tangent->row(0) = J_hand_.row(2) - J_head_.row(2);
+    Workspace& w = *static_cast<Workspace*>(workspace);
+    wbp::PointJacobian(k.model(), k.data(), hand_, Eigen::Vector3d::Zero(), w.J_hand);
+    wbp::PointJacobian(k.model(), k.data(), head_, Eigen::Vector3d::Zero(), w.J_head);
+    J_tangent->row(0) = w.J_hand.row(2) - w.J_head.row(2);
   }
 
  private:
   int hand_;
   int head_;
-  mutable Eigen::Matrix3Xd J_hand_;
-  mutable Eigen::Matrix3Xd J_head_;
 };
 
 // |q - q0|^2 on the q block.
@@ -57,7 +62,7 @@ class StayClose : public wbp::CostTerm {
  public:
   explicit StayClose(Eigen::VectorXd q0) : CostTerm("stay_close"), q0_(std::move(q0)) {}
   std::vector<int> block_sizes() const override { return {static_cast<int>(q0_.size())}; }
-  double Evaluate(const wbp::BlockValues& x, const wbp::BlockOutputs* gradient) const override {
+  double Evaluate(const wbp::TermContext& x, const wbp::BlockOutputs* gradient) const override {
     if (gradient) (*gradient)[0] = 2.0 * (x[0] - q0_);
     return (x[0] - q0_).squaredNorm();
   }
@@ -82,7 +87,8 @@ int main(int argc, char** argv) {
     const wbp::BlockId q = problem.AddVariableBlock(block);
     auto kinematics = std::make_shared<wbp::PostureKinematics>(model);
     problem.AddSharedComputation(kinematics, {q});
-    problem.AddConstraint(std::make_shared<HandAboveHeadConstraint>(kinematics, 0.1), {q});
+    // The constraint reads the posture kinematics bound to the same q block.
+    problem.AddConstraint(std::make_shared<HandAboveHeadConstraint>(model, 0.1), {q});
     problem.AddCost(std::make_shared<StayClose>(q0), {q});
 
     const wbp::SolveResult result = wbp::MakeSolver("slsqp")->Solve(problem);

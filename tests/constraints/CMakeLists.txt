@@ -23,11 +23,19 @@ wbp_add_test(builtin_constraint_solve_test SOURCES builtin_constraint_solve_test
 
 # Plugins: the example plugin (examples/plugin) and a library without the registration symbol.
 add_library(wbp_plugin_without_symbol MODULE plugin_without_symbol.cc)
+add_library(wbp_plugin_without_abi MODULE plugin_without_abi.cc)
+add_library(wbp_plugin_other_abi MODULE plugin_other_abi.cc)
+foreach(plugin wbp_plugin_without_symbol wbp_plugin_without_abi wbp_plugin_other_abi)
+  target_link_libraries(${plugin} PRIVATE wbp_constraints wbp_options)
+endforeach()
 wbp_add_test(constraint_plugin_test SOURCES plugin_test.cc LIBS wbp_constraints_test_support)
-add_dependencies(constraint_plugin_test wbp_frame_height_plugin wbp_plugin_without_symbol)
+add_dependencies(constraint_plugin_test wbp_frame_height_plugin wbp_plugin_without_symbol
+  wbp_plugin_without_abi wbp_plugin_other_abi)
 target_compile_definitions(constraint_plugin_test PRIVATE
   WBP_FRAME_HEIGHT_PLUGIN="$<TARGET_FILE:wbp_frame_height_plugin>"
   WBP_PLUGIN_WITHOUT_SYMBOL="$<TARGET_FILE:wbp_plugin_without_symbol>"
+  WBP_PLUGIN_WITHOUT_ABI="$<TARGET_FILE:wbp_plugin_without_abi>"
+  WBP_PLUGIN_OTHER_ABI="$<TARGET_FILE:wbp_plugin_other_abi>"
   WBP_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 
 # examples/out_of_tree built against an installed wbp (needs a full build, like

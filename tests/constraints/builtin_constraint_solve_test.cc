@@ -65,11 +65,11 @@ class ConstraintSolveTest : public ::testing::Test {
                                      double base_position_weight = 0.1) {
     if (q_nominals.empty()) q_nominals = {q_nominal_};
     Problem problem;
-    PostureSet postures = AddPostures(problem, model_, q_nominals);
+    testing::TestPostures postures = AddPostures(problem, model_, q_nominals);
     for (int k = 0; k < postures.size(); ++k) {
-      PostureSet one;
+      testing::TestPostures one;
       one.q_blocks = {postures.q_blocks[k]};
-      one.kinematics = {postures.kinematics[k]};
+      one.knots = KnotSet::Postures(one.q_blocks);
       AddIkTerms(problem, *model_, one, q_nominals[k], base_position_weight);
     }
     ConstraintRegistry registry;

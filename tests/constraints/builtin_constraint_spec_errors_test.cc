@@ -40,7 +40,7 @@ std::shared_ptr<const Model> ArmModel() {
 SpecError BuildError(const std::string& yaml, int num_postures = 1) {
   auto model = ArmModel();
   Problem problem;
-  PostureSet postures = AddPostures(
+  testing::TestPostures postures = AddPostures(
       problem, model, std::vector<Eigen::VectorXd>(num_postures, model->NeutralConfiguration()));
   ConstraintRegistry registry;
   RegisterBuiltinConstraints(registry);
@@ -170,7 +170,7 @@ TEST(BuiltinConstraintSpecErrors, TimeSpans) {
 TEST(BuiltinConstraintSpecErrors, ProblemErrorsNameTheEntry) {
   auto model = ArmModel();
   Problem problem;
-  PostureSet postures = AddPostures(problem, model, {model->NeutralConfiguration()});
+  testing::TestPostures postures = AddPostures(problem, model, {model->NeutralConfiguration()});
   ConstraintRegistry registry;
   RegisterBuiltinConstraints(registry);
   const SpecContext context = TestContext(model);
@@ -191,7 +191,7 @@ TEST(BuiltinConstraintSpecErrors, ProblemErrorsNameTheEntry) {
 TEST(BuiltinConstraintSpecErrors, SpansSelectPostures) {
   auto model = ArmModel();
   Problem problem;
-  PostureSet postures =
+  testing::TestPostures postures =
       AddPostures(problem, model, std::vector<Eigen::VectorXd>(4, model->NeutralConfiguration()));
   ConstraintRegistry registry;
   RegisterBuiltinConstraints(registry);

@@ -64,7 +64,7 @@ Eigen::VectorXd Values(const std::string& yaml, const std::vector<double>& angle
   Problem problem;
   std::vector<Eigen::VectorXd> qs;
   for (double a : angles) qs.push_back(ArmConfiguration(*model, a));
-  PostureSet postures = AddPostures(problem, model, qs);
+  testing::TestPostures postures = AddPostures(problem, model, qs);
   ConstraintRegistry registry;
   RegisterBuiltinConstraints(registry);
   registry.Build(YAML::Load(yaml), TestContext(model), postures, problem);
@@ -171,7 +171,7 @@ TEST(BuiltinConstraintValues, PostureAndJointLimits) {
 TEST(BuiltinConstraintValues, PostureBoundsIntersectUrdfLimits) {
   auto model = ArmModel();
   Problem problem;
-  PostureSet postures = AddPostures(problem, model, {ArmConfiguration(*model, 0.0)});
+  testing::TestPostures postures = AddPostures(problem, model, {ArmConfiguration(*model, 0.0)});
   ConstraintRegistry registry;
   RegisterBuiltinConstraints(registry);
   registry.Build(YAML::Load("{type: posture, joints_deg: {elbow: [null, 500]}}"),
@@ -209,11 +209,11 @@ TEST(BuiltinConstraintValues, CppConstructionWithoutRegistry) {
   auto model = ArmModel();
   auto kinematics = std::make_shared<PostureKinematics>(model);
   kinematics->UpdateFromConfiguration(ArmConfiguration(*model, kQuarter));
-  ComConstraint com("com", kinematics, Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Ones());
+  ComConstraint com("com", model, Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Ones());
   EXPECT_EQ(com.num_rows(), 3);
   EXPECT_THROW(ComConstraint("bad", nullptr, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()),
                std::invalid_argument);
-  EXPECT_THROW(FixedPositionConstraint("bad", kinematics, kinematics, 99, Eigen::Vector3d::Zero()),
+  EXPECT_THROW(FixedPositionConstraint("bad", model, 99, Eigen::Vector3d::Zero()),
                std::invalid_argument);
 }
 

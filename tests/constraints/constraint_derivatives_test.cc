@@ -23,8 +23,8 @@ using testing::Humanoid;
 using testing::TestContext;
 
 // A random point: random configurations for the q blocks, random interior values elsewhere.
-Eigen::VectorXd RandomPoint(const Problem& problem, const Model& model, const PostureSet& postures,
-                            unsigned seed) {
+Eigen::VectorXd RandomPoint(const Problem& problem, const Model& model,
+                            const testing::TestPostures& postures, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> uniform(0.05, 0.95);
   Eigen::VectorXd x = problem.x_initial();
@@ -42,7 +42,7 @@ Eigen::VectorXd RandomPoint(const Problem& problem, const Model& model, const Po
 // Builds `type` from its example with n postures; returns false (and the message) if the
 // entry rejects that many postures.
 bool BuildExample(const ConstraintRegistry& registry, const std::string& type, int n,
-                  Problem& problem, PostureSet& postures, std::string* message) {
+                  Problem& problem, testing::TestPostures& postures, std::string* message) {
   auto model = Humanoid();
   postures =
       AddPostures(problem, model, std::vector<Eigen::VectorXd>(n, model->NeutralConfiguration()));
@@ -66,7 +66,7 @@ std::vector<std::string> CheckTypeDerivatives(const ConstraintRegistry& registry
   int built = 0;
   for (int n : {1, 3}) {
     Problem problem;
-    PostureSet postures;
+    testing::TestPostures postures;
     std::string message;
     if (!BuildExample(registry, type, n, problem, postures, &message)) {
       // Only a 1-posture build may be refused (types relating postures across a span).
@@ -112,8 +112,8 @@ TEST(ConstraintDerivatives, EveryRegisteredTypeHasExactJacobians) {
 // A type whose Jacobian is wrong (sign of one column) must be caught by the same check.
 class WrongHeightConstraint : public PostureConstraint {
  public:
-  WrongHeightConstraint(std::shared_ptr<const PostureKinematics> k, int frame)
-      : PostureConstraint("wrong_height", k, 1), frame_(frame), J_(3, k->model().nv) {}
+  WrongHeightConstraint(std::shared_ptr<const Model> model, int frame)
+      : PostureConstraint("wrong_height", model, 1), frame_(frame), J_(3, model->nv) {}
 
  protected:
   void EvaluateTangent(const PostureKinematics& k, Eigen::Ref<Eigen::VectorXd> g,
@@ -138,16 +138,16 @@ TEST(ConstraintDerivatives, TheCheckCatchesAWrongJacobianAndAMissingExample) {
   type.name = "wrong_height";
   // On the last joint's frame, so the flipped column is a real dependency.
   type.example_yaml = "type: wrong_height\n";
-  type.factory = [](const YAML::Node&, const SpecContext& context, const PostureSet& postures,
+  type.factory = [](const YAML::Node&, const SpecContext& context, const KnotSet& knots,
                     Problem& problem) {
     const Model& m = *context.model;
     int frame = 0;
     for (int f = 0; f < m.num_frames(); ++f) {
       if (m.bodies[m.frames[f].body].idx_v == m.nv - 1) frame = f;
     }
-    for (int i = 0; i < postures.size(); ++i) {
-      problem.AddConstraint(std::make_shared<WrongHeightConstraint>(postures.kinematics[i], frame),
-                            {postures.q_blocks[i]});
+    for (int i = 0; i < knots.size(); ++i) {
+      problem.AddConstraint(std::make_shared<WrongHeightConstraint>(context.model, frame),
+                            {knots[i].q()});
     }
   };
   registry.Register(type);
@@ -185,7 +185,7 @@ TEST(ConstraintDerivatives, FieldVariantsHaveExactJacobians) {
   for (const std::string& entry : entries) {
     SCOPED_TRACE(entry);
     Problem problem;
-    PostureSet postures =
+    testing::TestPostures postures =
         AddPostures(problem, model, std::vector<Eigen::VectorXd>(3, model->NeutralConfiguration()));
     registry.Build(YAML::Load(entry), TestContext(model), postures, problem);
     problem.Finalize();

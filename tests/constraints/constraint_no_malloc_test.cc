@@ -37,7 +37,7 @@ TEST(ConstraintNoMalloc, EvaluationOfEveryTypeDoesNotAllocate) {
     SCOPED_TRACE("constraint type '" + type + "'");
     for (int n : {1, 3}) {
       Problem problem;
-      PostureSet postures = AddPostures(
+      testing::TestPostures postures = AddPostures(
           problem, model, std::vector<Eigen::VectorXd>(n, model->NeutralConfiguration()));
       try {
         registry.Build(YAML::Load(registry.Get(type).example_yaml), TestContext(model), postures,

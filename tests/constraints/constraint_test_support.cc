@@ -34,9 +34,9 @@ SpecContext TestContext(std::shared_ptr<const Model> model) {
   return context;
 }
 
-PostureSet AddPostures(Problem& problem, std::shared_ptr<const Model> model,
-                       const std::vector<Eigen::VectorXd>& configurations) {
-  PostureSet postures;
+TestPostures AddPostures(Problem& problem, std::shared_ptr<const Model> model,
+                         const std::vector<Eigen::VectorXd>& configurations) {
+  TestPostures postures;
   for (size_t k = 0; k < configurations.size(); ++k) {
     VariableBlock block =
         VariableBlock::Free("q@" + std::to_string(k), model->nq, configurations[k]);
@@ -46,8 +46,12 @@ PostureSet AddPostures(Problem& problem, std::shared_ptr<const Model> model,
     problem.AddSharedComputation(kinematics, {id});
     postures.q_blocks.push_back(id);
     postures.kinematics.push_back(kinematics);
-    postures.times.push_back(0.1 * static_cast<double>(k));
-    postures.knots.push_back(static_cast<int>(k));
+    Knot knot;
+    knot.index = static_cast<int>(k);
+    knot.time = 0.1 * static_cast<double>(k);
+    knot.blocks["q"] = id;
+    postures.knots.knots.push_back(knot);
+    postures.knots.all_times.push_back(knot.time);
   }
   return postures;
 }
@@ -57,13 +61,13 @@ ConfigurationCost::ConfigurationCost(Eigen::VectorXd q_nominal, Eigen::VectorXd 
       q_nominal_(std::move(q_nominal)),
       weights_(std::move(weights)) {}
 
-double ConfigurationCost::Evaluate(const BlockValues& x, const BlockOutputs* gradient) const {
+double ConfigurationCost::Evaluate(const TermContext& x, const BlockOutputs* gradient) const {
   const Eigen::Map<const Eigen::VectorXd> q = x[0];
   if (gradient) (*gradient)[0] = 2.0 * weights_.cwiseProduct(q - q_nominal_);
   return (weights_.array() * (q - q_nominal_).array().square()).sum();
 }
 
-void AddIkTerms(Problem& problem, const Model& model, const PostureSet& postures,
+void AddIkTerms(Problem& problem, const Model& model, const TestPostures& postures,
                 const Eigen::VectorXd& q_nominal, double base_position_weight) {
   Eigen::VectorXd weights = Eigen::VectorXd::Ones(model.nq);
   if (model.floating_base) weights.head<3>().setConstant(base_position_weight);
@@ -81,7 +85,8 @@ SolveResult SolveSlsqp(Problem& problem) {
 }
 
 Eigen::VectorXd PostureConfiguration(const Problem& problem, const Model& model,
-                                     const PostureSet& postures, int i, const Eigen::VectorXd& x) {
+                                     const TestPostures& postures, int i,
+                                     const Eigen::VectorXd& x) {
   Eigen::VectorXd q = x.segment(problem.block_offset(postures.q_blocks[i]), model.nq);
   if (model.floating_base) q.segment<4>(3).normalize();
   return q;

@@ -47,7 +47,7 @@ TEST(ConstraintPlugin, LoadsBuildsAndSolves) {
 
   const Eigen::VectorXd q_nominal = HumanoidNominal(*model);
   Problem problem;
-  PostureSet postures = AddPostures(problem, model, {q_nominal});
+  testing::TestPostures postures = AddPostures(problem, model, {q_nominal});
   AddIkTerms(problem, *model, postures, q_nominal);
   registry.Build(YAML::Load("{type: frame_height, name: raise_hand, frame: l_hand_grasp, "
                             "height: 1.5}"),
@@ -92,7 +92,48 @@ TEST(ConstraintPlugin, ErrorsNameTheFile) {
                        "': does not export 'wbp_register_constraints'"),
             std::string::npos)
       << error;
+  error = ErrorOf(registry, WBP_PLUGIN_WITHOUT_ABI);
+  EXPECT_NE(error.find(std::string("constraint plugin '") + WBP_PLUGIN_WITHOUT_ABI +
+                       "': exports no 'wbp_plugin_abi' record"),
+            std::string::npos)
+      << error;
+  error = ErrorOf(registry, WBP_PLUGIN_OTHER_ABI);
+  const PluginAbi current = PluginAbi::Current();
+  PluginAbi other = current;
+  other.interface_version += 1;
+  EXPECT_NE(error.find("built for " + other.ToString() + ", this wbp has " + current.ToString()),
+            std::string::npos)
+      << error;
   EXPECT_TRUE(registry.type_names().empty());
+}
+
+TEST(ConstraintPlugin, OneEvaluatorBoundAtEveryKnotOfItsSpan) {
+  auto model = Humanoid();
+  if (!model) GTEST_SKIP() << "models/humanoid/humanoid.urdf is missing";
+  ConstraintRegistry registry;
+  registry.LoadPlugin(WBP_FRAME_HEIGHT_PLUGIN);
+  const Eigen::VectorXd q_nominal = HumanoidNominal(*model);
+  Problem problem;
+  testing::TestPostures postures = AddPostures(problem, model, {q_nominal, q_nominal, q_nominal});
+  registry.Build(YAML::Load("{type: frame_height, name: raise_hand, frame: l_hand_grasp, "
+                            "height: 1.5}"),
+                 TestContext(model), postures, problem);
+  problem.Finalize();
+  ASSERT_EQ(problem.constraints().size(), 3u);
+  EXPECT_EQ(problem.constraints()[0].constraint, problem.constraints()[2].constraint);
+  // Row names say which posture each binding constrains.
+  EXPECT_EQ(problem.constraint_row_name(2), "raise_hand.p_W[z] @q@2");
+  // Each binding reads its own knot's kinematics: move knot 1 only.
+  Eigen::VectorXd x = problem.x_initial();
+  x.segment(problem.block_offset(postures.q_blocks[1]), model->nq) = RandomConfiguration(*model, 7);
+  Eigen::VectorXd g(3);
+  problem.EvaluateConstraints(x, g);
+  EXPECT_EQ(g[0], g[2]);
+  EXPECT_NE(g[0], g[1]);
+  DerivativeCheckOptions check;
+  check.check_hessian = false;
+  const DerivativeCheckResult derivatives = CheckProblemDerivatives(problem, x, check);
+  EXPECT_TRUE(derivatives.passed) << derivatives.Report();
 }
 
 TEST(ConstraintRegistry, RegisterRejectsEmptyDuplicateAndFactoryless) {
@@ -100,7 +141,7 @@ TEST(ConstraintRegistry, RegisterRejectsEmptyDuplicateAndFactoryless) {
   ConstraintType type;
   type.name = "mine";
   EXPECT_THROW(registry.Register(type), std::invalid_argument);  // no factory
-  type.factory = [](const YAML::Node&, const SpecContext&, const PostureSet&, Problem&) {};
+  type.factory = [](const YAML::Node&, const SpecContext&, const KnotSet&, Problem&) {};
   registry.Register(type);
   EXPECT_THROW(registry.Register(type), std::invalid_argument);
   type.name = "";

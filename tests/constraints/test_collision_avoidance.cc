@@ -141,10 +141,10 @@ TEST(CollisionAvoidance, ValuesMatchDistancesFromFclDirectly) {
   options.one_row_per_pair = true;
   options.exponent = 2.0;
   const auto pairs = SelectCollisionPairs(*model, *shapes, options);
-  CollisionAvoidanceConstraint per_pair("avoid", kinematics, shapes, pairs, options);
+  CollisionAvoidanceConstraint per_pair("avoid", model, shapes, pairs, options);
   options.one_row_per_pair = false;
   options.exponent = 8.0;
-  CollisionAvoidanceConstraint sum("avoid_sum", kinematics, shapes, pairs, options);
+  CollisionAvoidanceConstraint sum("avoid_sum", model, shapes, pairs, options);
   ASSERT_EQ(per_pair.num_rows(), 7);
   ASSERT_EQ(sum.num_rows(), 1);
   EXPECT_EQ(per_pair.upper_bounds(), Eigen::VectorXd::Ones(7));
@@ -154,11 +154,8 @@ TEST(CollisionAvoidance, ValuesMatchDistancesFromFclDirectly) {
     const Eigen::VectorXd q = RandomPosture(*model, seed);
     kinematics->UpdateFromConfiguration(q);
     Eigen::VectorXd g(7), g_sum(1);
-    const int offsets[1] = {0};
-    const int sizes[1] = {model->nq};
-    const BlockValues x(q.data(), offsets, sizes, 1);
-    per_pair.Evaluate(x, g, nullptr);
-    sum.Evaluate(x, g_sum, nullptr);
+    per_pair.EvaluateAt(*kinematics, g);
+    sum.EvaluateAt(*kinematics, g_sum);
     const std::vector<double> reported = per_pair.PairDistances(kinematics->data());
     double total = 0.0;
     for (int i = 0; i < 7; ++i) {
@@ -189,8 +186,8 @@ TEST(CollisionAvoidance, JacobianMatchesCentralDifferencesOnTheManifold) {
   options.min_distance = 0.01;
   options.influence_distance = 0.5;
   const auto pairs = SelectCollisionPairs(*model, *shapes, options);
-  // The constraint reads the shared kinematics, which the checker cannot update: wrap it in a
-  // problem whose shared computation is updated at every perturbed point.
+  // The constraint reads the shared kinematics: the problem binds it and updates it at every
+  // perturbed point.
   for (bool per_pair : {true, false}) {
     options.one_row_per_pair = per_pair;
     options.exponent = per_pair ? 2.0 : 8.0;
@@ -200,7 +197,7 @@ TEST(CollisionAvoidance, JacobianMatchesCentralDifferencesOnTheManifold) {
       kinematics->UpdateFromConfiguration(q);
       // Check only separated configurations: FCL's penetration depth (EPA) is accurate to
       // ~1e-6 only, too coarse for central differences.
-      const CollisionAvoidanceConstraint probe("probe", kinematics, shapes, pairs, options);
+      const CollisionAvoidanceConstraint probe("probe", model, shapes, pairs, options);
       const std::vector<double> d = probe.PairDistances(kinematics->data());
       if (*std::min_element(d.begin(), d.end()) < 0.005) continue;
       Problem problem;
@@ -208,10 +205,9 @@ TEST(CollisionAvoidance, JacobianMatchesCentralDifferencesOnTheManifold) {
       block.unit_quaternions = {3};
       const BlockId id = problem.AddVariableBlock(block);
       problem.AddSharedComputation(kinematics, {id});
-      problem.AddConstraint(
-          std::make_shared<CollisionAvoidanceConstraint>(per_pair ? "avoid" : "avoid_sum",
-                                                         kinematics, shapes, pairs, options),
-          {id});
+      problem.AddConstraint(std::make_shared<CollisionAvoidanceConstraint>(
+                                per_pair ? "avoid" : "avoid_sum", model, shapes, pairs, options),
+                            {id});
       DerivativeCheckOptions check;
       check.step = 1e-6;
       check.absolute_tolerance = 1e-6;
@@ -232,15 +228,11 @@ void BuildEntry(const std::string& yaml, Problem& problem) {
   SpecContext context;
   context.model = model;
   context.file = "spec.yaml";
-  PostureSet postures;
   VariableBlock block = VariableBlock::Free("q", model->nq, model->NeutralConfiguration());
   block.unit_quaternions = {3};
-  postures.q_blocks.push_back(problem.AddVariableBlock(block));
-  postures.kinematics.push_back(std::make_shared<PostureKinematics>(model));
-  postures.times.push_back(0.0);
-  postures.knots.push_back(0);
-  problem.AddSharedComputation(postures.kinematics[0], {postures.q_blocks[0]});
-  registry.Build(YAML::Load(yaml), context, postures, problem);
+  const BlockId q = problem.AddVariableBlock(block);
+  problem.AddSharedComputation(std::make_shared<PostureKinematics>(model), {q});
+  registry.Build(YAML::Load(yaml), context, KnotSet::Postures({q}), problem);
 }
 
 TEST(CollisionAvoidanceSpec, GoodEntryBuildsOneBlock) {

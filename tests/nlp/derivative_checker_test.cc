@@ -64,7 +64,7 @@ TEST(DerivativeChecker, CorrectHandProblemPasses) {
 /// c1 with a wrong d(c1[1])/d(a1) (3 a1 instead of 2 a1).
 class WrongJacobian : public testing::HandConstraint1 {
  public:
-  void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+  void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const override {
     HandConstraint1::Evaluate(x, g, jacobian);
     if (jacobian) (*jacobian)[0][1] = 3.0 * x[0][1];
@@ -101,7 +101,7 @@ class MissingStructure : public testing::HandConstraint1 {
     db.Add(1, 2);
     return {da, db};
   }
-  void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+  void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const override {
     const auto a = x[0];
     const auto b = x[1];
@@ -131,7 +131,7 @@ TEST(DerivativeChecker, FindsMissingStructureEntry) {
 /// c1 with a wrong Hessian entry d2(c1[0])/(da0 db1) (2 lambda0 instead of lambda0).
 class WrongHessian : public testing::HandConstraint1 {
  public:
-  void EvaluateHessian(const BlockValues& x, const Eigen::Ref<const Eigen::VectorXd>& lambda,
+  void EvaluateHessian(const TermContext& x, const Eigen::Ref<const Eigen::VectorXd>& lambda,
                        const BlockOutputs& hessian) const override {
     HandConstraint1::EvaluateHessian(x, lambda, hessian);
     hessian[1][0] = 2.0 * lambda[0];
@@ -169,7 +169,7 @@ class SineRow : public ConstraintBlock {
   std::vector<SparsityPattern> jacobian_structure() const override {
     return {SparsityPattern::Dense(1, 1)};
   }
-  void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+  void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const override {
     g[0] = std::sin(x[0][0]);
     if (jacobian) (*jacobian)[0][0] = std::cos(x[0][0]);
@@ -210,7 +210,7 @@ class RotatedVector : public ConstraintBlock {
   std::vector<SparsityPattern> jacobian_structure() const override {
     return {SparsityPattern::Dense(3, 4)};
   }
-  void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+  void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const override {
     const Eigen::Vector4d q = x[0];
     const Eigen::Quaterniond unit = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
@@ -262,7 +262,7 @@ class AlignmentCost : public CostTerm {
  public:
   AlignmentCost() : CostTerm("alignment") {}
   std::vector<int> block_sizes() const override { return {4}; }
-  double Evaluate(const BlockValues& x, const BlockOutputs* gradient) const override {
+  double Evaluate(const TermContext& x, const BlockOutputs* gradient) const override {
     const Eigen::Vector4d q = x[0];
     const double w = q[0];
     const Eigen::Vector3d u = q.tail<3>();

@@ -19,7 +19,7 @@ std::vector<SparsityPattern> HandConstraint1::jacobian_structure() const {
   return {da, db};
 }
 
-void HandConstraint1::Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+void HandConstraint1::Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                                const BlockOutputs* jacobian) const {
   const auto a = x[0];
   const auto b = x[1];
@@ -39,7 +39,7 @@ std::vector<HessianBlockPattern> HandConstraint1::hessian_structure() const {
   return {aa, ab};
 }
 
-void HandConstraint1::EvaluateHessian(const BlockValues& x,
+void HandConstraint1::EvaluateHessian(const TermContext& x,
                                       const Eigen::Ref<const Eigen::VectorXd>& lambda,
                                       const BlockOutputs& hessian) const {
   hessian[0][0] = 2.0 * lambda[1];
@@ -56,7 +56,7 @@ std::vector<SparsityPattern> HandConstraint2::jacobian_structure() const {
   return {db, da};
 }
 
-void HandConstraint2::Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+void HandConstraint2::Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                                const BlockOutputs* jacobian) const {
   const auto b = x[0];
   const auto a = x[1];
@@ -72,13 +72,13 @@ std::vector<HessianBlockPattern> HandConstraint2::hessian_structure() const {
   return {ab};
 }
 
-void HandConstraint2::EvaluateHessian(const BlockValues& x,
+void HandConstraint2::EvaluateHessian(const TermContext& x,
                                       const Eigen::Ref<const Eigen::VectorXd>& lambda,
                                       const BlockOutputs& hessian) const {
   hessian[0][0] = lambda[0];
 }
 
-double HandCost::Evaluate(const BlockValues& x, const BlockOutputs* gradient) const {
+double HandCost::Evaluate(const TermContext& x, const BlockOutputs* gradient) const {
   const auto a = x[0];
   const auto b = x[1];
   if (gradient) {
@@ -96,7 +96,7 @@ std::vector<HessianBlockPattern> HandCost::hessian_structure() const {
   return {aa, bb};
 }
 
-void HandCost::EvaluateHessian(const BlockValues& x, double sigma,
+void HandCost::EvaluateHessian(const TermContext& x, double sigma,
                                const BlockOutputs& hessian) const {
   hessian[0][0] = 2.0 * sigma;  // (0, 0)
   hessian[0][1] = sigma;        // (1, 0)

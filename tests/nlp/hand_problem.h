@@ -21,11 +21,11 @@ class HandConstraint1 : public ConstraintBlock {
   Eigen::VectorXd lower_bounds() const override;
   Eigen::VectorXd upper_bounds() const override;
   std::vector<SparsityPattern> jacobian_structure() const override;
-  void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+  void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const override;
   bool has_hessian() const override { return true; }
   std::vector<HessianBlockPattern> hessian_structure() const override;
-  void EvaluateHessian(const BlockValues& x, const Eigen::Ref<const Eigen::VectorXd>& lambda,
+  void EvaluateHessian(const TermContext& x, const Eigen::Ref<const Eigen::VectorXd>& lambda,
                        const BlockOutputs& hessian) const override;
 };
 
@@ -40,11 +40,11 @@ class HandConstraint2 : public ConstraintBlock {
   Eigen::VectorXd upper_bounds() const override;
   std::string row_name(int row) const override { return "c2_product"; }
   std::vector<SparsityPattern> jacobian_structure() const override;
-  void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+  void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const override;
   bool has_hessian() const override { return true; }
   std::vector<HessianBlockPattern> hessian_structure() const override;
-  void EvaluateHessian(const BlockValues& x, const Eigen::Ref<const Eigen::VectorXd>& lambda,
+  void EvaluateHessian(const TermContext& x, const Eigen::Ref<const Eigen::VectorXd>& lambda,
                        const BlockOutputs& hessian) const override;
 };
 
@@ -53,10 +53,10 @@ class HandCost : public CostTerm {
  public:
   HandCost() : CostTerm("hand_cost") {}
   std::vector<int> block_sizes() const override { return {2, 3}; }
-  double Evaluate(const BlockValues& x, const BlockOutputs* gradient) const override;
+  double Evaluate(const TermContext& x, const BlockOutputs* gradient) const override;
   bool has_hessian() const override { return true; }
   std::vector<HessianBlockPattern> hessian_structure() const override;
-  void EvaluateHessian(const BlockValues& x, double sigma,
+  void EvaluateHessian(const TermContext& x, double sigma,
                        const BlockOutputs& hessian) const override;
 };
 

@@ -14,8 +14,9 @@ namespace {
 
 class CountingComputation : public SharedComputation {
  public:
+  std::string kind() const override { return "counting"; }
   std::vector<int> block_sizes() const override { return {2}; }
-  void Update(const BlockValues& x) override { sum = x[0].sum(); }
+  void Update(const BlockValues& x, DerivativeLevel) override { sum = x[0].sum(); }
   double sum = 0.0;
 };
 

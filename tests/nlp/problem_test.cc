@@ -36,7 +36,7 @@ class ConfigurableConstraint : public ConstraintBlock {
   Eigen::VectorXd lower_bounds() const override { return Eigen::VectorXd::Constant(1, lower); }
   Eigen::VectorXd upper_bounds() const override { return Eigen::VectorXd::Constant(1, upper); }
   std::vector<SparsityPattern> jacobian_structure() const override { return patterns; }
-  void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+  void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const override {
     g[0] = 0.0;
   }
@@ -281,16 +281,21 @@ TEST(Problem, EvaluationPreconditions) {
 /// Records the order of Update calls and the value it saw.
 class RecordingComputation : public SharedComputation {
  public:
-  RecordingComputation(int id, std::vector<int>* log) : id_(id), log_(log) {}
-  std::vector<int> block_sizes() const override { return {2}; }
-  void Update(const BlockValues& x) override {
+  RecordingComputation(int id, std::vector<int>* log, int size = 2)
+      : id_(id), size_(size), log_(log) {}
+  std::string kind() const override { return "recording"; }
+  std::vector<int> block_sizes() const override { return {size_}; }
+  void Update(const BlockValues& x, DerivativeLevel level) override {
     log_->push_back(id_);
     last_a0 = x[0][0];
+    last_level = level;
   }
   double last_a0 = 0.0;
+  DerivativeLevel last_level = DerivativeLevel::kValues;
 
  private:
   int id_;
+  int size_;
   std::vector<int>* log_;
 };
 
@@ -306,15 +311,44 @@ TEST(Problem, SharedComputationsUpdatedOnceInOrder) {
   Eigen::VectorXd x = Eigen::VectorXd::Constant(5, 0.25), g(3);
   Eigen::VectorXd values(problem.jacobian_rows().size());
   problem.EvaluateConstraints(x, g);
+  EXPECT_EQ(log, (std::vector<int>{1, 2}));
+  EXPECT_EQ(first->last_level, DerivativeLevel::kValues);
+  // Same x, a higher level: updated once more; the same x and level again: not updated.
   problem.EvaluateJacobian(x, values);
   problem.EvaluateCost(x, nullptr);
-  EXPECT_EQ(log, (std::vector<int>{1, 2}));
+  problem.EvaluateConstraints(x, g);
+  EXPECT_EQ(log, (std::vector<int>{1, 2, 1, 2}));
+  EXPECT_EQ(first->last_level, DerivativeLevel::kFirst);
   EXPECT_EQ(first->last_a0, 0.25);
   x[0] = 0.5;
   problem.EvaluateCost(x, nullptr);
-  EXPECT_EQ(log, (std::vector<int>{1, 2, 1, 2}));
+  EXPECT_EQ(log, (std::vector<int>{1, 2, 1, 2, 1, 2}));
   EXPECT_EQ(second->last_a0, 0.5);
+  EXPECT_EQ(problem.num_shared_updates(), 6);
   EXPECT_INVALID(problem.AddSharedComputation(first, {1}), "size 3");
+}
+
+TEST(Problem, SharedComputationsUpdatedOnlyWhenTheirBlocksChange) {
+  Problem problem = testing::MakeHandProblem();  // blocks a (size 2), b (size 3)
+  std::vector<int> log;
+  log.reserve(16);
+  problem.AddSharedComputation(std::make_shared<RecordingComputation>(1, &log), {0});
+  problem.AddSharedComputation(std::make_shared<RecordingComputation>(2, &log, 3), {1});
+  problem.Finalize();
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(5, 0.25), g(3);
+  problem.EvaluateConstraints(x, g);
+  EXPECT_EQ(log, (std::vector<int>{1, 2}));
+  x[3] = 0.75;  // only block b moves
+  problem.EvaluateConstraints(x, g);
+  EXPECT_EQ(log, (std::vector<int>{1, 2, 2}));
+  x[1] = -0.5;  // only block a moves
+  problem.EvaluateConstraints(x, g);
+  EXPECT_EQ(log, (std::vector<int>{1, 2, 2, 1}));
+  // A NaN never compares equal: a NaN entry is recomputed at every evaluation.
+  x[0] = std::numeric_limits<double>::quiet_NaN();
+  problem.EvaluateConstraints(x, g);
+  problem.EvaluateConstraints(x, g);
+  EXPECT_EQ(log, (std::vector<int>{1, 2, 2, 1, 1, 1}));
 }
 
 TEST(Problem, UnitQuaternionOffsets) {
@@ -344,7 +378,7 @@ class SqrtRow : public ConstraintBlock {
   std::vector<SparsityPattern> jacobian_structure() const override {
     return {SparsityPattern::Dense(1, 1)};
   }
-  void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+  void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const override {
     g[0] = std::sqrt(x[0][0]);
     if (jacobian) (*jacobian)[0][0] = 0.5 / std::sqrt(x[0][0]);
@@ -366,6 +400,173 @@ TEST(Problem, DescribeNonFiniteNamesTermRowAndVariable) {
             "constraint 'sqrt_row' row 'sqrt_row[0]': Jacobian entry for 's[0]' is infinite");
   x[1] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(problem.DescribeNonFinite(x), "variable 'a[1]' is nan");
+}
+
+}  // namespace
+}  // namespace wbp
+
+namespace wbp {
+namespace {
+
+/// A shared computation holding the sum of its block (kind "block_sum").
+class BlockSum : public SharedComputation {
+ public:
+  static constexpr const char* kKind = "block_sum";
+  explicit BlockSum(int size) : size_(size) {}
+  std::string kind() const override { return kKind; }
+  std::vector<int> block_sizes() const override { return {size_}; }
+  void Update(const BlockValues& x, DerivativeLevel) override { sum = x[0].sum(); }
+  double sum = 0.0;
+
+ private:
+  int size_;
+};
+
+/// Another kind with the same block size, to test type checks.
+class OtherComputation : public BlockSum {
+ public:
+  using BlockSum::BlockSum;
+  std::string kind() const override { return "other"; }
+};
+
+/// g = [sum(a) * scale], reading the BlockSum of its block; counts its evaluations in its
+/// per-binding workspace.
+class SumRow : public ConstraintBlock {
+ public:
+  explicit SumRow(double scale, double upper = 1.0)
+      : ConstraintBlock("sum_row"), scale_(scale), upper_(upper) {}
+  int num_rows() const override { return 1; }
+  std::vector<int> block_sizes() const override { return {2}; }
+  Eigen::VectorXd lower_bounds() const override { return Eigen::VectorXd::Zero(1); }
+  Eigen::VectorXd upper_bounds() const override { return Eigen::VectorXd::Constant(1, upper_); }
+  std::vector<SparsityPattern> jacobian_structure() const override {
+    return {SparsityPattern::Dense(1, 2)};
+  }
+  std::vector<SharedInput> shared_inputs() const override {
+    return {SharedInput::Of<BlockSum>({0})};
+  }
+  struct Data : TermData {
+    int evaluations = 0;
+  };
+  std::unique_ptr<TermData> CreateData() const override { return std::make_unique<Data>(); }
+  void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
+                const BlockOutputs* jacobian) const override {
+    ++x.data<Data>().evaluations;
+    g[0] = scale_ * x.shared<BlockSum>(0).sum;
+    if (jacobian) (*jacobian)[0].setConstant(scale_);
+  }
+
+ private:
+  double scale_;
+  double upper_;
+};
+
+TEST(ProblemBindings, SharedInputsAreBoundByKindAndBlock) {
+  Problem problem;
+  const BlockId a = problem.AddVariableBlock(VariableBlock::Free("a", 2, Eigen::Vector2d(1, 2)));
+  const BlockId b = problem.AddVariableBlock(VariableBlock::Free("b", 2, Eigen::Vector2d(3, 4)));
+  auto constraint = std::make_shared<SumRow>(2.0);
+  // No BlockSum on a yet: a clear error naming the kind and the block.
+  EXPECT_INVALID(problem.AddConstraint(constraint, {a}),
+                 "shared input 0 ('block_sum'): no 'block_sum' is bound to ('a')");
+  problem.AddSharedComputation(std::make_shared<OtherComputation>(2), {a});
+  EXPECT_INVALID(problem.AddConstraint(constraint, {a}), "no 'block_sum' is bound to ('a')");
+  const SharedId sum_a = problem.AddSharedComputation(std::make_shared<BlockSum>(2), {a});
+  const SharedId sum_b = problem.AddSharedComputation(std::make_shared<BlockSum>(2), {b});
+  // Explicit binding to the wrong block or the wrong kind is an error when built.
+  EXPECT_INVALID(problem.AddConstraint(constraint, {a}, {sum_b}),
+                 "is bound to ('b'), the term requires it on ('a')");
+  EXPECT_INVALID(problem.AddConstraint(constraint, {a}, {SharedId{0}}), "is a 'other'");
+  EXPECT_INVALID(problem.AddConstraint(constraint, {a}, {sum_a, sum_b}), "declares 1");
+  // One evaluator bound twice: each binding reads its own block's computation.
+  const ConstraintId on_a = problem.AddConstraint(constraint, {a});
+  const ConstraintId on_b = problem.AddConstraint(constraint, {b}, {sum_b});
+  EXPECT_EQ(on_a.index, 0);
+  EXPECT_EQ(on_b.index, 1);
+  EXPECT_EQ(problem.constraints()[1].shared[0].index, sum_b.index);
+  problem.Finalize();
+  Eigen::VectorXd g(2);
+  problem.EvaluateConstraints(problem.x_initial(), g);
+  EXPECT_DOUBLE_EQ(g[0], 6.0);
+  EXPECT_DOUBLE_EQ(g[1], 14.0);
+  EXPECT_EQ(problem.constraint_row_name(1), "sum_row[0] @b");
+  // A second shared computation of the same kind on a: the implicit binding is ambiguous.
+  problem.AddSharedComputation(std::make_shared<BlockSum>(2), {a});
+  EXPECT_INVALID(problem.AddConstraint(constraint, {a}), "more than one 'block_sum'");
+}
+
+/// g = [number of evaluations of this binding so far], counted in its per-binding workspace.
+class CountingRow : public ConstraintBlock {
+ public:
+  CountingRow() : ConstraintBlock("counting_row") {}
+  int num_rows() const override { return 1; }
+  std::vector<int> block_sizes() const override { return {2}; }
+  Eigen::VectorXd lower_bounds() const override { return Eigen::VectorXd::Zero(1); }
+  Eigen::VectorXd upper_bounds() const override { return Eigen::VectorXd::Zero(1); }
+  std::vector<SparsityPattern> jacobian_structure() const override { return {SparsityPattern()}; }
+  struct Data : TermData {
+    int evaluations = 0;
+  };
+  std::unique_ptr<TermData> CreateData() const override { return std::make_unique<Data>(); }
+  void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
+                const BlockOutputs*) const override {
+    g[0] = ++x.data<Data>().evaluations;
+  }
+};
+
+TEST(ProblemBindings, EachBindingHasItsOwnWorkspace) {
+  Problem problem;
+  const BlockId a = problem.AddVariableBlock(VariableBlock::Free("a", 2));
+  const BlockId b = problem.AddVariableBlock(VariableBlock::Free("b", 2));
+  auto constraint = std::make_shared<CountingRow>();
+  problem.AddConstraint(constraint, {a});
+  problem.AddConstraint(constraint, {b});
+  problem.Finalize();
+  Eigen::VectorXd g(2), x = Eigen::VectorXd::Ones(4);
+  problem.EvaluateConstraintTerm(ConstraintId{1}, x, g.head(1), nullptr);
+  EXPECT_EQ(g[0], 1.0);
+  problem.EvaluateConstraintTerm(ConstraintId{1}, x, g.head(1), nullptr);
+  EXPECT_EQ(g[0], 2.0);
+  problem.EvaluateConstraints(x, g);
+  EXPECT_EQ(g[0], 1.0);  // binding 0: its first evaluation
+  EXPECT_EQ(g[1], 3.0);  // binding 1: its third
+}
+
+TEST(ProblemUpdates, BoundsAndEvaluatorsChangeWithoutNewFinalize) {
+  Problem problem;
+  const BlockId a = problem.AddVariableBlock(VariableBlock::Free("a", 2, Eigen::Vector2d(1, 2)));
+  problem.AddSharedComputation(std::make_shared<BlockSum>(2), {a});
+  const ConstraintId id = problem.AddConstraint(std::make_shared<SumRow>(1.0), {a});
+  problem.Finalize();
+  problem.SetConstraintBounds(id, Eigen::VectorXd::Constant(1, -5.0),
+                              Eigen::VectorXd::Constant(1, 5.0));
+  EXPECT_TRUE(problem.finalized());
+  EXPECT_EQ(problem.g_lower()[0], -5.0);
+  EXPECT_EQ(problem.g_upper()[0], 5.0);
+  EXPECT_INVALID(problem.SetConstraintBounds(id, Eigen::VectorXd::Constant(1, 1.0),
+                                             Eigen::VectorXd::Constant(1, 0.0)),
+                 "lower bound");
+  EXPECT_INVALID(problem.SetConstraintBounds(ConstraintId{3}, Eigen::VectorXd::Zero(1),
+                                             Eigen::VectorXd::Zero(1)),
+                 "constraint id 3 does not exist");
+  problem.SetVariableBounds(a, Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1));
+  EXPECT_EQ(problem.x_upper()[1], 1.0);
+  problem.SetInitialValues(a, Eigen::Vector2d(0.5, 0.25));
+  EXPECT_EQ(problem.x_initial()[1], 0.25);
+  EXPECT_INVALID(problem.SetInitialValues(a, Eigen::Vector2d(kNaN, 0.0)), "finite");
+  // A new target: the same structure, new values and bounds, no new Finalize.
+  problem.ReplaceConstraint(id, std::make_shared<SumRow>(3.0, 7.0));
+  EXPECT_TRUE(problem.finalized());
+  EXPECT_EQ(problem.g_upper()[0], 7.0);
+  Eigen::VectorXd g(1);
+  problem.EvaluateConstraints(Eigen::Vector2d(1, 1), g);
+  EXPECT_DOUBLE_EQ(g[0], 6.0);
+  auto other = std::make_shared<ConfigurableConstraint>("other");
+  other->patterns = {SparsityPattern()};
+  other->patterns[0].Add(0, 1);
+  EXPECT_INVALID(problem.ReplaceConstraint(id, other), "Jacobian pattern for block 'a' differs");
+  other->patterns = {SparsityPattern::Dense(1, 2)};
+  EXPECT_INVALID(problem.ReplaceConstraint(id, other), "shared inputs differ");
 }
 
 }  // namespace

@@ -234,7 +234,7 @@ class PointAt : public ConstraintBlock {
     for (int i = 0; i < 3; ++i) identity.Add(i, i);
     return {identity};
   }
-  void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+  void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const override {
     g = x[0] - target_;
     if (jacobian) (*jacobian)[0].setOnes();  // the three diagonal entries

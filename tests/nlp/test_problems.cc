@@ -19,7 +19,7 @@ using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDense, 1>;
 using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDense, kMaxDense>;
 
 /// Concatenates the bound blocks into z.
-SmallVector Gather(const BlockValues& x) {
+SmallVector Gather(const TermContext& x) {
   int size = 0;
   for (int b = 0; b < x.size(); ++b) size += static_cast<int>(x[b].size());
   SmallVector z(size);
@@ -104,7 +104,7 @@ class DenseConstraint : public ConstraintBlock {
   std::vector<SparsityPattern> jacobian_structure() const override {
     return DenseJacobianStructure(num_rows(), sizes_);
   }
-  void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+  void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const override {
     const SmallVector z = Gather(x);
     SmallVector values(num_rows());
@@ -117,7 +117,7 @@ class DenseConstraint : public ConstraintBlock {
   std::vector<HessianBlockPattern> hessian_structure() const override {
     return DenseHessianStructure(sizes_);
   }
-  void EvaluateHessian(const BlockValues& x, const Eigen::Ref<const Eigen::VectorXd>& lambda,
+  void EvaluateHessian(const TermContext& x, const Eigen::Ref<const Eigen::VectorXd>& lambda,
                        const BlockOutputs& hessian) const override {
     const SmallVector z = Gather(x);
     SmallMatrix dense = SmallMatrix::Zero(z.size(), z.size());
@@ -147,7 +147,7 @@ class DenseCost : public CostTerm {
         hessian_(std::move(hessian)) {}
 
   std::vector<int> block_sizes() const override { return sizes_; }
-  double Evaluate(const BlockValues& x, const BlockOutputs* gradient) const override {
+  double Evaluate(const TermContext& x, const BlockOutputs* gradient) const override {
     const SmallVector z = Gather(x);
     SmallVector dense = SmallVector::Zero(z.size());
     const double value = function_(z, gradient ? &dense : nullptr);
@@ -164,7 +164,7 @@ class DenseCost : public CostTerm {
   std::vector<HessianBlockPattern> hessian_structure() const override {
     return DenseHessianStructure(sizes_);
   }
-  void EvaluateHessian(const BlockValues& x, double sigma,
+  void EvaluateHessian(const TermContext& x, double sigma,
                        const BlockOutputs& hessian) const override {
     const SmallVector z = Gather(x);
     SmallMatrix dense = SmallMatrix::Zero(z.size(), z.size());
@@ -233,7 +233,7 @@ class PendulumDynamics : public ConstraintBlock {
     pattern.Add(1, 2);
     return {pattern, pattern};
   }
-  void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+  void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const override {
     const auto k0 = x[0];
     const auto k1 = x[1];
@@ -263,7 +263,7 @@ class PendulumDynamics : public ConstraintBlock {
     p1.pattern.Add(0, 0);
     return {p0, p1};
   }
-  void EvaluateHessian(const BlockValues& x, const Eigen::Ref<const Eigen::VectorXd>& lambda,
+  void EvaluateHessian(const TermContext& x, const Eigen::Ref<const Eigen::VectorXd>& lambda,
                        const BlockOutputs& hessian) const override {
     const double h = 0.5 * dt_;
     hessian[0][0] = -lambda[1] * h * kGravityOverLength * std::sin(x[0][0]);
@@ -280,7 +280,7 @@ class TorqueEffort : public CostTerm {
   TorqueEffort(int knot, double weight)
       : CostTerm("effort_" + std::to_string(knot)), weight_(weight) {}
   std::vector<int> block_sizes() const override { return {3}; }
-  double Evaluate(const BlockValues& x, const BlockOutputs* gradient) const override {
+  double Evaluate(const TermContext& x, const BlockOutputs* gradient) const override {
     const double u = x[0][2];
     if (gradient) {
       auto g = (*gradient)[0];
@@ -296,7 +296,7 @@ class TorqueEffort : public CostTerm {
     p.pattern.Add(2, 2);
     return {p};
   }
-  void EvaluateHessian(const BlockValues& x, double sigma,
+  void EvaluateHessian(const TermContext& x, double sigma,
                        const BlockOutputs& hessian) const override {
     hessian[0][0] = 2.0 * sigma * weight_;
   }

@@ -63,8 +63,9 @@ TEST(IkProblem, PostureCostHasExactGradientAndHessian) {
     // The value itself.
     const Eigen::VectorXd e = block.initial - q_nominal;
     const int offsets[1] = {0}, sizes[1] = {model->nq};
-    EXPECT_NEAR(cost.Evaluate(BlockValues(block.initial.data(), offsets, sizes, 1), nullptr),
-                e.dot(weights.asDiagonal() * e), 1e-12);
+    EXPECT_NEAR(
+        cost.Evaluate(TermContext(BlockValues(block.initial.data(), offsets, sizes, 1)), nullptr),
+        e.dot(weights.asDiagonal() * e), 1e-12);
   }
   EXPECT_THROW(QuadraticPostureCost("bad", q_nominal, -weights), std::invalid_argument);
   EXPECT_THROW(QuadraticPostureCost("bad", q_nominal, weights.head(3)), std::invalid_argument);

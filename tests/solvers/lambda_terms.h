@@ -41,7 +41,7 @@ class LambdaConstraint : public ConstraintBlock {
   std::vector<SparsityPattern> jacobian_structure() const override {
     return {SparsityPattern::Dense(num_rows(), n_)};
   }
-  void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
+  void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const override {
     Eigen::VectorXd value(num_rows());
     Eigen::MatrixXd J(num_rows(), n_);
@@ -54,7 +54,7 @@ class LambdaConstraint : public ConstraintBlock {
     if (!hessian_) return {};
     return {HessianBlockPattern{0, 0, SparsityPattern::LowerTriangle(n_)}};
   }
-  void EvaluateHessian(const BlockValues& x, const Eigen::Ref<const Eigen::VectorXd>& lambda,
+  void EvaluateHessian(const TermContext& x, const Eigen::Ref<const Eigen::VectorXd>& lambda,
                        const BlockOutputs& hessian) const override {
     Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n_, n_);
     hessian_(x[0], lambda, &H);
@@ -85,7 +85,7 @@ class LambdaCost : public CostTerm {
         hessian_(std::move(hessian)) {}
 
   std::vector<int> block_sizes() const override { return {n_}; }
-  double Evaluate(const BlockValues& x, const BlockOutputs* gradient) const override {
+  double Evaluate(const TermContext& x, const BlockOutputs* gradient) const override {
     Eigen::VectorXd grad(n_);
     const double f = function_(x[0], gradient ? &grad : nullptr);
     if (gradient) (*gradient)[0] = grad;
@@ -96,7 +96,7 @@ class LambdaCost : public CostTerm {
     if (!hessian_) return {};
     return {HessianBlockPattern{0, 0, SparsityPattern::LowerTriangle(n_)}};
   }
-  void EvaluateHessian(const BlockValues& x, double sigma,
+  void EvaluateHessian(const TermContext& x, double sigma,
                        const BlockOutputs& hessian) const override {
     Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n_, n_);
     hessian_(x[0], &H);
