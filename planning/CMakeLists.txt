@@ -1,4 +1,5 @@
-# wbp::planning — inverse kinematics: the IK problem builder, IK spec files, IK sequences.
+# wbp::planning — inverse kinematics (the IK problem builder, IK spec files, IK sequences) and
+# trajectory plans (contacts, the plan file, the independent checker, playback, CSV export).
 add_library(wbp_planning)
 add_library(wbp::planning ALIAS wbp_planning)
 set_target_properties(wbp_planning PROPERTIES EXPORT_NAME planning OUTPUT_NAME wbp_planning)
@@ -7,14 +8,22 @@ target_include_directories(wbp_planning PUBLIC
   $<INSTALL_INTERFACE:${WBP_INCLUDE_INSTALL_DIR}>)
 target_link_libraries(wbp_planning
   PUBLIC wbp_constraints wbp_solvers yaml-cpp
-  PRIVATE $<BUILD_INTERFACE:wbp_options>)
+  PRIVATE $<BUILD_INTERFACE:wbp_options> nlohmann_json::nlohmann_json)
 target_sources(wbp_planning PRIVATE
   posture_cost.cc
   ik_problem.cc
   ik_spec.cc
   constraint_violations.cc
   ik_check.cc
-  ik_sequence.cc)
+  ik_sequence.cc
+  contact_model.cc
+  contact_geometry.cc
+  file_hash.cc
+  plan_io.cc
+  plan_model.cc
+  plan_check.cc
+  plan_playback.cc
+  plan_csv.cc)
 
 install(TARGETS wbp_planning EXPORT wbpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

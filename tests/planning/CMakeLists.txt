@@ -23,3 +23,17 @@ add_test(NAME wbp_ik_bad_spec COMMAND ${CMAKE_COMMAND} -DWBP=$<TARGET_FILE:wbp>
 add_test(NAME wbp_ik_unreachable COMMAND ${CMAKE_COMMAND} -DWBP=$<TARGET_FILE:wbp>
   "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/specs/unreachable.yaml" -DCODE=2
   "-DREGEX=FAILED.*tool_far_away .*VIOLATED.*wbp: error: IK failed" -P ${WBP_IK_SCRIPT})
+
+# Trajectory plans: the plan file, the independent checker, playback and CSV export, and
+# `wbp check` / `wbp export` end to end. The synthetic plans satisfy the formulation exactly.
+add_library(wbp_synthetic_plans STATIC synthetic_plans.cc)
+target_link_libraries(wbp_synthetic_plans PUBLIC wbp_planning PRIVATE wbp_options)
+target_compile_definitions(wbp_synthetic_plans PRIVATE WBP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+wbp_add_test(test_plan_io SOURCES test_plan_io.cc
+  LIBS wbp_synthetic_plans nlohmann_json::nlohmann_json)
+wbp_add_test(test_plan_check SOURCES test_plan_check.cc LIBS wbp_synthetic_plans)
+wbp_add_test(test_plan_playback SOURCES test_plan_playback.cc LIBS wbp_synthetic_plans)
+wbp_add_test(test_plan_cli SOURCES test_plan_cli.cc
+  LIBS wbp_synthetic_plans nlohmann_json::nlohmann_json)
+target_compile_definitions(test_plan_cli PRIVATE WBP_EXE="$<TARGET_FILE:wbp>")
+add_dependencies(test_plan_cli wbp)

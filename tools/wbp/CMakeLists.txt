@@ -4,6 +4,8 @@ add_executable(wbp
   model_arguments.cc
   model_info_command.cc
   kinematics_command.cc
-  ik_command.cc)
+  ik_command.cc
+  check_command.cc
+  export_command.cc)
 target_link_libraries(wbp PRIVATE wbp_core wbp_planning wbp_options CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS wbp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -18,4 +18,10 @@ void AddKinematicsCommand(CLI::App& app);
 /// `wbp ik SPEC.yaml [-o posture.json]`: solves an IK spec and prints the violation report.
 void AddIkCommand(CLI::App& app);
 
+/// `wbp check PLAN.json [--tolerance T] [--model URDF] [--json]`: the independent plan check.
+void AddCheckCommand(CLI::App& app);
+
+/// `wbp export PLAN.json --csv DIR`: one CSV file per quantity of a plan.
+void AddExportCommand(CLI::App& app);
+
 }  // namespace wbp::cli

@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   wbp::cli::AddModelInfoCommand(app);
   wbp::cli::AddKinematicsCommand(app);
   wbp::cli::AddIkCommand(app);
+  wbp::cli::AddCheckCommand(app);
+  wbp::cli::AddExportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

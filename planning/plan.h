@@ -1,0 +1,99 @@
+#pragma once
+/// @file
+/// A trajectory plan in memory: the model it was made for, the spec, the contacts and, per
+/// knot, the planner's every variable (docs/trajectory.md for the formulation, docs/plan_format.md
+/// for the file). Read and written by planning/plan_io.h; verified by planning/plan_check.h.
+
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "planning/contact_model.h"
+
+namespace wbp {
+
+/// The plan file's format name and the version this code reads and writes.
+inline constexpr const char* kPlanFormatName = "wbp-plan";
+inline constexpr int kPlanFormatVersion = 1;
+
+/// Which robot model a plan was made for: the URDF path as the spec gave it, the absolute path
+/// it resolved to, and FNV-1a 64 hashes of the URDF and frames-file bytes (planning/file_hash.h)
+/// so a checker can tell that the model changed. `frames_path` is "" if no frames file was read.
+struct PlanModelInfo {
+  std::string path;
+  std::string resolved_path;
+  std::string hash;  ///< "fnv1a64:<16 hex digits>"
+  std::string frames_path;
+  std::string frames_hash;  ///< "" when there is no frames file
+};
+
+/// The time-step and duration bounds (s) the plan was solved under.
+struct PlanTimeBounds {
+  double h_min = 0.0;
+  double h_max = std::numeric_limits<double>::infinity();
+  double duration_min = 0.0;
+  double duration_max = std::numeric_limits<double>::infinity();
+};
+
+/// The solver's tolerances (in the scaled units of docs/trajectory.md, "Row scaling").
+struct PlanTolerances {
+  double feasibility = 1e-6;
+};
+
+/// What the solver reported. `worst_violation` is the solver's own measure (scaled units).
+struct SolverStatistics {
+  std::string backend;
+  std::string status;
+  bool solved = false;
+  int iterations = 0;
+  double time_seconds = 0.0;
+  double worst_violation = 0.0;
+};
+
+/// One contact's state at one knot: world positions of its points (m, in the order of
+/// ContactModel::points_on_frame), force (N, world) and torque (N m, world axes, about the mean
+/// of the points), and whether it is active (for a free schedule: loaded, as the solver saw it).
+struct PlanContactState {
+  std::vector<Eigen::Vector3d> points_W;
+  Eigen::Vector3d force_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torque_W = Eigen::Vector3d::Zero();
+  bool active = false;
+};
+
+/// The variables of one knot. `h` is t[k] - t[k-1] (s) for k >= 1 and 0 (unused) at k = 0.
+/// q, v follow core/model/model.h; com r (m), com_velocity r' (m/s), com_acceleration r''
+/// (m/s^2), angular_momentum L about the CoM (kg m^2/s), angular_momentum_rate L' (N m), all in
+/// world axes. `contacts` is indexed like Plan::contacts.
+struct PlanKnot {
+  double t = 0.0;
+  double h = 0.0;
+  Eigen::VectorXd q;
+  Eigen::VectorXd v;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_acceleration = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angular_momentum = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angular_momentum_rate = Eigen::Vector3d::Zero();
+  std::vector<PlanContactState> contacts;
+};
+
+/// A whole plan (docs/plan_format.md).
+struct Plan {
+  int version = kPlanFormatVersion;
+  PlanModelInfo model;
+  std::string spec_yaml;  ///< the spec the plan was made from, verbatim ("" if none)
+  std::vector<std::string> q_names;
+  std::vector<std::string> v_names;
+  PlanTimeBounds time_bounds;
+  PlanTolerances tolerances;
+  std::vector<ContactModel> contacts;
+  std::vector<PlanKnot> knots;
+  SolverStatistics solver;
+
+  int num_knots() const { return static_cast<int>(knots.size()); }
+  /// t[N-1] - t[0] (s); 0 for fewer than two knots.
+  double duration() const { return knots.size() < 2 ? 0.0 : knots.back().t - knots.front().t; }
+};
+
+}  // namespace wbp

@@ -1,0 +1,368 @@
+#include "planning/plan_check.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "core/kinematics/configuration.h"
+#include "core/kinematics/kinematics.h"
+#include "core/kinematics/kinematics_data.h"
+#include "planning/contact_geometry.h"
+
+namespace wbp {
+namespace {
+
+// Category names, in report order.
+enum Category {
+  kNewton,
+  kEuler,
+  kCom,
+  kAngularMomentum,
+  kIntegrationQ,
+  kIntegrationL,
+  kIntegrationR,
+  kIntegrationRDot,
+  kContactPoint,
+  kOnSurface,
+  kNoSlip,
+  kFrictionCone,
+  kCenterOfPressure,
+  kContactTorque,
+  kGraspForce,
+  kInactiveForce,
+  kInactiveTorque,
+  kClearance,
+  kPenetration,
+  kComplementarity,
+  kTimeStep,
+  kDuration,
+  kJointLimits,
+  kQuaternionNorm,
+  kNumCategories
+};
+
+struct CategoryInfo {
+  const char* name;
+  const char* unit;
+  bool by_weight;  // scaled by m |g|
+  const char* scaled_unit;
+  const char* description;
+};
+
+constexpr CategoryInfo kCategories[kNumCategories] = {
+    {"newton", "N", true, "-", "|m r'' - sum F - m g| per knot"},
+    {"euler", "N m", true, "m", "|L' - sum (c - r) x F - tau| per knot"},
+    {"com", "m", false, "m", "|r - com(q)| per knot"},
+    {"angular_momentum", "kg m^2/s", true, "m s", "|L - A_ang(q) v| per knot"},
+    {"integration_q", "rad or m", false, "rad or m",
+     "max |q[k] (-) (q[k-1] (+) v[k] h[k])| per tangent coordinate"},
+    {"integration_L", "kg m^2/s", true, "m s", "|L[k] - L[k-1] - L'[k] h[k]|"},
+    {"integration_r", "m", false, "m", "|r[k] - r[k-1] - (r'[k] + r'[k-1]) h[k] / 2|"},
+    {"integration_r_dot", "m/s", false, "m/s", "|r'[k] - r'[k-1] - r''[k] h[k]|"},
+    {"contact_point", "m", false, "m", "|c - p(q)| per contact point"},
+    {"on_surface", "m", false, "m", "active: |gap| and distance outside the region, per point"},
+    {"no_slip", "m", false, "m", "active at k-1 and k: |c[k] - c[k-1]| per point"},
+    {"friction_cone", "N", true, "-", "active or free, point/surface: distance outside the cone"},
+    {"center_of_pressure", "m", false, "m",
+     "surface contacts: CoP distance outside the points' hull"},
+    {"contact_torque", "N m", true, "m", "point: |tau|; grasp: |tau_i| beyond torque_max_i"},
+    {"grasp_force", "N", true, "-", "grasp: |F| beyond force_max"},
+    {"inactive_force", "N", true, "-", "inactive: |F|"},
+    {"inactive_torque", "N m", true, "m", "inactive: |tau|"},
+    {"clearance", "m", false, "m", "inactive with clearance: clearance - gap, per point"},
+    {"penetration", "m", false, "m", "free: -gap, per point"},
+    {"complementarity", "N m", true, "m",
+     "free: gap F_n, slip min(F_n[k-1], F_n[k]), region F_n, each beyond eps"},
+    {"time_step", "s", false, "s", "h[k] outside [h_min, h_max]"},
+    {"duration", "s", false, "s", "t[N-1] - t[0] outside [duration_min, duration_max]"},
+    {"joint_limits", "rad or m", false, "rad or m", "joint positions beyond the model's limits"},
+    {"quaternion_norm", "-", false, "-", "| |base quaternion| - 1 |"},
+};
+
+class Accumulator {
+ public:
+  Accumulator(double weight, double tolerance) : tolerance_(tolerance) {
+    for (int c = 0; c < kNumCategories; ++c) {
+      ResidualCategory& r = categories_[c];
+      r.name = kCategories[c].name;
+      r.description = kCategories[c].description;
+      r.unit = kCategories[c].unit;
+      r.scale = kCategories[c].by_weight ? weight : 1.0;
+      r.scaled_unit = kCategories[c].scaled_unit;
+    }
+  }
+
+  // Records one residual (>= 0, physical unit).
+  void Add(Category c, double value, int knot, const std::string& contact = "",
+           const std::string& detail = "") {
+    ResidualCategory& r = categories_[c];
+    ++r.rows;
+    // The first row, a larger one, or a NaN (which then stays the worst) takes the place.
+    if (r.knot < 0 || (!std::isnan(r.worst) && !(value <= r.worst))) {
+      r.worst = value;
+      r.knot = knot;
+      r.contact = contact;
+      r.detail = detail;
+    }
+    if (!(value / r.scale <= tolerance_)) ++r.violated;
+  }
+
+  std::vector<ResidualCategory> Take() {
+    return std::vector<ResidualCategory>(std::begin(categories_), std::end(categories_));
+  }
+
+ private:
+  double tolerance_;
+  ResidualCategory categories_[kNumCategories];
+};
+
+Eigen::Vector3d Mean(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) sum += p;
+  return sum / static_cast<double>(points.size());
+}
+
+std::string PointName(std::size_t i) { return "point " + std::to_string(i); }
+
+// Normal force (N) of a contact's force at reference point c: n . F (grasp: |F|).
+double NormalForce(const ContactModel& contact, const Eigen::Vector3d& c,
+                   const Eigen::Vector3d& F) {
+  if (contact.kind == ContactModel::Kind::kGrasp) return F.norm();
+  return SurfaceNormal(contact.surface, c).dot(F);
+}
+
+void CheckFits(const Plan& plan, const Model& model, std::vector<int>& frame_index) {
+  if (!model.floating_base) {
+    throw std::runtime_error("model '" + model.name +
+                             "' has a fixed base; plans need a floating base");
+  }
+  if (plan.q_names != model.q_names || plan.v_names != model.v_names) {
+    const bool q = plan.q_names != model.q_names;
+    const std::vector<std::string>& a = q ? plan.q_names : plan.v_names;
+    const std::vector<std::string>& b = q ? model.q_names : model.v_names;
+    std::size_t i = 0;
+    while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+    throw std::runtime_error(
+        std::string(q ? "q_names" : "v_names") + "[" + std::to_string(i) + "]: the plan has " +
+        (i < a.size() ? "\"" + a[i] + "\"" : "no name") + ", model '" + model.name + "' has " +
+        (i < b.size() ? "\"" + b[i] + "\"" : "no name") + " (" + std::to_string(a.size()) + " vs " +
+        std::to_string(b.size()) + " coordinates); the plan is for another model");
+  }
+  for (std::size_t j = 0; j < plan.contacts.size(); ++j) {
+    try {
+      frame_index.push_back(model.GetFrame(plan.contacts[j].frame));
+    } catch (const std::exception& e) {
+      throw std::runtime_error("contacts[" + std::to_string(j) + "].frame: " + e.what());
+    }
+  }
+}
+
+}  // namespace
+
+const ResidualCategory* PlanCheckReport::worst() const {
+  const ResidualCategory* out = nullptr;
+  for (const ResidualCategory& c : categories) {
+    if (c.rows > 0 && (out == nullptr || !(c.scaled() <= out->scaled()))) out = &c;
+  }
+  return out;
+}
+
+const ResidualCategory& PlanCheckReport::at(const std::string& name) const {
+  for (const ResidualCategory& c : categories) {
+    if (c.name == name) return c;
+  }
+  throw std::out_of_range("no residual category named '" + name + "'");
+}
+
+bool PlanCheckReport::ok() const {
+  for (const ResidualCategory& c : categories) {
+    if (!(c.scaled() <= tolerance)) return false;
+  }
+  return true;
+}
+
+PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckOptions& options) {
+  if (!(options.tolerance > 0.0)) {
+    throw std::invalid_argument("PlanCheckOptions::tolerance must be > 0");
+  }
+  std::vector<int> frame_index;
+  CheckFits(plan, model, frame_index);
+  const double mass = model.total_mass;
+  const Eigen::Vector3d g = model.gravity_W;
+  PlanCheckReport report;
+  report.tolerance = options.tolerance;
+  report.weight = mass * g.norm();
+  if (!(report.weight > 0.0)) {
+    throw std::runtime_error("model '" + model.name + "' has no weight (mass " +
+                             std::to_string(mass) + " kg); cannot check dynamics");
+  }
+  Accumulator acc(report.weight, options.tolerance);
+  KinematicsData data(model);
+  Eigen::VectorXd q_pred(model.nq), dq(model.nv);
+  const int iq = model.bodies[0].idx_q;
+
+  for (int k = 0; k < plan.num_knots(); ++k) {
+    const PlanKnot& knot = plan.knots[k];
+    ForwardKinematics(model, data, knot.q);
+    CentroidalMomentumMatrix(model, data);
+
+    // Centroidal dynamics at the knot.
+    Eigen::Vector3d force_sum = Eigen::Vector3d::Zero();
+    Eigen::Vector3d moment_sum = Eigen::Vector3d::Zero();
+    for (std::size_t j = 0; j < plan.contacts.size(); ++j) {
+      const PlanContactState& s = knot.contacts[j];
+      force_sum += s.force_W;
+      moment_sum += (Mean(s.points_W) - knot.com).cross(s.force_W) + s.torque_W;
+    }
+    acc.Add(kNewton, (mass * knot.com_acceleration - force_sum - mass * g).norm(), k);
+    acc.Add(kEuler, (knot.angular_momentum_rate - moment_sum).norm(), k);
+    acc.Add(kCom, (knot.com - data.p_WCm).norm(), k);
+    const Eigen::Vector3d L_model = data.A.bottomRows<3>() * knot.v;
+    acc.Add(kAngularMomentum, (knot.angular_momentum - L_model).norm(), k);
+
+    // Integration rules (backward Euler on q and L, trapezoidal r, Euler r').
+    if (k > 0) {
+      const PlanKnot& prev = plan.knots[k - 1];
+      const double h = knot.h;
+      Integrate(model, prev.q, knot.v, h, q_pred);
+      Difference(model, q_pred, knot.q, dq);
+      int worst = 0;
+      dq.cwiseAbs().maxCoeff(&worst);
+      acc.Add(kIntegrationQ, std::abs(dq[worst]), k, "", plan.v_names[worst]);
+      acc.Add(
+          kIntegrationL,
+          (knot.angular_momentum - prev.angular_momentum - knot.angular_momentum_rate * h).norm(),
+          k);
+      acc.Add(kIntegrationR,
+              (knot.com - prev.com - 0.5 * h * (knot.com_velocity + prev.com_velocity)).norm(), k);
+      acc.Add(kIntegrationRDot,
+              (knot.com_velocity - prev.com_velocity - knot.com_acceleration * h).norm(), k);
+      const PlanTimeBounds& b = plan.time_bounds;
+      acc.Add(kTimeStep, std::max({0.0, b.h_min - h, h - b.h_max}), k);
+    }
+
+    // Contacts.
+    for (std::size_t j = 0; j < plan.contacts.size(); ++j) {
+      const ContactModel& contact = plan.contacts[j];
+      const PlanContactState& s = knot.contacts[j];
+      const std::string& name = contact.name;
+      const Eigen::Isometry3d& X_WF = data.X_WF[frame_index[j]];
+      for (std::size_t i = 0; i < s.points_W.size(); ++i) {
+        acc.Add(kContactPoint, (s.points_W[i] - X_WF * contact.points_on_frame[i]).norm(), k, name,
+                PointName(i));
+      }
+      const Eigen::Vector3d c = Mean(s.points_W);
+      const bool loaded_contact = contact.free_schedule || s.active;
+      if (loaded_contact && contact.kind != ContactModel::Kind::kGrasp) {
+        acc.Add(kFrictionCone,
+                FrictionConeViolation(contact.cone, SurfaceNormal(contact.surface, c), s.force_W),
+                k, name);
+      }
+      if (loaded_contact) {
+        if (contact.kind == ContactModel::Kind::kPoint) {
+          acc.Add(kContactTorque, s.torque_W.norm(), k, name);
+        } else if (contact.kind == ContactModel::Kind::kGrasp) {
+          acc.Add(kGraspForce, std::max(0.0, s.force_W.norm() - contact.grasp.force_max), k, name);
+          const Eigen::Vector3d tau_F = X_WF.linear().transpose() * s.torque_W;
+          acc.Add(kContactTorque,
+                  std::max(0.0, (tau_F.cwiseAbs() - contact.grasp.torque_max).maxCoeff()), k, name);
+        } else {
+          const Eigen::Vector3d n = contact.surface.normal;
+          const double F_n = n.dot(s.force_W);
+          if (F_n > 0.0) {
+            Eigen::Vector3d t1, t2;
+            PlaneTangentBasis(n, t1, t2);
+            std::vector<Eigen::Vector2d> hull;
+            for (const Eigen::Vector3d& p : s.points_W) {
+              hull.emplace_back(t1.dot(p - c), t2.dot(p - c));
+            }
+            const Eigen::Vector3d d = n.cross(s.torque_W) / F_n;
+            acc.Add(kCenterOfPressure,
+                    DistanceToConvexHull2d(hull, Eigen::Vector2d(t1.dot(d), t2.dot(d))), k, name);
+          } else {
+            // No normal force: no tangential torque either (|n x tau| / weight, in m).
+            acc.Add(kCenterOfPressure, n.cross(s.torque_W).norm() / report.weight, k, name);
+          }
+        }
+      }
+      if (contact.free_schedule) {
+        const double F_n = NormalForce(contact, c, s.force_W);
+        const double loaded = std::max(F_n, 0.0);
+        double gap_min = std::numeric_limits<double>::infinity();
+        double region = 0.0;
+        for (std::size_t i = 0; i < s.points_W.size(); ++i) {
+          const double gap = SurfaceGap(contact.surface, s.points_W[i]);
+          gap_min = std::min(gap_min, gap);
+          region = std::max(region, SurfaceRegionViolation(contact.surface, s.points_W[i]));
+          acc.Add(kPenetration, std::max(0.0, -gap), k, name, PointName(i));
+        }
+        const double eps = contact.complementarity_eps;
+        acc.Add(kComplementarity, std::max(0.0, std::max(gap_min, 0.0) * loaded - eps), k, name,
+                "gap F_n");
+        acc.Add(kComplementarity, std::max(0.0, region * loaded - eps), k, name, "region F_n");
+        if (k > 0) {
+          const PlanContactState& before = plan.knots[k - 1].contacts[j];
+          const double F_n_before =
+              std::max(0.0, NormalForce(contact, Mean(before.points_W), before.force_W));
+          const Eigen::Vector3d n = SurfaceNormal(contact.surface, c);
+          double slip = 0.0;
+          for (std::size_t i = 0; i < s.points_W.size(); ++i) {
+            const Eigen::Vector3d d = s.points_W[i] - before.points_W[i];
+            slip = std::max(slip, (d - n.dot(d) * n).norm());
+          }
+          acc.Add(kComplementarity, std::max(0.0, slip * std::min(loaded, F_n_before) - eps), k,
+                  name, "slip F_n");
+        }
+      } else if (s.active) {
+        for (std::size_t i = 0; i < s.points_W.size(); ++i) {
+          acc.Add(kOnSurface,
+                  std::max(std::abs(SurfaceGap(contact.surface, s.points_W[i])),
+                           SurfaceRegionViolation(contact.surface, s.points_W[i])),
+                  k, name, PointName(i));
+          if (k > 0 && plan.knots[k - 1].contacts[j].active) {
+            acc.Add(kNoSlip, (s.points_W[i] - plan.knots[k - 1].contacts[j].points_W[i]).norm(), k,
+                    name, PointName(i));
+          }
+        }
+      } else {
+        acc.Add(kInactiveForce, s.force_W.norm(), k, name);
+        acc.Add(kInactiveTorque, s.torque_W.norm(), k, name);
+        if (contact.clearance) {
+          for (std::size_t i = 0; i < s.points_W.size(); ++i) {
+            acc.Add(kClearance,
+                    std::max(0.0, *contact.clearance - SurfaceGap(contact.surface, s.points_W[i])),
+                    k, name, PointName(i));
+          }
+        }
+      }
+    }
+
+    // Configuration validity.
+    for (const Body& body : model.bodies) {
+      if (body.joint_type != JointType::kRevolute && body.joint_type != JointType::kPrismatic) {
+        continue;
+      }
+      const double x = knot.q[body.idx_q];
+      acc.Add(kJointLimits, std::max({0.0, body.limits.lower - x, x - body.limits.upper}), k, "",
+              body.joint_name);
+    }
+    acc.Add(kQuaternionNorm, std::abs(knot.q.segment<4>(iq + 3).norm() - 1.0), k);
+  }
+  const PlanTimeBounds& b = plan.time_bounds;
+  const double duration = plan.duration();
+  acc.Add(kDuration, std::max({0.0, b.duration_min - duration, duration - b.duration_max}),
+          plan.num_knots() - 1);
+
+  report.categories = acc.Take();
+  report.not_checked.push_back(
+      "collision distances: plans do not list collision pairs yet (not implemented)");
+  report.not_checked.push_back(
+      "periodicity and mirror symmetry: plans do not record them yet (not implemented)");
+  report.not_checked.push_back(
+      "surface contacts: the torsional torque about the normal is not bounded");
+  return report;
+}
+
+}  // namespace wbp

@@ -1,0 +1,348 @@
+// The independent plan checker on plans that satisfy the formulation exactly (they pass at
+// 1e-9) and on copies perturbed in one quantity (they fail in the right category, at the right
+// knot and contact, by the right amount).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "core/kinematics/kinematics.h"
+#include "core/kinematics/kinematics_data.h"
+#include "core/model/urdf_loader.h"
+#include "planning/contact_geometry.h"
+#include "planning/plan_check.h"
+#include "tests/planning/synthetic_plans.h"
+
+namespace wbp {
+namespace {
+
+using testing::FlyingHumanoid;
+using testing::StandingQuadruped;
+using testing::SyntheticPlan;
+
+constexpr double kTight = 1e-9;
+
+PlanCheckReport Check(const SyntheticPlan& s, double tolerance = kTight) {
+  PlanCheckOptions options;
+  options.tolerance = tolerance;
+  return CheckPlan(s.plan, *s.model, options);
+}
+
+std::string Describe(const PlanCheckReport& report) {
+  std::string out;
+  for (const ResidualCategory& c : report.categories) {
+    out += c.name + " " + std::to_string(c.rows) + " rows worst " + std::to_string(c.worst) + " " +
+           c.unit + " at knot " + std::to_string(c.knot) + " " + c.contact + " " + c.detail + "\n";
+  }
+  return out;
+}
+
+// Expects category `name` to fail at `knot` (and `contact`) with worst value `value`.
+void ExpectFails(const PlanCheckReport& report, const std::string& name, double value, int knot,
+                 const std::string& contact, double relative = 1e-9) {
+  const ResidualCategory& c = report.at(name);
+  EXPECT_FALSE(report.ok()) << Describe(report);
+  EXPECT_GT(c.scaled(), report.tolerance) << name;
+  EXPECT_NEAR(c.worst, value, relative * std::max(1.0, std::abs(value))) << name;
+  EXPECT_EQ(c.knot, knot) << name;
+  EXPECT_EQ(c.contact, contact) << name;
+  EXPECT_GE(c.violated, 1) << name;
+}
+
+int Contact(const Plan& plan, const std::string& name) {
+  for (std::size_t j = 0; j < plan.contacts.size(); ++j) {
+    if (plan.contacts[j].name == name) return static_cast<int>(j);
+  }
+  ADD_FAILURE() << "no contact " << name;
+  return 0;
+}
+
+TEST(PlanCheck, StandingQuadrupedPasses) {
+  const SyntheticPlan s = StandingQuadruped();
+  const PlanCheckReport report = Check(s);
+  EXPECT_TRUE(report.ok()) << Describe(report);
+  EXPECT_NEAR(report.weight, s.model->total_mass * 9.81, 1e-12);
+  // The rows that apply to a standing plan were all evaluated.
+  for (const char* name : {"newton", "euler", "com", "angular_momentum", "integration_q",
+                           "integration_L", "integration_r", "integration_r_dot", "contact_point",
+                           "on_surface", "no_slip", "friction_cone", "contact_torque", "time_step",
+                           "duration", "joint_limits", "quaternion_norm"}) {
+    EXPECT_GT(report.at(name).rows, 0) << name;
+  }
+  EXPECT_EQ(report.at("newton").rows, 5);
+  EXPECT_EQ(report.at("no_slip").rows, 4 * 4);
+  EXPECT_EQ(report.at("inactive_force").rows, 0);
+  // The forces carry real load: each foot's normal force is a sizeable part of the weight.
+  for (const PlanContactState& c : s.plan.knots[0].contacts) {
+    EXPECT_GT(c.force_W.z(), 0.1 * report.weight);
+  }
+}
+
+TEST(PlanCheck, FlyingHumanoidPasses) {
+  const SyntheticPlan s = FlyingHumanoid();
+  const PlanCheckReport report = Check(s);
+  EXPECT_TRUE(report.ok()) << Describe(report);
+  EXPECT_EQ(report.at("integration_q").rows, 5);
+  EXPECT_EQ(report.at("inactive_force").rows, 6 * 3);
+  EXPECT_EQ(report.at("clearance").rows, 6 * 2 * 4);
+  EXPECT_EQ(report.at("friction_cone").rows, 0);
+  // r'' = g makes m r'' - m g = 0 with no force: the Newton rows are exercised, not trivial.
+  EXPECT_NEAR(s.plan.knots[3].com_acceleration.z(), -9.81, 0.0);
+  EXPECT_GT(std::abs(s.plan.knots[3].v[5]), 0.1);  // the base moves along its body axes
+}
+
+TEST(PlanCheck, ForcePerturbationFailsNewtonAndEuler) {
+  SyntheticPlan s = StandingQuadruped();
+  const int j = Contact(s.plan, "front_left");
+  PlanContactState& state = s.plan.knots[2].contacts[j];
+  const Eigen::Vector3d delta(0.0, 0.0, 0.5);
+  state.force_W += delta;
+  const PlanCheckReport report = Check(s);
+  ExpectFails(report, "newton", 0.5, 2, "");
+  const Eigen::Vector3d arm = state.points_W[0] - s.plan.knots[2].com;
+  ExpectFails(report, "euler", arm.cross(delta).norm(), 2, "");
+  EXPECT_NEAR(report.at("newton").scaled(), 0.5 / report.weight, 1e-15);
+  EXPECT_LE(report.at("friction_cone").scaled(), kTight);  // more normal force stays inside
+}
+
+TEST(PlanCheck, ConfigurationPerturbationFailsKinematicsAndIntegration) {
+  SyntheticPlan s = StandingQuadruped();
+  const int i = s.model->bodies[*s.model->FindJoint("front_left_knee")].idx_q;
+  s.plan.knots[2].q[i] += 1e-3;
+  const PlanCheckReport report = Check(s);
+  const ResidualCategory& integration = report.at("integration_q");
+  EXPECT_NEAR(integration.worst, 1e-3, 1e-12);
+  EXPECT_TRUE(integration.knot == 2 || integration.knot == 3);
+  EXPECT_EQ(integration.detail, "front_left_knee");
+  EXPECT_EQ(integration.violated, 2);  // into knot 2 and out of it
+  // The foot's recomputed position moved by the knee's rotation: compute it independently.
+  KinematicsData data(*s.model);
+  ForwardKinematics(*s.model, data, s.plan.knots[2].q);
+  CentroidalMomentumMatrix(*s.model, data);
+  const Eigen::Vector3d foot =
+      data.X_WF[s.model->GetFrame("front_left_foot_contact")].translation();
+  const int j = Contact(s.plan, "front_left");
+  ExpectFails(report, "contact_point", (foot - s.plan.knots[2].contacts[j].points_W[0]).norm(), 2,
+              "front_left");
+  ExpectFails(report, "com", (data.p_WCm - s.plan.knots[2].com).norm(), 2, "");
+  EXPECT_LE(report.at("newton").scaled(), kTight);
+}
+
+TEST(PlanCheck, PointOffItsSurfaceFails) {
+  SyntheticPlan s = StandingQuadruped();
+  const int j = Contact(s.plan, "hind_right");
+  s.plan.knots[2].contacts[j].points_W[0].z() += 0.002;
+  const PlanCheckReport report = Check(s);
+  ExpectFails(report, "on_surface", 0.002, 2, "hind_right");
+  ExpectFails(report, "contact_point", 0.002, 2, "hind_right");
+}
+
+TEST(PlanCheck, PointOutsideTheRegionFails) {
+  SyntheticPlan s = StandingQuadruped();
+  const int j = Contact(s.plan, "front_right");
+  const Eigen::Vector3d foot = s.plan.knots[0].contacts[j].points_W[0];
+  // A square whose +x edge lies 0.01 m short of the foot.
+  const double x = foot.x() - 0.01;
+  s.plan.contacts[j].surface.region = {{x - 1, -1, 0}, {x, -1, 0}, {x, 1, 0}, {x - 1, 1, 0}};
+  const PlanCheckReport report = Check(s);
+  ExpectFails(report, "on_surface", 0.01, 0, "front_right");
+  EXPECT_EQ(report.at("on_surface").violated, 5);
+}
+
+TEST(PlanCheck, SlippingFootFails) {
+  SyntheticPlan s = StandingQuadruped();
+  const int j = Contact(s.plan, "hind_left");
+  for (int k = 3; k < 5; ++k) s.plan.knots[k].contacts[j].points_W[0].x() += 0.004;
+  const PlanCheckReport report = Check(s);
+  ExpectFails(report, "no_slip", 0.004, 3, "hind_left");
+  EXPECT_EQ(report.at("no_slip").violated, 1);  // knot 4 does not move from knot 3
+}
+
+TEST(PlanCheck, ForceOutsideTheConeFails) {
+  SyntheticPlan s = StandingQuadruped();
+  // An internal force between the two left feet, along the line joining them: Newton and Euler
+  // still hold; both feet leave their cones (exact cone in front, 4-edge pyramid behind).
+  const int front = Contact(s.plan, "front_left");
+  const int hind = Contact(s.plan, "hind_left");
+  PlanKnot& knot = s.plan.knots[1];
+  const double f_front = knot.contacts[front].force_W.z();
+  const double f_hind = knot.contacts[hind].force_W.z();
+  const double push = 0.8 * f_front + 1.0;
+  knot.contacts[front].force_W.x() += push;
+  knot.contacts[hind].force_W.x() -= push;
+  const PlanCheckReport report = Check(s);
+  const double front_violation = push - 0.8 * f_front;                   // = 1 N
+  const double hind_violation = std::sqrt(0.5) * (push - 0.6 * f_hind);  // pyramid facet at 45 deg
+  const bool front_worse = front_violation > hind_violation;
+  ExpectFails(report, "friction_cone", std::max(front_violation, hind_violation), 1,
+              front_worse ? "front_left" : "hind_left");
+  EXPECT_EQ(report.at("friction_cone").violated, 2);
+  EXPECT_LE(report.at("newton").scaled(), kTight);
+  EXPECT_LE(report.at("euler").scaled(), kTight);
+}
+
+TEST(PlanCheck, ForceOnAnInactiveContactFails) {
+  SyntheticPlan s = StandingQuadruped();
+  const int j = Contact(s.plan, "front_right");
+  s.plan.contacts[j].schedule[2] = false;
+  s.plan.knots[2].contacts[j].active = false;
+  const PlanCheckReport report = Check(s);
+  ExpectFails(report, "inactive_force", s.plan.knots[2].contacts[j].force_W.norm(), 2,
+              "front_right");
+  EXPECT_LE(report.at("newton").scaled(), kTight);
+}
+
+TEST(PlanCheck, BadTimeStepFails) {
+  SyntheticPlan s = StandingQuadruped();
+  // h[3] = 0.08 -> 0.16 > h_max = 0.15; later times shift, the duration stays within bounds.
+  for (int k = 3; k < 5; ++k) s.plan.knots[k].t += 0.08;
+  s.plan.knots[3].h += 0.08;
+  const PlanCheckReport report = Check(s);
+  ExpectFails(report, "time_step", 0.01, 3, "");
+  EXPECT_LE(report.at("duration").worst, 0.0);
+  s.plan.time_bounds.h_max = 0.2;
+  s.plan.time_bounds.duration_max = 0.45;
+  const PlanCheckReport longer = Check(s);
+  ExpectFails(longer, "duration", 0.03, 4, "");
+  EXPECT_LE(longer.at("time_step").worst, 0.0);
+}
+
+TEST(PlanCheck, TorqueOnAPointContactFails) {
+  SyntheticPlan s = StandingQuadruped();
+  const int j = Contact(s.plan, "hind_right");
+  s.plan.knots[4].contacts[j].torque_W = Eigen::Vector3d(0.0, 0.3, 0.4);
+  s.plan.knots[4].angular_momentum_rate += Eigen::Vector3d(0.0, 0.3, 0.4);  // Euler still holds
+  const PlanCheckReport report = Check(s);
+  ExpectFails(report, "contact_torque", 0.5, 4, "hind_right");
+  EXPECT_LE(report.at("euler").scaled(), kTight);
+}
+
+TEST(PlanCheck, JointBeyondItsLimitFails) {
+  SyntheticPlan s = StandingQuadruped();
+  const Body& knee = s.model->bodies[*s.model->FindJoint("hind_left_knee")];
+  for (PlanKnot& knot : s.plan.knots) knot.q[knee.idx_q] = knee.limits.upper + 0.02;
+  const PlanCheckReport report = Check(s);
+  const ResidualCategory& limits = report.at("joint_limits");
+  EXPECT_NEAR(limits.worst, 0.02, 1e-12);
+  EXPECT_EQ(limits.detail, "hind_left_knee");
+  EXPECT_EQ(limits.violated, 5);
+}
+
+TEST(PlanCheck, FlightPerturbationsFailWhereTheyAre) {
+  {
+    SyntheticPlan s = FlyingHumanoid();
+    s.plan.knots[3].q[2] += 1e-4;  // base z: the body's z axis is tilted, so vz and vx change
+    const PlanCheckReport report = Check(s);
+    ExpectFails(report, "com", 1e-4, 3, "", 1e-6);
+    const ResidualCategory& integration = report.at("integration_q");
+    EXPECT_NEAR(integration.worst, 1e-4 * std::cos(0.1), 1e-10);
+    EXPECT_EQ(integration.detail, "base_vz");
+  }
+  {
+    SyntheticPlan s = FlyingHumanoid();
+    s.plan.knots[4].com_acceleration.x() += 0.01;
+    const PlanCheckReport report = Check(s);
+    ExpectFails(report, "newton", s.model->total_mass * 0.01, 4, "");
+    ExpectFails(report, "integration_r_dot", 0.01 * s.plan.knots[4].h, 4, "");
+  }
+  {
+    SyntheticPlan s = FlyingHumanoid();
+    s.plan.knots[2].v[0] = 0.3;  // a base roll rate: angular momentum appears
+    const PlanCheckReport report = Check(s);
+    EXPECT_FALSE(report.ok());
+    EXPECT_EQ(report.at("angular_momentum").knot, 2);
+    EXPECT_GT(report.at("angular_momentum").worst, 1.0);  // kg m^2/s: a 150 kg body rolling
+    EXPECT_EQ(report.at("integration_q").detail, "base_wx");
+  }
+  {
+    SyntheticPlan s = FlyingHumanoid();
+    const int j = Contact(s.plan, "l_sole");
+    s.plan.knots[5].contacts[j].force_W = Eigen::Vector3d(0.0, 0.0, 30.0);
+    s.plan.knots[5].com_acceleration.z() += 30.0 / s.model->total_mass;
+    const PlanCheckReport report = Check(s);
+    ExpectFails(report, "inactive_force", 30.0, 5, "l_sole");
+  }
+}
+
+TEST(PlanCheck, GraspAndSurfaceLimits) {
+  // An active grasp and an active sole: forces and torques inside their limits pass, beyond
+  // them fail by the amount they exceed (geometry residuals are not the point here).
+  SyntheticPlan s = FlyingHumanoid();
+  const int hand = Contact(s.plan, "r_hand_bar");
+  const int sole = Contact(s.plan, "l_sole");
+  for (int k = 0; k < 6; ++k) {
+    s.plan.contacts[hand].schedule[k] = k == 2;
+    s.plan.knots[k].contacts[hand].active = k == 2;
+    s.plan.contacts[sole].schedule[k] = k == 2;
+    s.plan.knots[k].contacts[sole].active = k == 2;
+  }
+  PlanKnot& knot = s.plan.knots[2];
+  knot.contacts[hand].force_W = Eigen::Vector3d(0.0, 0.0, 2100.0);
+  // Torque about the hand's frame y axis of 7 N m (limit 5).
+  KinematicsData data(*s.model);
+  ForwardKinematics(*s.model, data, knot.q);
+  const Eigen::Matrix3d R_WF = data.X_WF[s.model->GetFrame("r_hand_grasp")].linear();
+  knot.contacts[hand].torque_W = R_WF * Eigen::Vector3d(0.0, 7.0, 0.0);
+  // The sole: 100 N up with a torque putting the centre of pressure 0.3 m ahead of the sole's
+  // centre in world x, i.e. outside its 0.24 m x 0.12 m corner hull.
+  const Eigen::Vector3d F(0.0, 0.0, 100.0);
+  knot.contacts[sole].force_W = F;
+  const Eigen::Vector3d d(0.3, 0.0, 0.0);
+  knot.contacts[sole].torque_W = d.cross(F);
+  const PlanCheckReport report = Check(s);
+  ExpectFails(report, "grasp_force", 100.0, 2, "r_hand_bar");
+  ExpectFails(report, "contact_torque", 2.0, 2, "r_hand_bar");
+  const ResidualCategory& cop = report.at("center_of_pressure");
+  EXPECT_EQ(cop.contact, "l_sole");
+  // Independent distance: project the corners and the CoP on the ground and measure.
+  std::vector<Eigen::Vector2d> corners;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : knot.contacts[sole].points_W) c += p / 4.0;
+  for (const Eigen::Vector3d& p : knot.contacts[sole].points_W) corners.push_back(p.head<2>());
+  const Eigen::Vector2d cop_xy = (c + d).head<2>();
+  EXPECT_NEAR(cop.worst, DistanceToConvexHull2d(corners, cop_xy), 1e-12);
+  EXPECT_GT(cop.worst, 0.1);
+  EXPECT_LE(report.at("friction_cone").worst, 0.0);
+}
+
+TEST(PlanCheck, FreeScheduleComplementarity) {
+  SyntheticPlan s = StandingQuadruped();
+  const int j = Contact(s.plan, "front_left");
+  ContactModel& contact = s.plan.contacts[j];
+  contact.free_schedule = true;
+  contact.schedule.clear();
+  contact.complementarity_eps = 1e-3;
+  EXPECT_TRUE(Check(s).ok()) << Describe(Check(s));  // on the ground, loaded: gap 0
+  // Lift the stored point by 1 cm while loaded: gap F_n = 0.01 f beyond eps.
+  const double f = s.plan.knots[3].contacts[j].force_W.z();
+  s.plan.knots[3].contacts[j].points_W[0].z() += 0.01;
+  const PlanCheckReport lifted = Check(s);
+  ExpectFails(lifted, "complementarity", 0.01 * f - 1e-3, 3, "front_left");
+  EXPECT_EQ(lifted.at("complementarity").detail, "gap F_n");
+  // Below the ground instead: penetration.
+  s.plan.knots[3].contacts[j].points_W[0].z() -= 0.02;
+  ExpectFails(Check(s), "penetration", 0.01, 3, "front_left");
+}
+
+TEST(PlanCheck, PlanForAnotherModelIsAnError) {
+  const SyntheticPlan s = StandingQuadruped();
+  const Model humanoid = LoadUrdfModel(testing::HumanoidUrdf());
+  try {
+    CheckPlan(s.plan, humanoid);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("q_names[7]"), std::string::npos) << e.what();
+  }
+  SyntheticPlan renamed = StandingQuadruped();
+  renamed.plan.contacts[0].frame = "front_left_foot_contakt";
+  try {
+    CheckPlan(renamed.plan, *renamed.model);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("contacts[0].frame"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("front_left_foot_contact"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace wbp
