@@ -8,7 +8,7 @@ target_include_directories(wbp_planning PUBLIC
   $<INSTALL_INTERFACE:${WBP_INCLUDE_INSTALL_DIR}>)
 target_link_libraries(wbp_planning
   PUBLIC wbp_constraints wbp_solvers yaml-cpp
-  PRIVATE $<BUILD_INTERFACE:wbp_options> nlohmann_json::nlohmann_json)
+  PRIVATE $<BUILD_INTERFACE:wbp_options> nlohmann_json::nlohmann_json fcl)
 target_sources(wbp_planning PRIVATE
   posture_cost.cc
   ik_problem.cc
@@ -21,6 +21,7 @@ target_sources(wbp_planning PRIVATE
   file_hash.cc
   plan_io.cc
   plan_model.cc
+  collision_distance.cc
   plan_check.cc
   plan_playback.cc
   plan_csv.cc)

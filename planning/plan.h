@@ -78,6 +78,14 @@ struct PlanKnot {
   std::vector<PlanContactState> contacts;
 };
 
+/// Two collision geometries of the model (CollisionGeometry::name) that must stay at least
+/// `min_distance` (m) apart at every knot.
+struct PlanCollisionPair {
+  std::string geometry_a;
+  std::string geometry_b;
+  double min_distance = 0.0;
+};
+
 /// A whole plan (docs/plan_format.md).
 struct Plan {
   int version = kPlanFormatVersion;
@@ -88,6 +96,7 @@ struct Plan {
   PlanTimeBounds time_bounds;
   PlanTolerances tolerances;
   std::vector<ContactModel> contacts;
+  std::vector<PlanCollisionPair> collision_pairs;
   std::vector<PlanKnot> knots;
   SolverStatistics solver;
 

@@ -9,6 +9,7 @@
 #include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
 #include "core/kinematics/kinematics_data.h"
+#include "planning/collision_distance.h"
 #include "planning/contact_geometry.h"
 
 namespace wbp {
@@ -40,6 +41,7 @@ enum Category {
   kDuration,
   kJointLimits,
   kQuaternionNorm,
+  kCollision,
   kNumCategories
 };
 
@@ -79,6 +81,8 @@ constexpr CategoryInfo kCategories[kNumCategories] = {
     {"duration", "s", false, "s", "t[N-1] - t[0] outside [duration_min, duration_max]"},
     {"joint_limits", "rad or m", false, "rad or m", "joint positions beyond the model's limits"},
     {"quaternion_norm", "-", false, "-", "| |base quaternion| - 1 |"},
+    {"collision", "m", false, "m",
+     "collision pairs: min_distance - FCL distance (overlap counts as distance 0)"},
 };
 
 class Accumulator {
@@ -199,6 +203,11 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
                              std::to_string(mass) + " kg); cannot check dynamics");
   }
   Accumulator acc(report.weight, options.tolerance);
+  std::vector<std::pair<std::string, std::string>> pair_names;
+  for (const PlanCollisionPair& pair : plan.collision_pairs) {
+    pair_names.emplace_back(pair.geometry_a, pair.geometry_b);
+  }
+  const CollisionDistances collisions(model, pair_names, "collision_pairs");
   KinematicsData data(model);
   Eigen::VectorXd q_pred(model.nq), dq(model.nv);
   const int iq = model.bodies[0].idx_q;
@@ -349,6 +358,14 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
               body.joint_name);
     }
     acc.Add(kQuaternionNorm, std::abs(knot.q.segment<4>(iq + 3).norm() - 1.0), k);
+
+    for (std::size_t i = 0; i < plan.collision_pairs.size(); ++i) {
+      const PlanCollisionPair& pair = plan.collision_pairs[i];
+      if (!collisions.supported(static_cast<int>(i))) continue;
+      const double d = collisions.Distance(data, static_cast<int>(i));
+      acc.Add(kCollision, std::max(0.0, pair.min_distance - std::max(d, 0.0)), k, "",
+              pair.geometry_a + " / " + pair.geometry_b + (d < 0.0 ? " overlapping" : ""));
+    }
   }
   const PlanTimeBounds& b = plan.time_bounds;
   const double duration = plan.duration();
@@ -356,8 +373,17 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
           plan.num_knots() - 1);
 
   report.categories = acc.Take();
-  report.not_checked.push_back(
-      "collision distances: plans do not list collision pairs yet (not implemented)");
+  if (plan.collision_pairs.empty()) {
+    report.not_checked.push_back("collision distances: the plan lists no collision pairs");
+  }
+  for (std::size_t i = 0; i < plan.collision_pairs.size(); ++i) {
+    if (!collisions.supported(static_cast<int>(i))) {
+      report.not_checked.push_back("collision_pairs[" + std::to_string(i) + "] (" +
+                                   plan.collision_pairs[i].geometry_a + " / " +
+                                   plan.collision_pairs[i].geometry_b +
+                                   "): a mesh geometry; only primitives are measured");
+    }
+  }
   report.not_checked.push_back(
       "periodicity and mirror symmetry: plans do not record them yet (not implemented)");
   report.not_checked.push_back(

@@ -499,7 +499,7 @@ Plan ParsePlanJson(const std::string& json_text, const std::string& source_name)
                           "; this wbp reads version " + std::to_string(kPlanFormatVersion));
   }
   r.Keys(doc, "", {"format", "version", "model", "q_names", "v_names", "contacts", "knots"},
-         {"spec", "time_bounds", "tolerances", "solver"});
+         {"spec", "time_bounds", "tolerances", "collision_pairs", "solver"});
   plan.model = ReadModel(r, doc["model"], "model");
   if (doc.contains("spec")) plan.spec_yaml = r.String(doc["spec"], "spec");
   plan.q_names = r.Strings(doc["q_names"], "q_names");
@@ -541,6 +541,19 @@ Plan ParsePlanJson(const std::string& json_text, const std::string& source_name)
     if (!names.insert(plan.contacts.back().name).second) {
       r.Fail(At("contacts", j) + ".name",
              "duplicate contact name \"" + plan.contacts.back().name + "\"");
+    }
+  }
+  if (doc.contains("collision_pairs")) {
+    const json& pairs = r.Array(doc["collision_pairs"], "collision_pairs");
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const std::string p = At("collision_pairs", i);
+      r.Object(pairs[i], p);
+      r.Keys(pairs[i], p, {"a", "b", "min_distance"});
+      PlanCollisionPair pair;
+      pair.geometry_a = r.String(pairs[i]["a"], Join(p, "a"));
+      pair.geometry_b = r.String(pairs[i]["b"], Join(p, "b"));
+      pair.min_distance = r.NonNegative(pairs[i]["min_distance"], Join(p, "min_distance"));
+      plan.collision_pairs.push_back(pair);
     }
   }
   const json& knots = r.Array(doc["knots"], "knots");
@@ -621,6 +634,11 @@ std::string PlanToJson(const Plan& plan) {
   doc["tolerances"] = {{"feasibility", plan.tolerances.feasibility}};
   doc["contacts"] = ordered_json::array();
   for (const ContactModel& c : plan.contacts) doc["contacts"].push_back(ContactToJson(c));
+  doc["collision_pairs"] = ordered_json::array();
+  for (const PlanCollisionPair& pair : plan.collision_pairs) {
+    doc["collision_pairs"].push_back(
+        {{"a", pair.geometry_a}, {"b", pair.geometry_b}, {"min_distance", pair.min_distance}});
+  }
   doc["knots"] = ordered_json::array();
   for (std::size_t k = 0; k < plan.knots.size(); ++k) {
     const PlanKnot& knot = plan.knots[k];

@@ -324,6 +324,37 @@ TEST(PlanCheck, FreeScheduleComplementarity) {
   ExpectFails(Check(s), "penetration", 0.01, 3, "front_left");
 }
 
+TEST(PlanCheck, CollisionPairsUseFclDistances) {
+  SyntheticPlan s = StandingQuadruped();
+  // The two left foot spheres (radius 0.01 m, centred on the foot frames): their distance is
+  // the distance of the centres minus both radii.
+  KinematicsData data(*s.model);
+  ForwardKinematics(*s.model, data, s.plan.knots[0].q);
+  const double expected = (data.X_WF[s.model->GetFrame("front_left_foot")].translation() -
+                           data.X_WF[s.model->GetFrame("hind_left_foot")].translation())
+                              .norm() -
+                          0.02;
+  s.plan.collision_pairs.push_back(
+      {"front_left_foot_collision", "hind_left_foot_collision", expected - 0.001});
+  const PlanCheckReport apart = Check(s);
+  EXPECT_TRUE(apart.ok()) << Describe(apart);
+  EXPECT_EQ(apart.at("collision").rows, 5);
+  s.plan.collision_pairs[0].min_distance = expected + 0.01;
+  const PlanCheckReport close = Check(s);
+  ExpectFails(close, "collision", 0.01, 0, "", 1e-6);
+  EXPECT_EQ(close.at("collision").detail, "front_left_foot_collision / hind_left_foot_collision");
+  s.plan.collision_pairs[0].geometry_b = "hind_left_fot_collision";
+  try {
+    Check(s);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("collision_pairs[0].b: model 'wbp_quadruped' has no "
+                                         "collision geometry named 'hind_left_fot_collision'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(PlanCheck, PlanForAnotherModelIsAnError) {
   const SyntheticPlan s = StandingQuadruped();
   const Model humanoid = LoadUrdfModel(testing::HumanoidUrdf());

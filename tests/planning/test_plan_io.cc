@@ -79,6 +79,12 @@ void ExpectSamePlan(const Plan& a, const Plan& b) {
     EXPECT_EQ(x.clearance, y.clearance);
     EXPECT_EQ(x.complementarity_eps, y.complementarity_eps);
   }
+  ASSERT_EQ(a.collision_pairs.size(), b.collision_pairs.size());
+  for (std::size_t i = 0; i < a.collision_pairs.size(); ++i) {
+    EXPECT_EQ(a.collision_pairs[i].geometry_a, b.collision_pairs[i].geometry_a);
+    EXPECT_EQ(a.collision_pairs[i].geometry_b, b.collision_pairs[i].geometry_b);
+    EXPECT_EQ(a.collision_pairs[i].min_distance, b.collision_pairs[i].min_distance);
+  }
   ASSERT_EQ(a.knots.size(), b.knots.size());
   for (std::size_t k = 0; k < a.knots.size(); ++k) {
     const PlanKnot& x = a.knots[k];
@@ -114,6 +120,7 @@ TEST_F(PlanIo, RoundTripKeepsEveryValue) {
     s.plan.solver.time_seconds = 0.123456789;
     s.plan.solver.worst_violation = 3.5e-8;
     s.plan.tolerances.feasibility = 2e-7;
+    s.plan.collision_pairs.push_back({"a_collision", "b_collision", 0.015});
     const std::string path = (dir_ / "plan.json").string();
     WritePlanFile(s.plan, path);
     const Plan back = ReadPlanFile(path);
@@ -270,6 +277,16 @@ TEST(PlanRead, MalformedFieldsNameTheirPath) {
   ExpectReadError([](J& d) { d["time_bounds"]["h_min"] = 1.0; },
                   "time_bounds.h_max: is below h_min");
   ExpectReadError([](J& d) { d["solver"].erase("status"); }, "solver.status: missing");
+  ExpectReadError(
+      [](J& d) {
+        d["collision_pairs"] = J::array({{{"a", "x"}, {"b", "y"}, {"min_distance", -0.1}}});
+      },
+      "collision_pairs[0].min_distance: is -0.1; expected a number >= 0");
+  ExpectReadError(
+      [](J& d) {
+        d["collision_pairs"] = J::array({{{"a", "x"}}});
+      },
+      "collision_pairs[0].b: missing");
 }
 
 TEST(PlanRead, MalformedTextNamesTheProblem) {
