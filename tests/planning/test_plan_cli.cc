@@ -78,7 +78,8 @@ TEST_F(PlanCli, ValidPlanPasses) {
   EXPECT_NE(r.out.find("model 'wbp_quadruped'"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\n  newton "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\n  friction_cone "), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("not checked: collision distances: the plan lists no"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("not checked: collision distances: the plan lists no"), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("\nPASS: worst "), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("VIOLATED"), std::string::npos) << r.out;
 }
