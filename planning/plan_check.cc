@@ -54,25 +54,27 @@ struct CategoryInfo {
 };
 
 constexpr CategoryInfo kCategories[kNumCategories] = {
-    {"newton", "N", true, "-", "|m r'' - sum F - m g| per knot"},
-    {"euler", "N m", true, "m", "|L' - sum (c - r) x F - tau| per knot"},
-    {"com", "m", false, "m", "|r - com(q)| per knot"},
-    {"angular_momentum", "kg m^2/s", true, "m s", "|L - A_ang(q) v| per knot"},
+    {"newton", "N", true, "-", "m r'' - sum F - m g, largest component"},
+    {"euler", "N m", true, "m", "L' - sum (c - r) x F - tau, largest component"},
+    {"com", "m", false, "m", "r - com(q), largest component"},
+    {"angular_momentum", "kg m^2/s", true, "m s", "L - A_ang(q) v, largest component"},
     {"integration_q", "rad or m", false, "rad or m",
      "max |q[k] (-) (q[k-1] (+) v[k] h[k])| per tangent coordinate"},
-    {"integration_L", "kg m^2/s", true, "m s", "|L[k] - L[k-1] - L'[k] h[k]|"},
-    {"integration_r", "m", false, "m", "|r[k] - r[k-1] - (r'[k] + r'[k-1]) h[k] / 2|"},
-    {"integration_r_dot", "m/s", false, "m/s", "|r'[k] - r'[k-1] - r''[k] h[k]|"},
-    {"contact_point", "m", false, "m", "|c - p(q)| per contact point"},
+    {"integration_L", "kg m^2/s", true, "m s", "L[k] - L[k-1] - L'[k] h[k], largest component"},
+    {"integration_r", "m", false, "m",
+     "r[k] - r[k-1] - (r'[k] + r'[k-1]) h[k] / 2, largest component"},
+    {"integration_r_dot", "m/s", false, "m/s", "r'[k] - r'[k-1] - r''[k] h[k], largest component"},
+    {"contact_point", "m", false, "m", "c - p(q) per contact point, largest component"},
     {"on_surface", "m", false, "m", "active: |gap| and distance outside the region, per point"},
-    {"no_slip", "m", false, "m", "active at k-1 and k: |c[k] - c[k-1]| per point"},
+    {"no_slip", "m", false, "m", "active at k-1 and k: c[k] - c[k-1] per point, largest component"},
     {"friction_cone", "N", true, "-", "active or free, point/surface: distance outside the cone"},
     {"center_of_pressure", "m", false, "m",
      "surface contacts: CoP distance outside the points' hull"},
-    {"contact_torque", "N m", true, "m", "point: |tau|; grasp: |tau_i| beyond torque_max_i"},
+    {"contact_torque", "N m", true, "m",
+     "point: largest |tau_i|; grasp: |tau_i| beyond torque_max_i"},
     {"grasp_force", "N", true, "-", "grasp: |F| beyond force_max"},
-    {"inactive_force", "N", true, "-", "inactive: |F|"},
-    {"inactive_torque", "N m", true, "m", "inactive: |tau|"},
+    {"inactive_force", "N", true, "-", "inactive: largest |F_i|"},
+    {"inactive_torque", "N m", true, "m", "inactive: largest |tau_i|"},
     {"clearance", "m", false, "m", "inactive with clearance: clearance - gap, per point"},
     {"penetration", "m", false, "m", "free: -gap, per point"},
     {"complementarity", "N m", true, "m",
@@ -121,6 +123,10 @@ class Accumulator {
   double tolerance_;
   ResidualCategory categories_[kNumCategories];
 };
+
+// The largest absolute component: the measure of equality rows, the same as a solver's
+// row-wise constraint violation.
+double MaxAbs(const Eigen::Vector3d& x) { return x.cwiseAbs().maxCoeff(); }
 
 Eigen::Vector3d Mean(const std::vector<Eigen::Vector3d>& points) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -225,11 +231,11 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
       force_sum += s.force_W;
       moment_sum += (Mean(s.points_W) - knot.com).cross(s.force_W) + s.torque_W;
     }
-    acc.Add(kNewton, (mass * knot.com_acceleration - force_sum - mass * g).norm(), k);
-    acc.Add(kEuler, (knot.angular_momentum_rate - moment_sum).norm(), k);
-    acc.Add(kCom, (knot.com - data.p_WCm).norm(), k);
+    acc.Add(kNewton, MaxAbs(mass * knot.com_acceleration - force_sum - mass * g), k);
+    acc.Add(kEuler, MaxAbs(knot.angular_momentum_rate - moment_sum), k);
+    acc.Add(kCom, MaxAbs(knot.com - data.p_WCm), k);
     const Eigen::Vector3d L_model = data.A.bottomRows<3>() * knot.v;
-    acc.Add(kAngularMomentum, (knot.angular_momentum - L_model).norm(), k);
+    acc.Add(kAngularMomentum, MaxAbs(knot.angular_momentum - L_model), k);
 
     // Integration rules (backward Euler on q and L, trapezoidal r, Euler r').
     if (k > 0) {
@@ -242,12 +248,12 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
       acc.Add(kIntegrationQ, std::abs(dq[worst]), k, "", plan.v_names[worst]);
       acc.Add(
           kIntegrationL,
-          (knot.angular_momentum - prev.angular_momentum - knot.angular_momentum_rate * h).norm(),
+          MaxAbs(knot.angular_momentum - prev.angular_momentum - knot.angular_momentum_rate * h),
           k);
       acc.Add(kIntegrationR,
-              (knot.com - prev.com - 0.5 * h * (knot.com_velocity + prev.com_velocity)).norm(), k);
+              MaxAbs(knot.com - prev.com - 0.5 * h * (knot.com_velocity + prev.com_velocity)), k);
       acc.Add(kIntegrationRDot,
-              (knot.com_velocity - prev.com_velocity - knot.com_acceleration * h).norm(), k);
+              MaxAbs(knot.com_velocity - prev.com_velocity - knot.com_acceleration * h), k);
       const PlanTimeBounds& b = plan.time_bounds;
       acc.Add(kTimeStep, std::max({0.0, b.h_min - h, h - b.h_max}), k);
     }
@@ -259,7 +265,7 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
       const std::string& name = contact.name;
       const Eigen::Isometry3d& X_WF = data.X_WF[frame_index[j]];
       for (std::size_t i = 0; i < s.points_W.size(); ++i) {
-        acc.Add(kContactPoint, (s.points_W[i] - X_WF * contact.points_on_frame[i]).norm(), k, name,
+        acc.Add(kContactPoint, MaxAbs(s.points_W[i] - X_WF * contact.points_on_frame[i]), k, name,
                 PointName(i));
       }
       const Eigen::Vector3d c = Mean(s.points_W);
@@ -271,7 +277,7 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
       }
       if (loaded_contact) {
         if (contact.kind == ContactModel::Kind::kPoint) {
-          acc.Add(kContactTorque, s.torque_W.norm(), k, name);
+          acc.Add(kContactTorque, MaxAbs(s.torque_W), k, name);
         } else if (contact.kind == ContactModel::Kind::kGrasp) {
           acc.Add(kGraspForce, std::max(0.0, s.force_W.norm() - contact.grasp.force_max), k, name);
           const Eigen::Vector3d tau_F = X_WF.linear().transpose() * s.torque_W;
@@ -331,13 +337,13 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
                            SurfaceRegionViolation(contact.surface, s.points_W[i])),
                   k, name, PointName(i));
           if (k > 0 && plan.knots[k - 1].contacts[j].active) {
-            acc.Add(kNoSlip, (s.points_W[i] - plan.knots[k - 1].contacts[j].points_W[i]).norm(), k,
+            acc.Add(kNoSlip, MaxAbs(s.points_W[i] - plan.knots[k - 1].contacts[j].points_W[i]), k,
                     name, PointName(i));
           }
         }
       } else {
-        acc.Add(kInactiveForce, s.force_W.norm(), k, name);
-        acc.Add(kInactiveTorque, s.torque_W.norm(), k, name);
+        acc.Add(kInactiveForce, MaxAbs(s.force_W), k, name);
+        acc.Add(kInactiveTorque, MaxAbs(s.torque_W), k, name);
         if (contact.clearance) {
           for (std::size_t i = 0; i < s.points_W.size(); ++i) {
             acc.Add(kClearance,

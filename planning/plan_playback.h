@@ -12,7 +12,7 @@
 namespace wbp {
 
 /// Writes q(t) (size nq) for time t (s). Before t[0] gives q[0], after t[N-1] gives q[N-1].
-/// Allocation-free; O(log N) to find the interval.
+/// O(log N) to find the interval.
 /// @throws std::invalid_argument if q_out is not of size model.nq or the plan has no knots.
 void InterpolateConfiguration(const Model& model, const Plan& plan, double t,
                               Eigen::Ref<Eigen::VectorXd> q_out);

@@ -100,7 +100,7 @@ TEST(PlanCheck, ForcePerturbationFailsNewtonAndEuler) {
   const PlanCheckReport report = Check(s);
   ExpectFails(report, "newton", 0.5, 2, "");
   const Eigen::Vector3d arm = state.points_W[0] - s.plan.knots[2].com;
-  ExpectFails(report, "euler", arm.cross(delta).norm(), 2, "");
+  ExpectFails(report, "euler", arm.cross(delta).cwiseAbs().maxCoeff(), 2, "");
   EXPECT_NEAR(report.at("newton").scaled(), 0.5 / report.weight, 1e-15);
   EXPECT_LE(report.at("friction_cone").scaled(), kTight);  // more normal force stays inside
 }
@@ -122,9 +122,10 @@ TEST(PlanCheck, ConfigurationPerturbationFailsKinematicsAndIntegration) {
   const Eigen::Vector3d foot =
       data.X_WF[s.model->GetFrame("front_left_foot_contact")].translation();
   const int j = Contact(s.plan, "front_left");
-  ExpectFails(report, "contact_point", (foot - s.plan.knots[2].contacts[j].points_W[0]).norm(), 2,
+  ExpectFails(report, "contact_point",
+              (foot - s.plan.knots[2].contacts[j].points_W[0]).cwiseAbs().maxCoeff(), 2,
               "front_left");
-  ExpectFails(report, "com", (data.p_WCm - s.plan.knots[2].com).norm(), 2, "");
+  ExpectFails(report, "com", (data.p_WCm - s.plan.knots[2].com).cwiseAbs().maxCoeff(), 2, "");
   EXPECT_LE(report.at("newton").scaled(), kTight);
 }
 
@@ -187,8 +188,8 @@ TEST(PlanCheck, ForceOnAnInactiveContactFails) {
   s.plan.contacts[j].schedule[2] = false;
   s.plan.knots[2].contacts[j].active = false;
   const PlanCheckReport report = Check(s);
-  ExpectFails(report, "inactive_force", s.plan.knots[2].contacts[j].force_W.norm(), 2,
-              "front_right");
+  ExpectFails(report, "inactive_force", s.plan.knots[2].contacts[j].force_W.cwiseAbs().maxCoeff(),
+              2, "front_right");
   EXPECT_LE(report.at("newton").scaled(), kTight);
 }
 
@@ -213,7 +214,7 @@ TEST(PlanCheck, TorqueOnAPointContactFails) {
   s.plan.knots[4].contacts[j].torque_W = Eigen::Vector3d(0.0, 0.3, 0.4);
   s.plan.knots[4].angular_momentum_rate += Eigen::Vector3d(0.0, 0.3, 0.4);  // Euler still holds
   const PlanCheckReport report = Check(s);
-  ExpectFails(report, "contact_torque", 0.5, 4, "hind_right");
+  ExpectFails(report, "contact_torque", 0.4, 4, "hind_right");  // largest component
   EXPECT_LE(report.at("euler").scaled(), kTight);
 }
 
