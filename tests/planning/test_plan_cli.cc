@@ -164,6 +164,28 @@ TEST_F(PlanCli, ChangedModelExits3) {
   ExpectOneErrorLine(r, "the model changed since the plan was made");
 }
 
+TEST_F(PlanCli, RelativeModelPathIsTakenFromThePlanFolder) {
+  fs::create_directories(dir_ / "plans" / "robot");
+  fs::copy_file(testing::QuadrupedUrdf(), dir_ / "plans" / "robot" / "quadruped.urdf");
+  fs::copy_file(fs::path(testing::QuadrupedUrdf()).replace_filename("quadruped.frames.yaml"),
+                dir_ / "plans" / "robot" / "quadruped.frames.yaml");
+  testing::SyntheticPlan s = testing::StandingQuadruped();
+  s.plan.model.path = "robot/quadruped.urdf";
+  s.plan.model.resolved_path = (dir_ / "elsewhere" / "quadruped.urdf").string();  // moved away
+  s.plan.model.frames_path.clear();
+  s.plan.model.frames_hash.clear();
+  const std::string plan = Write(s.plan, "plans/plan.json");
+  const Result r = Run("check '" + plan + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("plans/robot/quadruped.urdf"), std::string::npos) << r.out;
+  // --model with an identical copy passes; with a different file it reports the change.
+  EXPECT_EQ(Run("check '" + plan + "' --model '" + testing::QuadrupedUrdf() + "'").exit_code, 0);
+  std::ofstream(dir_ / "plans" / "robot" / "quadruped.urdf", std::ios::app) << "<!-- x -->\n";
+  const Result edited = Run("check '" + plan + "' --model '" +
+                            (dir_ / "plans" / "robot" / "quadruped.urdf").string() + "'");
+  EXPECT_EQ(edited.exit_code, 3) << edited.out << edited.err;
+}
+
 TEST_F(PlanCli, ExportWritesCsvFiles) {
   const std::string plan = Write(testing::FlyingHumanoid().plan, "flight.json");
   const Result r = Run("export '" + plan + "' --csv '" + (dir_ / "csv").string() + "'");
