@@ -76,6 +76,9 @@ TEST_F(PlanCli, ValidPlanPasses) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
   EXPECT_NE(r.out.find("model 'wbp_quadruped'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("solver: synthetic, status 'exact by construction', solved"),
+            std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("\n  newton "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\n  friction_cone "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("not checked: collision distances: the plan lists no"), std::string::npos)
@@ -91,6 +94,7 @@ TEST_F(PlanCli, JsonReport) {
   const nlohmann::json doc = nlohmann::json::parse(r.out);
   EXPECT_TRUE(doc["ok"].get<bool>());
   EXPECT_TRUE(doc["model_hash_matches"].get<bool>());
+  EXPECT_EQ(doc["solver"]["backend"], "synthetic");
   EXPECT_EQ(doc["knots"], 6);
   EXPECT_EQ(doc["tolerance"], 1e-6);
   bool found = false;

@@ -47,6 +47,12 @@ void PrintText(std::ostream& out, const CheckArguments& arguments, const Plan& p
       << loaded.urdf_path << "), " << plan.num_knots() << " knots, " << plan.contacts.size()
       << " contacts, duration " << plan.duration() << " s, weight m|g| = " << report.weight
       << " N, tolerance " << report.tolerance << " (scaled units)\n";
+  if (!plan.solver.backend.empty()) {
+    out << "  solver: " << plan.solver.backend << ", status '" << plan.solver.status << "', "
+        << (plan.solver.solved ? "solved" : "NOT solved") << ", " << plan.solver.iterations
+        << " iterations, " << plan.solver.time_seconds << " s, its worst violation "
+        << Scientific(plan.solver.worst_violation) << "\n";
+  }
   out << "  " << std::left << std::setw(20) << "category" << std::right << std::setw(6) << "rows"
       << "  " << std::left << std::setw(22) << "worst" << std::setw(16) << "scaled"
       << "where\n";
@@ -84,6 +90,12 @@ void PrintJson(std::ostream& out, const CheckArguments& arguments, const Plan& p
   doc["model_hash_matches"] = loaded.hash_matches;
   if (!loaded.hash_matches) doc["model_hash_message"] = loaded.hash_message;
   doc["knots"] = plan.num_knots();
+  doc["solver"] = {{"backend", plan.solver.backend},
+                   {"status", plan.solver.status},
+                   {"solved", plan.solver.solved},
+                   {"iterations", plan.solver.iterations},
+                   {"time_seconds", plan.solver.time_seconds},
+                   {"worst_violation", plan.solver.worst_violation}};
   doc["tolerance"] = report.tolerance;
   doc["weight"] = report.weight;
   doc["ok"] = report.ok();
