@@ -21,8 +21,8 @@ void FixedOrientationConstraint::EvaluateTangent(const PostureKinematics& a,
                                                  const PostureKinematics& b,
                                                  Eigen::Ref<Eigen::VectorXd> g,
                                                  Eigen::MatrixXd* J_a, Eigen::MatrixXd* J_b) const {
-  const Eigen::Matrix3d R_a = a.data().X_WF[frame_].linear();
-  const Eigen::Matrix3d M = R_a.transpose() * b.data().X_WF[frame_].linear();
+  const Eigen::Matrix3d R_a = FramePose(a.model(), a.data(), frame_).linear();
+  const Eigen::Matrix3d M = R_a.transpose() * FramePose(b.model(), b.data(), frame_).linear();
   g[0] = 0.5 * (M(2, 1) - M(1, 2));
   g[1] = 0.5 * (M(0, 2) - M(2, 0));
   g[2] = 0.5 * (M(1, 0) - M(0, 1));

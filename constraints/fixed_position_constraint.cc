@@ -22,7 +22,8 @@ void FixedPositionConstraint::EvaluateTangent(const PostureKinematics& a,
                                               const PostureKinematics& b,
                                               Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* J_a,
                                               Eigen::MatrixXd* J_b) const {
-  g = b.data().X_WF[frame_] * p_FP_ - a.data().X_WF[frame_] * p_FP_;
+  g = FramePose(b.model(), b.data(), frame_) * p_FP_ -
+      FramePose(a.model(), a.data(), frame_) * p_FP_;
   if (!J_a) return;
   PointJacobian(a.model(), a.data(), frame_, p_FP_, J_P_);
   *J_a = -J_P_;

@@ -34,7 +34,7 @@ void GazeDirectionConstraint::EvaluateTangent(const PostureKinematics& kinematic
                                               Eigen::Ref<Eigen::VectorXd> g,
                                               Eigen::MatrixXd* J_tangent) const {
   const KinematicsData& data = kinematics.data();
-  const Eigen::Vector3d a_W = data.X_WF[frame_].linear() * axis_F_;
+  const Eigen::Vector3d a_W = FramePose(kinematics.model(), data, frame_).linear() * axis_F_;
   g[0] = a_W.dot(direction_W_);
   if (!J_tangent) return;
   FrameJacobian(kinematics.model(), data, frame_, JacobianFrame::kWorld, J_F_);

@@ -36,7 +36,7 @@ void GazeTargetConstraint::EvaluateTangent(const PostureKinematics& kinematics,
                                            Eigen::Ref<Eigen::VectorXd> g,
                                            Eigen::MatrixXd* J_tangent) const {
   const KinematicsData& data = kinematics.data();
-  const Eigen::Isometry3d& X_WF = data.X_WF[frame_];
+  const Eigen::Isometry3d X_WF = FramePose(kinematics.model(), data, frame_);
   const Eigen::Vector3d a_W = X_WF.linear() * axis_F_;
   const Eigen::Vector3d d = target_W_ - X_WF * p_FO_;
   const double s = std::sqrt(d.squaredNorm() + kGazeTargetEpsilon * kGazeTargetEpsilon);

@@ -34,9 +34,10 @@ void OrientationConstraint::EvaluateTangent(const PostureKinematics& kinematics,
                                             Eigen::MatrixXd* J_tangent) const {
   const Model& m = kinematics.model();
   const KinematicsData& data = kinematics.data();
-  const Eigen::Matrix3d R_WF = data.X_WF[frame_].linear();
+  const Eigen::Matrix3d R_WF = FramePose(m, data, frame_).linear();
   const Eigen::Matrix3d R_WT =
-      relative_to_ >= 0 ? Eigen::Matrix3d(data.X_WF[relative_to_].linear() * R_target_) : R_target_;
+      relative_to_ >= 0 ? Eigen::Matrix3d(FramePose(m, data, relative_to_).linear() * R_target_)
+                        : R_target_;
   const Eigen::Matrix3d M = R_WF * R_WT.transpose();
   g[0] = M.trace();
   if (!J_tangent) return;

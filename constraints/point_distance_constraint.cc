@@ -33,7 +33,8 @@ void PointDistanceConstraint::EvaluateTangent(const PostureKinematics& kinematic
                                               Eigen::Ref<Eigen::VectorXd> g,
                                               Eigen::MatrixXd* J_tangent) const {
   const KinematicsData& data = kinematics.data();
-  const Eigen::Vector3d d = data.X_WF[frame_b_] * p_BQ_ - data.X_WF[frame_a_] * p_AP_;
+  const Eigen::Vector3d d = FramePose(kinematics.model(), data, frame_b_) * p_BQ_ -
+                            FramePose(kinematics.model(), data, frame_a_) * p_AP_;
   g[0] = d.squaredNorm();
   if (!J_tangent) return;
   PointJacobian(kinematics.model(), data, frame_a_, p_AP_, J_P_);

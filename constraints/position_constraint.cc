@@ -42,7 +42,7 @@ void PositionConstraint::EvaluateTangent(const PostureKinematics& kinematics,
                                          Eigen::MatrixXd* J_tangent) const {
   const Model& m = kinematics.model();
   const KinematicsData& data = kinematics.data();
-  const Eigen::Isometry3d& X_WF = data.X_WF[frame_];
+  const Eigen::Isometry3d X_WF = FramePose(m, data, frame_);
   if (relative_to_ >= 0 && J_tangent) {
     FrameJacobian(m, data, relative_to_, JacobianFrame::kWorld, J_R_);
   }
@@ -57,7 +57,7 @@ void PositionConstraint::EvaluateTangent(const PostureKinematics& kinematics,
       }
       continue;
     }
-    const Eigen::Isometry3d& X_WR = data.X_WF[relative_to_];
+    const Eigen::Isometry3d X_WR = FramePose(m, data, relative_to_);
     const Eigen::Vector3d p_RP_W = p_WP - X_WR.translation();
     g.segment<3>(row) = X_WR.linear().transpose() * p_RP_W;
     if (J_tangent) {

@@ -68,7 +68,7 @@ void QuasiStaticConstraint::Evaluate(const BlockValues& x, Eigen::Ref<Eigen::Vec
   const Eigen::Map<const Eigen::VectorXd> w = x[1];
   const int n = num_contacts();
   for (int i = 0; i < n; ++i) {
-    p_C_.col(i) = (data.X_WF[contacts_[i].first] * contacts_[i].second).head<2>();
+    p_C_.col(i) = (FramePose(model, data, contacts_[i].first) * contacts_[i].second).head<2>();
   }
   const Eigen::Vector2d c = p_C_.rowwise().mean();
   const double sum_w = w.sum();

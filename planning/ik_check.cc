@@ -231,8 +231,8 @@ PostureCheck CheckIkPosture(const IkSpec& spec, const Eigen::VectorXd& q_raw, in
       Eigen::Vector3d lower, upper;
       r.Bounds(lower, upper);
       for (const Eigen::Vector3d& p_FP : r.Points("points")) {
-        Eigen::Vector3d p = data.X_WF[frame] * p_FP;
-        if (relative >= 0) p = data.X_WF[relative].inverse() * p;
+        Eigen::Vector3d p = FramePose(model, data, frame) * p_FP;
+        if (relative >= 0) p = FramePose(model, data, relative).inverse() * p;
         for (int i = 0; i < 3; ++i) {
           const double e = Excess(p[i], lower[i], upper[i]);
           if (e >= check.violation) {
@@ -256,19 +256,20 @@ PostureCheck CheckIkPosture(const IkSpec& spec, const Eigen::VectorXd& q_raw, in
                 .toRotationMatrix();
       }
       const Eigen::Matrix3d R_WT =
-          relative >= 0 ? Eigen::Matrix3d(data.X_WF[relative].linear() * R_target) : R_target;
-      const Eigen::AngleAxisd error(R_WT.transpose() * data.X_WF[frame].linear());
+          relative >= 0 ? Eigen::Matrix3d(FramePose(model, data, relative).linear() * R_target)
+                        : R_target;
+      const Eigen::AngleAxisd error(R_WT.transpose() * FramePose(model, data, frame).linear());
       const double tolerance = r.Scalar("tolerance_deg", 0.0) * kDeg;
       check.violation = std::max(0.0, error.angle() - tolerance);
       detail << "angle " << error.angle() / kDeg << " deg";
       check.checked = true;
     } else if (check.type == "gaze_target" || check.type == "gaze_direction") {
       const int frame = r.Frame(entry["frame"], "frame");
-      const Eigen::Vector3d a_W =
-          data.X_WF[frame].linear() * r.Vector("axis", Eigen::Vector3d::UnitZ()).normalized();
+      const Eigen::Vector3d a_W = FramePose(model, data, frame).linear() *
+                                  r.Vector("axis", Eigen::Vector3d::UnitZ()).normalized();
       Eigen::Vector3d direction;
       if (check.type == "gaze_target") {
-        const Eigen::Vector3d p_WO = data.X_WF[frame] * r.Vector("origin", {0, 0, 0});
+        const Eigen::Vector3d p_WO = FramePose(model, data, frame) * r.Vector("origin", {0, 0, 0});
         direction = r.Vector("target", {0, 0, 0}) - p_WO;
       } else {
         direction = r.Vector("target_direction", {0, 0, 1});
@@ -289,16 +290,17 @@ PostureCheck CheckIkPosture(const IkSpec& spec, const Eigen::VectorXd& q_raw, in
       std::vector<Eigen::Vector2d> contacts;
       for (const YAML::Node& c : entry["contacts"]) {
         if (c.IsScalar()) {
-          contacts.push_back(data.X_WF[r.Frame(c, "contacts")].translation().head<2>());
+          contacts.push_back(
+              FramePose(model, data, r.Frame(c, "contacts")).translation().head<2>());
           continue;
         }
         const int frame = r.Frame(c["frame"], "contacts.frame");
         const YAML::Node points = c["points"];
-        if (!points) contacts.push_back(data.X_WF[frame].translation().head<2>());
+        if (!points) contacts.push_back(FramePose(model, data, frame).translation().head<2>());
         for (const YAML::Node& p : points) {
           const Eigen::Vector3d p_FC(r.Number(p[0], "points"), r.Number(p[1], "points"),
                                      r.Number(p[2], "points"));
-          contacts.push_back((data.X_WF[frame] * p_FC).head<2>());
+          contacts.push_back((FramePose(model, data, frame) * p_FC).head<2>());
         }
       }
       Eigen::Vector2d centroid = Eigen::Vector2d::Zero();

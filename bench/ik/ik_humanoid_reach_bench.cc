@@ -58,7 +58,8 @@ std::string Entries(const KinematicsData& nominal, const Model& model, const Eig
   y.precision(17);
   for (const char* side : {"l", "r"}) {
     auto p = [&](const char* corner) {
-      return nominal.X_WF[model.GetFrame(std::string(side) + "_foot_" + corner)].translation();
+      return FramePose(model, nominal, model.GetFrame(std::string(side) + "_foot_" + corner))
+          .translation();
     };
     const Eigen::Vector3d tl = p("toe_left"), hl = p("heel_left");
     y << "- {type: position, name: " << side << "_toe_left, frame: " << side
@@ -170,14 +171,15 @@ int Main(int argc, char** argv) {
       q[idx] = std::uniform_real_distribution<double>(lo, up)(rng);
     }
     ForwardKinematics(*model, data, q);
-    const Eigen::Vector3d t = data.X_WF[model->GetFrame("r_hand_grasp")].translation();
+    const Eigen::Vector3d t =
+        FramePose(*model, data, model->GetFrame("r_hand_grasp")).translation();
     // Aim the head: the neck pitch (within its limits) that best points the camera at t.
     const Body& neck = model->bodies[*model->FindJoint("neck_ry")];
     double best_angle = 1e9, best_pitch = q[neck.idx_q];
     for (int k = 0; k <= 100; ++k) {
       q[neck.idx_q] = neck.limits.lower + k * (neck.limits.upper - neck.limits.lower) / 100.0;
       ForwardKinematics(*model, data, q);
-      const Eigen::Isometry3d& X_WC = data.X_WF[model->GetFrame("head_camera")];
+      const Eigen::Isometry3d X_WC = FramePose(*model, data, model->GetFrame("head_camera"));
       const Eigen::Vector3d to_target = (t - X_WC.translation()).normalized();
       const double angle = std::acos(std::clamp(X_WC.linear().col(2).dot(to_target), -1.0, 1.0));
       if (angle < best_angle) best_angle = angle, best_pitch = q[neck.idx_q];

@@ -11,8 +11,7 @@ namespace {
 
 // Size checks are cheap next to the algorithms; they turn a caller's mistake into a message.
 void CheckData(const Model& model, const KinematicsData& data, const char* algorithm) {
-  if (static_cast<int>(data.X_WB.size()) != model.num_bodies() ||
-      static_cast<int>(data.X_WF.size()) != model.num_frames() || data.S_W.cols() != model.nv) {
+  if (static_cast<int>(data.X_WB.size()) != model.num_bodies() || data.S_W.cols() != model.nv) {
     throw std::invalid_argument(std::string(algorithm) +
                                 ": KinematicsData was not built for model '" + model.name +
                                 "' (sizes differ)");
@@ -134,14 +133,13 @@ void ForwardKinematics(const Model& model, KinematicsData& data,
         break;
     }
   }
-  for (int f = 0; f < model.num_frames(); ++f) {
-    const Frame& frame = model.frames[f];
-    if (frame.kind == Frame::Kind::kBody) {
-      data.X_WF[f] = data.X_WB[frame.body];  // X_BF is the identity
-    } else {
-      data.X_WF[f] = data.X_WB[frame.body] * frame.X_BF;
-    }
-  }
+}
+
+Eigen::Isometry3d FramePose(const Model& model, const KinematicsData& data, int frame_index) {
+  CheckFrame(model, frame_index, "FramePose");
+  const Frame& frame = model.frames[frame_index];
+  if (frame.kind == Frame::Kind::kBody) return data.X_WB[frame.body];  // X_BF is the identity
+  return data.X_WB[frame.body] * frame.X_BF;
 }
 
 void FrameJacobian(const Model& model, const KinematicsData& data, int frame_index,
@@ -149,8 +147,8 @@ void FrameJacobian(const Model& model, const KinematicsData& data, int frame_ind
   CheckFrame(model, frame_index, "FrameJacobian");
   CheckColumns(model, J.cols(), "FrameJacobian");
   J.setZero();
-  const Eigen::Isometry3d& X_WF = data.X_WF[frame_index];
-  const Eigen::Vector3d& p_WF = X_WF.translation();
+  const Eigen::Isometry3d X_WF = FramePose(model, data, frame_index);
+  const Eigen::Vector3d p_WF = X_WF.translation();
   const Eigen::Matrix3d R_FW = X_WF.linear().transpose();
   for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
     const Body& body = model.bodies[b];
@@ -170,7 +168,7 @@ void PointJacobian(const Model& model, const KinematicsData& data, int frame_ind
   CheckFrame(model, frame_index, "PointJacobian");
   CheckColumns(model, J.cols(), "PointJacobian");
   J.setZero();
-  const Eigen::Vector3d p_WP = data.X_WF[frame_index] * p_FP;
+  const Eigen::Vector3d p_WP = FramePose(model, data, frame_index) * p_FP;
   for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
     const Body& body = model.bodies[b];
     for (int k = body.idx_v; k < body.idx_v + NumJointDofs(body); ++k) {

@@ -19,11 +19,19 @@
 
 namespace wbp {
 
-/// Fills X_WB, X_WF and S_W for configuration q (size nq; the base quaternion is normalised
-/// internally, so results depend on q only through q/|q| for the quaternion).
-/// @throws std::invalid_argument if q.size() != model.nq or `data` was built for another model.
+/// Fills X_WB (body poses) and S_W for configuration q (size nq; the base quaternion is
+/// normalised internally, so results depend on q only through q/|q| for the quaternion). Frames
+/// are not placed here: read a frame's pose with `FramePose`, so a problem pays only for the
+/// frames it reads. @throws std::invalid_argument if q.size() != model.nq or `data` was built
+/// for another model.
 void ForwardKinematics(const Model& model, KinematicsData& data,
                        const Eigen::Ref<const Eigen::VectorXd>& q);
+
+/// Pose X_WF of frame F in world (translation in m, world axes), X_WB of the frame's body times
+/// the model's X_BF, computed from the body poses on each call (a few ns), so it is never stale.
+/// @pre ForwardKinematics was called for the current q. @throws std::invalid_argument if the
+/// frame index is out of range.
+Eigen::Isometry3d FramePose(const Model& model, const KinematicsData& data, int frame_index);
 
 /// Which axes a frame Jacobian is expressed in.
 enum class JacobianFrame {

@@ -15,7 +15,6 @@ KinematicsData::KinematicsData(const Model& model) {
   const int n = model.num_bodies();
   const int nv = model.nv;
   X_WB.assign(n, Eigen::Isometry3d::Identity());
-  X_WF.assign(model.num_frames(), Eigen::Isometry3d::Identity());
   S_W = Matrix6Xd::Zero(6, nv);
   dof_body.assign(nv, -1);
   for (int b = 0; b < n; ++b) {

@@ -64,10 +64,9 @@ struct WorldInertia {
 struct KinematicsData {
   explicit KinematicsData(const Model& model);
 
-  /// Pose of each body frame B in world W (after ForwardKinematics).
+  /// Pose of each body frame B in world W (after ForwardKinematics). Other frames' poses come
+  /// from FramePose (core/kinematics/kinematics.h), computed where they are read.
   std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> X_WB;
-  /// Pose of each frame F in world W, indexed like Model::frames (after ForwardKinematics).
-  std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> X_WF;
   /// Column i: the spatial axis of velocity coordinate i in world coordinates, Plücker
   /// [angular; linear] about the world origin, so the twist of body b is the sum of the columns
   /// of its ancestors' dofs times v (after ForwardKinematics).

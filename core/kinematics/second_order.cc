@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/kinematics/kinematics.h"
 #include "core/kinematics/spatial_algebra.h"
 
 namespace wbp {
@@ -63,7 +64,7 @@ void PointPositionHessian(const Model& model, const KinematicsData& data, int fr
   }
   CheckHessianSize(model, "PointPositionHessian", H.rows(), H.cols());
   H.setZero();
-  const Eigen::Vector3d p_WP = data.X_WF[frame_index] * p_FP;
+  const Eigen::Vector3d p_WP = FramePose(model, data, frame_index) * p_FP;
   const auto point_velocity = [&](int k) { return PointVelocity(data.S_W.col(k), p_WP); };
   for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
     const Body& body = model.bodies[b];
@@ -84,7 +85,7 @@ void FrameVectorHessian(const Model& model, const KinematicsData& data, int fram
   H.setZero();
   // A free vector turns with every dof above it, J_k = w_k x u_W, and its column derivatives
   // follow the same w_u x J_l rule as a point's (translations leave it unchanged).
-  const Eigen::Vector3d u_W = data.X_WF[frame_index].linear() * u_F;
+  const Eigen::Vector3d u_W = FramePose(model, data, frame_index).linear() * u_F;
   const auto turning_rate = [&](int k) {
     return Eigen::Vector3d(data.S_W.col(k).head<3>().cross(u_W));
   };

@@ -37,8 +37,8 @@ class HandAboveHeadConstraint : public wbp::PostureConstraint {
  protected:
   void EvaluateTangent(const wbp::PostureKinematics& k, Eigen::Ref<Eigen::VectorXd> g,
                        Eigen::MatrixXd* J_tangent) const override {
-    const auto& X_WF = k.data().X_WF;
-    g[0] = X_WF[hand_].translation().z() - X_WF[head_].translation().z();
+    g[0] = wbp::FramePose(k.model(), k.data(), hand_).translation().z() -
+           wbp::FramePose(k.model(), k.data(), head_).translation().z();
     if (!J_tangent) return;
     wbp::PointJacobian(k.model(), k.data(), hand_, Eigen::Vector3d::Zero(), J_hand_);
     wbp::PointJacobian(k.model(), k.data(), head_, Eigen::Vector3d::Zero(), J_head_);
@@ -94,9 +94,10 @@ int main(int argc, char** argv) {
     Eigen::VectorXd q_solution = result.x;
     q_solution.segment<4>(3).normalize();
     kinematics->UpdateFromConfiguration(q_solution);
-    const auto& X_WF = kinematics->data().X_WF;
-    const double dz = X_WF[model->GetFrame("l_hand_grasp")].translation().z() -
-                      X_WF[model->GetFrame("head_camera")].translation().z();
+    const wbp::KinematicsData& data = kinematics->data();
+    const double dz =
+        wbp::FramePose(*model, data, model->GetFrame("l_hand_grasp")).translation().z() -
+        wbp::FramePose(*model, data, model->GetFrame("head_camera")).translation().z();
     std::cout << "ok clearance " << dz << "\n";
     return dz >= 0.1 - 1e-6 ? 0 : 1;
   } catch (const std::exception& e) {

@@ -31,7 +31,7 @@ class FrameHeightConstraint : public wbp::PostureConstraint {
  protected:
   void EvaluateTangent(const wbp::PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
                        Eigen::MatrixXd* J_tangent) const override {
-    g[0] = kinematics.data().X_WF[frame_].translation().z();
+    g[0] = wbp::FramePose(kinematics.model(), kinematics.data(), frame_).translation().z();
     if (!J_tangent) return;
     wbp::PointJacobian(kinematics.model(), kinematics.data(), frame_, Eigen::Vector3d::Zero(), J_);
     J_tangent->row(0) = J_.row(2);

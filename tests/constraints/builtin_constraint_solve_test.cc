@@ -52,10 +52,12 @@ class ConstraintSolveTest : public ::testing::Test {
   }
 
   Eigen::Vector3d NominalPosition(const std::string& frame) const {
-    return Kinematics(*model_, q_nominal_).data.X_WF[model_->GetFrame(frame)].translation();
+    return FramePose(*model_, Kinematics(*model_, q_nominal_).data, model_->GetFrame(frame))
+        .translation();
   }
   Eigen::Matrix3d NominalRotation(const std::string& frame) const {
-    return Kinematics(*model_, q_nominal_).data.X_WF[model_->GetFrame(frame)].linear();
+    return FramePose(*model_, Kinematics(*model_, q_nominal_).data, model_->GetFrame(frame))
+        .linear();
   }
 
   // Solves cost + entries on one posture per nominal in q_nominals (default q_nominal_) and
@@ -109,27 +111,29 @@ class ConstraintSolveTest : public ::testing::Test {
 TEST_F(ConstraintSolveTest, PositionInWorld) {
   const Eigen::Vector3d center = NominalPosition("l_hand_grasp") + Eigen::Vector3d(0.08, 0, 0.1);
   const Eigen::Vector3d half(0.01, 0.01, 0.01);
-  SolveAndCheck(
-      {"{type: position, frame: l_hand_grasp, lower: " + Vec(center - half) +
-       ", upper: " + Vec(center + half) + "}"},
-      [&](const std::vector<Eigen::VectorXd>& qs) {
-        const Eigen::Vector3d p =
-            Kinematics(*model_, qs[0]).data.X_WF[model_->GetFrame("l_hand_grasp")].translation();
-        return ((p - center).cwiseAbs().array() <= half.array() + kTol).all();
-      });
+  SolveAndCheck({"{type: position, frame: l_hand_grasp, lower: " + Vec(center - half) +
+                 ", upper: " + Vec(center + half) + "}"},
+                [&](const std::vector<Eigen::VectorXd>& qs) {
+                  const Eigen::Vector3d p = FramePose(*model_, Kinematics(*model_, qs[0]).data,
+                                                      model_->GetFrame("l_hand_grasp"))
+                                                .translation();
+                  return ((p - center).cwiseAbs().array() <= half.array() + kTol).all();
+                });
 }
 
 TEST_F(ConstraintSolveTest, PositionRelativeToAnotherFrame) {
   // The right hand 10 cm further from the left hand along the left hand's y axis.
   Kinematics nominal(*model_, q_nominal_);
   const int l = model_->GetFrame("l_hand_grasp"), r = model_->GetFrame("r_hand_grasp");
-  const Eigen::Vector3d p_LR = nominal.data.X_WF[l].inverse() * nominal.data.X_WF[r].translation();
+  const Eigen::Vector3d p_LR = FramePose(*model_, nominal.data, l).inverse() *
+                               FramePose(*model_, nominal.data, r).translation();
   const Eigen::Vector3d target = p_LR + Eigen::Vector3d(0, -0.1, 0);
   SolveAndCheck({"{type: position, frame: r_hand_grasp, relative_to: l_hand_grasp, lower: " +
                  Vec(target) + ", upper: " + Vec(target) + "}"},
                 [&](const std::vector<Eigen::VectorXd>& qs) {
                   Kinematics k(*model_, qs[0]);
-                  const Eigen::Vector3d p = k.data.X_WF[l].inverse() * k.data.X_WF[r].translation();
+                  const Eigen::Vector3d p = FramePose(*model_, k.data, l).inverse() *
+                                            FramePose(*model_, k.data, r).translation();
                   return (p - target).norm() <= kTol;
                 });
 }
@@ -144,7 +148,8 @@ TEST_F(ConstraintSolveTest, Orientation) {
         << quaternion.y() << ", " << quaternion.z() << "]}";
   SolveAndCheck({entry.str()}, [&](const std::vector<Eigen::VectorXd>& qs) {
     const Eigen::Matrix3d R =
-        Kinematics(*model_, qs[0]).data.X_WF[model_->GetFrame("l_hand_grasp")].linear();
+        FramePose(*model_, Kinematics(*model_, qs[0]).data, model_->GetFrame("l_hand_grasp"))
+            .linear();
     return Eigen::AngleAxisd(R_target.transpose() * R).angle() <= 5 * M_PI / 180 + kTol;
   });
 }
@@ -158,7 +163,7 @@ TEST_F(ConstraintSolveTest, GazeDirectionAndTarget) {
                  ", half_angle_deg: 5}"},
                 [&](const std::vector<Eigen::VectorXd>& qs) {
                   const Eigen::Vector3d a =
-                      Kinematics(*model_, qs[0]).data.X_WF[camera].linear().col(2);
+                      FramePose(*model_, Kinematics(*model_, qs[0]).data, camera).linear().col(2);
                   return a.dot(direction) >= std::cos(5 * M_PI / 180) - kTol;
                 });
   const Eigen::Vector3d target = NominalPosition("head_camera") + 2.0 * direction;
@@ -166,8 +171,8 @@ TEST_F(ConstraintSolveTest, GazeDirectionAndTarget) {
       {"{type: gaze_target, frame: head_camera, target: " + Vec(target) + ", half_angle_deg: 3}"},
       [&](const std::vector<Eigen::VectorXd>& qs) {
         Kinematics k(*model_, qs[0]);
-        const Eigen::Vector3d d = target - k.data.X_WF[camera].translation();
-        const Eigen::Vector3d a = k.data.X_WF[camera].linear().col(2);
+        const Eigen::Vector3d d = target - FramePose(*model_, k.data, camera).translation();
+        const Eigen::Vector3d a = FramePose(*model_, k.data, camera).linear().col(2);
         return a.dot(d.normalized()) >= std::cos(3 * M_PI / 180) - kTol;
       });
 }
@@ -239,7 +244,7 @@ TEST_F(ConstraintSolveTest, QuasiStaticKeepsTheComOverTheShrunkFeet) {
     std::vector<Eigen::Vector2d> points;
     Eigen::Vector2d c = Eigen::Vector2d::Zero();
     for (const std::string& name : corners) {
-      points.push_back(k.data.X_WF[model_->GetFrame(name)].translation().head<2>());
+      points.push_back(FramePose(*model_, k.data, model_->GetFrame(name)).translation().head<2>());
       c += points.back() / corners.size();
     }
     // In the hull shrunk by 0.8 toward c  <=>  c + (com - c) / 0.8 in the hull.
@@ -280,8 +285,8 @@ TEST_F(ConstraintSolveTest, PointDistance) {
         << d0 + 0.1 << ", upper: " << d0 + 0.15 << "}";
   SolveAndCheck({entry.str()}, [&](const std::vector<Eigen::VectorXd>& qs) {
     Kinematics k(*model_, qs[0]);
-    const double d = (k.data.X_WF[model_->GetFrame("l_hand_grasp")].translation() -
-                      k.data.X_WF[model_->GetFrame("r_hand_grasp")].translation())
+    const double d = (FramePose(*model_, k.data, model_->GetFrame("l_hand_grasp")).translation() -
+                      FramePose(*model_, k.data, model_->GetFrame("r_hand_grasp")).translation())
                          .norm();
     return d >= d0 + 0.1 - kTol && d <= d0 + 0.15 + kTol;
   });
@@ -299,7 +304,8 @@ TEST_F(ConstraintSolveTest, FixedPositionAndOrientationAcrossTwoPostures) {
                  "{type: fixed_orientation, frame: l_foot_sole}"},
                 [&](const std::vector<Eigen::VectorXd>& qs) {
                   Kinematics a(*model_, qs[0]), b(*model_, qs[1]);
-                  const Eigen::Isometry3d X = a.data.X_WF[foot].inverse() * b.data.X_WF[foot];
+                  const Eigen::Isometry3d X =
+                      FramePose(*model_, a.data, foot).inverse() * FramePose(*model_, b.data, foot);
                   return X.translation().norm() <= kTol &&
                          Eigen::AngleAxisd(X.linear()).angle() <= kTol;
                 },

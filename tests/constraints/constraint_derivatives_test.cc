@@ -118,7 +118,7 @@ class WrongHeightConstraint : public PostureConstraint {
  protected:
   void EvaluateTangent(const PostureKinematics& k, Eigen::Ref<Eigen::VectorXd> g,
                        Eigen::MatrixXd* J_tangent) const override {
-    g[0] = k.data().X_WF[frame_].translation().z();
+    g[0] = FramePose(k.model(), k.data(), frame_).translation().z();
     if (!J_tangent) return;
     PointJacobian(k.model(), k.data(), frame_, Eigen::Vector3d::Zero(), J_);
     J_tangent->row(0) = J_.row(2);

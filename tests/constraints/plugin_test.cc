@@ -66,7 +66,8 @@ TEST(ConstraintPlugin, LoadsBuildsAndSolves) {
   const Eigen::VectorXd q = PostureConfiguration(problem, *model, postures, 0, result.x);
   KinematicsData data(*model);
   ForwardKinematics(*model, data, q);
-  EXPECT_NEAR(data.X_WF[model->GetFrame("l_hand_grasp")].translation().z(), 1.5, 1e-6);
+  EXPECT_NEAR(FramePose(*model, data, model->GetFrame("l_hand_grasp")).translation().z(), 1.5,
+              1e-6);
   // The plugin's factory reports spec errors like the built-ins.
   EXPECT_THROW(registry.Build(YAML::Load("{type: frame_height, frame: l_hand_grasp}"),
                               TestContext(model), postures, problem),

@@ -131,7 +131,8 @@ TEST_P(ConfigurationTest, TangentMapMatchesRawFiniteDifferences) {
     const Eigen::VectorXd e = Eigen::VectorXd::Unit(model_.nq, j) * h;
     ForwardKinematics(model_, plus, q + e);
     ForwardKinematics(model_, minus, q - e);
-    raw_fd.col(j) = (plus.X_WF[f] * p_FP - minus.X_WF[f] * p_FP) / (2 * h);
+    raw_fd.col(j) =
+        (FramePose(model_, plus, f) * p_FP - FramePose(model_, minus, f) * p_FP) / (2 * h);
   }
   EXPECT_LT(RelativeError(J * G, raw_fd), 1e-6);
 }

@@ -79,11 +79,13 @@ TEST(ForwardKinematics, BodyPosesComposeJointMotions) {
   }
   for (int f = 0; f < model.num_frames(); ++f) {
     const Frame& frame = model.frames[f];
-    EXPECT_LT((data.X_WF[f].matrix() - (data.X_WB[frame.body] * frame.X_BF).matrix()).norm(), 1e-14)
+    EXPECT_LT(
+        (FramePose(model, data, f).matrix() - (data.X_WB[frame.body] * frame.X_BF).matrix()).norm(),
+        1e-14)
         << frame.name;
   }
   // Body frames come first: frame b is body b.
-  EXPECT_LT((data.X_WF[3].matrix() - data.X_WB[3].matrix()).norm(), 1e-15);
+  EXPECT_LT((FramePose(model, data, 3).matrix() - data.X_WB[3].matrix()).norm(), 1e-15);
 }
 
 TEST(ForwardKinematics, NormalisesTheBaseQuaternion) {
@@ -95,7 +97,7 @@ TEST(ForwardKinematics, NormalisesTheBaseQuaternion) {
   ForwardKinematics(model, a, q);
   ForwardKinematics(model, b, q_scaled);
   for (int f = 0; f < model.num_frames(); ++f) {
-    EXPECT_LT((a.X_WF[f].matrix() - b.X_WF[f].matrix()).norm(), 1e-14);
+    EXPECT_LT((FramePose(model, a, f).matrix() - FramePose(model, b, f).matrix()).norm(), 1e-14);
   }
   EXPECT_LT((a.S_W - b.S_W).norm(), 1e-13);
   EXPECT_LT(

@@ -24,7 +24,7 @@ Matrix6Xd FiniteDifferenceFrameJacobian(const Model& model, const Eigen::VectorX
   const double h = 1e-6;
   KinematicsData data(model), plus(model), minus(model);
   ForwardKinematics(model, data, q);
-  const Eigen::Matrix3d R_FW = data.X_WF[f].linear().transpose();
+  const Eigen::Matrix3d R_FW = FramePose(model, data, f).linear().transpose();
   Matrix6Xd J(6, model.nv);
   Eigen::VectorXd q_plus(model.nq), q_minus(model.nq);
   for (int k = 0; k < model.nv; ++k) {
@@ -33,9 +33,11 @@ Matrix6Xd FiniteDifferenceFrameJacobian(const Model& model, const Eigen::VectorX
     Integrate(model, q, e, -h, q_minus);
     ForwardKinematics(model, plus, q_plus);
     ForwardKinematics(model, minus, q_minus);
-    const Eigen::Matrix3d& Rp = plus.X_WF[f].linear();
-    const Eigen::Matrix3d& Rm = minus.X_WF[f].linear();
-    const Eigen::Vector3d v = (plus.X_WF[f].translation() - minus.X_WF[f].translation()) / (2 * h);
+    const Eigen::Matrix3d& Rp = FramePose(model, plus, f).linear();
+    const Eigen::Matrix3d& Rm = FramePose(model, minus, f).linear();
+    const Eigen::Vector3d v =
+        (FramePose(model, plus, f).translation() - FramePose(model, minus, f).translation()) /
+        (2 * h);
     if (axes == JacobianFrame::kWorld) {
       J.col(k) << Log(Rp * Rm.transpose()) / (2 * h), v;
     } else {
@@ -63,7 +65,7 @@ void CheckModel(const Model& model, unsigned seed) {
     const Eigen::MatrixXd Jp_fd = TangentFiniteDifference(model, q, [&](const Eigen::VectorXd& x) {
       KinematicsData d(model);
       ForwardKinematics(model, d, x);
-      return Eigen::VectorXd(d.X_WF[f] * p_FP);
+      return Eigen::VectorXd(FramePose(model, d, f) * p_FP);
     });
     EXPECT_LT(RelativeError(Jp, Jp_fd), 1e-6) << model.name << " point on " << model.frames[f].name;
   }
@@ -87,7 +89,7 @@ TEST(FrameJacobian, LocalIsWorldRotatedIntoTheFrame) {
   Matrix6Xd J_world(6, model.nv), J_local(6, model.nv);
   FrameJacobian(model, data, f, JacobianFrame::kWorld, J_world);
   FrameJacobian(model, data, f, JacobianFrame::kLocal, J_local);
-  const Eigen::Matrix3d R = data.X_WF[f].linear();
+  const Eigen::Matrix3d R = FramePose(model, data, f).linear();
   EXPECT_LT((R * J_local.topRows<3>() - J_world.topRows<3>()).norm(), 1e-13);
   EXPECT_LT((R * J_local.bottomRows<3>() - J_world.bottomRows<3>()).norm(), 1e-13);
   // The point Jacobian of the frame origin is the linear part of the world frame Jacobian.

@@ -41,6 +41,7 @@ void RunAll(const Model& model) {
   const Vector6d momentum_weights = Vector6d::Constant(0.5);
   const Eigen::Vector3d p_FP(0.1, 0.0, -0.05), weights(0.3, -1.0, 2.0);
   const int f = model.num_frames() - 1;
+  Eigen::Vector3d p_WF_sum = Eigen::Vector3d::Zero();
   int allocations = 0;
   {
     // Process-wide count of malloc/calloc/realloc (any allocation, not only Eigen's), from the
@@ -48,6 +49,8 @@ void RunAll(const Model& model) {
     testing::AllocationFence counter;
     MallocFence fence;
     ForwardKinematics(model, data, q);
+    for (int i = 0; i < model.num_frames(); ++i)
+      p_WF_sum += FramePose(model, data, i).translation();
     FrameJacobian(model, data, f, JacobianFrame::kWorld, J6);
     FrameJacobian(model, data, f, JacobianFrame::kLocal, J6);
     PointJacobian(model, data, f, p_FP, J3);
@@ -70,6 +73,7 @@ void RunAll(const Model& model) {
 #endif
   EXPECT_TRUE(data.dh_dq.allFinite());
   EXPECT_TRUE(H.allFinite());
+  EXPECT_TRUE(p_WF_sum.allFinite());
 }
 
 TEST(NoMalloc, FloatingTree) { RunAll(testing::MakeFloatingTree()); }

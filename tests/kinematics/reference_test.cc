@@ -122,11 +122,13 @@ void CheckAgainstPinocchio(const std::string& robot, const std::string& urdf, bo
       const auto f = model.FindFrame(name);
       ASSERT_TRUE(f.has_value()) << where << ": frame " << name << " not in the model";
       worst_frame =
-          std::max({worst_frame, ScaledError(data.X_WF[*f].translation(), ToVector(pose["p_W"])),
-                    ScaledError(data.X_WF[*f].linear(), ToMatrix(pose["R_W"]))});
-      EXPECT_LT(ScaledError(data.X_WF[*f].translation(), ToVector(pose["p_W"])), kTolerance)
+          std::max({worst_frame,
+                    ScaledError(FramePose(model, data, *f).translation(), ToVector(pose["p_W"])),
+                    ScaledError(FramePose(model, data, *f).linear(), ToMatrix(pose["R_W"]))});
+      EXPECT_LT(ScaledError(FramePose(model, data, *f).translation(), ToVector(pose["p_W"])),
+                kTolerance)
           << where << " frame " << name;
-      EXPECT_LT(ScaledError(data.X_WF[*f].linear(), ToMatrix(pose["R_W"])), kTolerance)
+      EXPECT_LT(ScaledError(FramePose(model, data, *f).linear(), ToMatrix(pose["R_W"])), kTolerance)
           << where << " frame " << name;
     }
     const Eigen::MatrixXd A_ref = ToMatrix(config["A_pinocchio"]);
@@ -175,7 +177,8 @@ void CheckAgainstPinocchio(const std::string& robot, const std::string& urdf, bo
       KinematicsData d(model);
       ForwardKinematics(model, d, x);
       CentroidalMomentumMatrix(model, d);
-      return Eigen::Vector2d(weights.dot(d.A * v), point_weights.dot(d.X_WF[f].translation()));
+      return Eigen::Vector2d(weights.dot(d.A * v),
+                             point_weights.dot(FramePose(model, d, f).translation()));
     };
     const double step = 1e-4;
     Eigen::MatrixXd H_qq_fd(model.nv, model.nv), H_p_fd(model.nv, model.nv);

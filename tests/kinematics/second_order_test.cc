@@ -18,7 +18,7 @@ Eigen::Vector3d PointAt(const Model& model, const Eigen::VectorXd& q, const Eige
   Integrate(model, q, delta, 1.0, x);
   KinematicsData data(model);
   ForwardKinematics(model, data, x);
-  return data.X_WF[f] * p_FP;
+  return FramePose(model, data, f) * p_FP;
 }
 
 void CheckModel(const Model& model, unsigned seed) {
@@ -63,7 +63,7 @@ Eigen::Vector3d VectorAt(const Model& model, const Eigen::VectorXd& q, const Eig
   Integrate(model, q, delta, 1.0, x);
   KinematicsData data(model);
   ForwardKinematics(model, data, x);
-  return data.X_WF[f].linear() * u_F;
+  return FramePose(model, data, f).linear() * u_F;
 }
 
 void CheckFrameVectorHessian(const Model& model, unsigned seed) {

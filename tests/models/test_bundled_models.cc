@@ -270,7 +270,7 @@ TEST_P(BundledModelTest, NominalStateStandsOnTheGroundWithCenterOfMassOverSuppor
   CenterOfMass(model_, data);
   std::vector<Eigen::Vector2d> support;
   for (const std::string& name : GetParam().ground_frames) {
-    const Eigen::Vector3d p_WF = data.X_WF[model_.GetFrame(name)].translation();
+    const Eigen::Vector3d p_WF = FramePose(model_, data, model_.GetFrame(name)).translation();
     EXPECT_NEAR(p_WF.z(), 0.0, 1e-6) << name;
     support.push_back(p_WF.head<2>());
   }
@@ -344,9 +344,12 @@ TEST_P(BundledModelTest, MatchesGeneratorKinematicsReference) {
       for (int i = 0; i < 3; ++i) {
         for (int j = 0; j < 3; ++j) R_WF(i, j) = R[i][j];
       }
-      EXPECT_LT((data.X_WF[frame].translation() - Eigen::Vector3d(p[0], p[1], p[2])).norm(), 1e-12)
+      EXPECT_LT(
+          (FramePose(model, data, frame).translation() - Eigen::Vector3d(p[0], p[1], p[2])).norm(),
+          1e-12)
           << name << ": " << frame_name;
-      EXPECT_LT((data.X_WF[frame].linear() - R_WF).norm(), 1e-12) << name << ": " << frame_name;
+      EXPECT_LT((FramePose(model, data, frame).linear() - R_WF).norm(), 1e-12)
+          << name << ": " << frame_name;
       ++frames;
     }
     // Every frame of the model is in the reference (bodies, merged links, frames YAML).
@@ -370,11 +373,11 @@ TEST(BundledHumanoid, SolesAreFlatAndCameraLooksForwardInNominalState) {
   KinematicsData data(model);
   ForwardKinematics(model, data, state.q);
   for (const char* sole : {"l_foot_sole", "r_foot_sole"}) {
-    const Eigen::Matrix3d R_WS = data.X_WF[model.GetFrame(sole)].linear();
+    const Eigen::Matrix3d R_WS = FramePose(model, data, model.GetFrame(sole)).linear();
     EXPECT_LT((R_WS - Eigen::Matrix3d::Identity()).norm(), 1e-9) << sole;
   }
   // The camera is an optical frame: z forward, x right, y down (see docs/models.md).
-  const Eigen::Matrix3d R_WC = data.X_WF[model.GetFrame("head_camera")].linear();
+  const Eigen::Matrix3d R_WC = FramePose(model, data, model.GetFrame("head_camera")).linear();
   EXPECT_LT((R_WC.col(2) - Eigen::Vector3d::UnitX()).norm(), 1e-9);
   EXPECT_LT((R_WC.col(0) + Eigen::Vector3d::UnitY()).norm(), 1e-9);
   EXPECT_LT((R_WC.col(1) + Eigen::Vector3d::UnitZ()).norm(), 1e-9);
@@ -383,9 +386,10 @@ TEST(BundledHumanoid, SolesAreFlatAndCameraLooksForwardInNominalState) {
     const std::string foot = std::string(side) + "_foot_";
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (const char* corner : {"toe_left", "toe_right", "heel_left", "heel_right"}) {
-      mean += 0.25 * data.X_WF[model.GetFrame(foot + corner)].translation();
+      mean += 0.25 * FramePose(model, data, model.GetFrame(foot + corner)).translation();
     }
-    EXPECT_LT((mean - data.X_WF[model.GetFrame(foot + "sole")].translation()).norm(), 1e-9);
+    EXPECT_LT((mean - FramePose(model, data, model.GetFrame(foot + "sole")).translation()).norm(),
+              1e-9);
   }
 }
 

@@ -118,7 +118,8 @@ TEST(IkExamples, HumanoidReach) {
   for (const char* side : {"l", "r"}) {
     for (const char* corner : {"toe_left", "toe_right", "heel_left", "heel_right"}) {
       const std::string frame = std::string(side) + "_foot_" + corner;
-      EXPECT_NEAR(data.X_WF[model.GetFrame(frame)].translation().z(), 0.0, kTolerance) << frame;
+      EXPECT_NEAR(FramePose(model, data, model.GetFrame(frame)).translation().z(), 0.0, kTolerance)
+          << frame;
     }
   }
   std::string where;
@@ -135,7 +136,7 @@ TEST(IkExamples, FixedBaseArmReach) {
   const Eigen::VectorXd& q = solved.solutions.back().q;
   KinematicsData data(model);
   ForwardKinematics(model, data, q);
-  const Eigen::Isometry3d& X_WT = data.X_WF[model.GetFrame("tool")];
+  const Eigen::Isometry3d X_WT = FramePose(model, data, model.GetFrame("tool"));
   EXPECT_NEAR((X_WT.translation() - Eigen::Vector3d(0.5, 0.2, 0.35)).norm(), 0.0, kTolerance);
   EXPECT_LE(std::acos(-X_WT.linear().col(2).z()), 2.0 * M_PI / 180.0 + kTolerance);
   CollisionGeometry table;
@@ -159,10 +160,11 @@ TEST(IkExamples, ArmSequenceWithOrientationKeptAcrossSamples) {
   const int tool = model.GetFrame("tool");
   for (int k = 0; k < 3; ++k) {
     ForwardKinematics(model, data, solved.solutions[k].q);
-    EXPECT_NEAR((data.X_WF[tool].translation() - targets[k]).norm(), 0.0, kTolerance) << k;
+    EXPECT_NEAR((FramePose(model, data, tool).translation() - targets[k]).norm(), 0.0, kTolerance)
+        << k;
     // fixed_orientation: the same tool orientation as at the first sample.
-    const Eigen::AngleAxisd change(first.X_WF[tool].linear().transpose() *
-                                   data.X_WF[tool].linear());
+    const Eigen::AngleAxisd change(FramePose(model, first, tool).linear().transpose() *
+                                   FramePose(model, data, tool).linear());
     EXPECT_LE(change.angle(), kTolerance) << k;
     EXPECT_NEAR(solved.solutions[k].time, 0.5 * k, 1e-12);
   }

@@ -72,8 +72,8 @@ void Run(const KinematicsArguments& arguments) {
   for (int i = 0; i < model.num_frames(); ++i) {
     const Frame& frame = model.frames[i];
     frames[frame.name] = {{"body", model.bodies[frame.body].name},
-                          {"position_world", Vector(data.X_WF[i].translation())},
-                          {"rotation_world", Rows(data.X_WF[i].linear())}};
+                          {"position_world", Vector(FramePose(model, data, i).translation())},
+                          {"rotation_world", Rows(FramePose(model, data, i).linear())}};
   }
   out["frames"] = frames;
   std::cout << out.dump(2) << "\n";
