@@ -61,25 +61,41 @@ void ComputeSubtreeMasses(const Model& model, KinematicsData& data) {
 
 double InverseOrZero(double x) { return x > 0.0 ? 1.0 / x : 0.0; }
 
-// R_out = R * Rot(axis, angle) for a unit axis, with a cheap path for the coordinate axes that
-// most URDF joints use (Rodrigues' formula otherwise).
-void RotateAboutAxis(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis, double angle,
-                     Eigen::Ref<Eigen::Matrix3d> R_out) {
-  const double c = std::cos(angle), s = std::sin(angle);
+// Index k of the coordinate axis +-e_k that `axis` is, with its sign in `sign`; -1 (and sign 1)
+// for any other axis. Most URDF joints turn about a coordinate axis.
+int CoordinateAxis(const Eigen::Vector3d& axis, double* sign) {
+  *sign = 1.0;
   for (int k = 0; k < 3; ++k) {
-    const int a = (k + 1) % 3, b = (k + 2) % 3;
-    if (axis[a] == 0.0 && axis[b] == 0.0 && std::abs(axis[k]) == 1.0) {
-      const double sk = axis[k] * s;  // rotation about +e_k or -e_k
-      R_out.col(k) = R.col(k);
-      R_out.col(a) = c * R.col(a) + sk * R.col(b);
-      R_out.col(b) = c * R.col(b) - sk * R.col(a);
-      return;
+    if (axis[(k + 1) % 3] == 0.0 && axis[(k + 2) % 3] == 0.0 && std::abs(axis[k]) == 1.0) {
+      *sign = axis[k];
+      return k;
     }
+  }
+  return -1;
+}
+
+// R_out = R * Rot(axis, angle) for a unit axis and axis_W = R axis, with a cheap path for the
+// coordinate axes (Rodrigues' formula otherwise). R_out must not alias R.
+template <typename Rotation>
+void RotateAboutAxis(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis, double angle,
+                     Eigen::MatrixBase<Rotation>& R_out, Eigen::Vector3d& axis_W) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  double sign;
+  const int k = CoordinateAxis(axis, &sign);
+  if (k >= 0) {
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    const double sk = sign * s;  // rotation about +e_k or -e_k
+    R_out.col(k) = R.col(k);
+    R_out.col(a) = c * R.col(a) + sk * R.col(b);
+    R_out.col(b) = c * R.col(b) - sk * R.col(a);
+    axis_W = sign * R.col(k);
+    return;
   }
   Eigen::Matrix3d rotation = (1.0 - c) * axis * axis.transpose();
   rotation.diagonal().array() += c;
   rotation += s * Skew(axis);
   R_out.noalias() = R * rotation;
+  axis_W.noalias() = R * axis;
 }
 
 }  // namespace
@@ -92,44 +108,64 @@ void ForwardKinematics(const Model& model, KinematicsData& data,
                                 ", expected nq = " + std::to_string(model.nq) + " for model '" +
                                 model.name + "'");
   }
-  for (int b = 0; b < model.num_bodies(); ++b) {
+  const int n = model.num_bodies();
+  for (int b = 0; b < n; ++b) {
     const Body& body = model.bodies[b];
+    // Only the linear and translation blocks are written: the last row stays [0 0 0 1].
     Eigen::Isometry3d& X_WB = data.X_WB[b];
-    // X_WJ: the joint frame before the joint's motion (parent pose times X_PB0).
-    Eigen::Isometry3d X_WJ = body.X_PB0;
-    if (body.parent >= 0) X_WJ = data.X_WB[body.parent] * body.X_PB0;
-    switch (body.joint_type) {
-      case JointType::kFloating: {
-        const Eigen::Quaterniond quat(q[body.idx_q + 3], q[body.idx_q + 4], q[body.idx_q + 5],
-                                      q[body.idx_q + 6]);
-        X_WB.linear() = quat.normalized().toRotationMatrix();
-        X_WB.translation() = q.segment<3>(body.idx_q);
-        const Eigen::Matrix3d& R = X_WB.linear();
-        const Eigen::Vector3d& p = X_WB.translation();
-        for (int k = 0; k < 3; ++k) {
-          // Body-fixed columns Ad_{X_WB} e_k: rotation about the base origin, then translation.
-          const Eigen::Vector3d axis = R.col(k);
-          data.S_W.col(body.idx_v + k) << axis, p.cross(axis);
-          data.S_W.col(body.idx_v + 3 + k) << Eigen::Vector3d::Zero(), axis;
-        }
-        break;
+    auto R_WB = X_WB.linear();
+    auto p_WB = X_WB.translation();
+    if (body.joint_type == JointType::kFloating) {
+      const Eigen::Quaterniond quat(q[body.idx_q + 3], q[body.idx_q + 4], q[body.idx_q + 5],
+                                    q[body.idx_q + 6]);
+      R_WB = quat.normalized().toRotationMatrix();
+      p_WB = q.segment<3>(body.idx_q);
+      for (int k = 0; k < 3; ++k) {
+        // Body-fixed columns Ad_{X_WB} e_k: rotation about the base origin, then translation.
+        auto S_rotation = data.S_W.col(body.idx_v + k);
+        auto S_translation = data.S_W.col(body.idx_v + 3 + k);
+        S_rotation.head<3>() = R_WB.col(k);
+        S_rotation.tail<3>() = p_WB.cross(R_WB.col(k));
+        S_translation.head<3>().setZero();
+        S_translation.tail<3>() = R_WB.col(k);
       }
+      continue;
+    }
+    // The joint frame J before the joint's motion: X_WJ = X_WP X_PB0 (parent pose).
+    Eigen::Matrix3d R_WJ;
+    Eigen::Vector3d p_WJ;
+    if (body.parent >= 0) {
+      const Eigen::Isometry3d& X_WP = data.X_WB[body.parent];
+      R_WJ.noalias() = X_WP.linear() * body.X_PB0.linear();
+      p_WJ.noalias() = X_WP.linear() * body.X_PB0.translation();
+      p_WJ += X_WP.translation();
+    } else {
+      R_WJ = body.X_PB0.linear();
+      p_WJ = body.X_PB0.translation();
+    }
+    switch (body.joint_type) {
       case JointType::kRevolute: {
-        RotateAboutAxis(X_WJ.linear(), body.axis_B, q[body.idx_q], X_WB.linear());
-        X_WB.translation() = X_WJ.translation();
-        const Eigen::Vector3d axis = X_WJ.linear() * body.axis_B;
-        data.S_W.col(body.idx_v) << axis, X_WB.translation().cross(axis);
+        Eigen::Vector3d axis_W;
+        RotateAboutAxis(R_WJ, body.axis_B, q[body.idx_q], R_WB, axis_W);
+        p_WB = p_WJ;
+        auto S = data.S_W.col(body.idx_v);
+        S.head<3>() = axis_W;
+        S.tail<3>() = p_WJ.cross(axis_W);
         break;
       }
       case JointType::kPrismatic: {
-        const Eigen::Vector3d axis = X_WJ.linear() * body.axis_B;
-        X_WB.linear() = X_WJ.linear();
-        X_WB.translation() = X_WJ.translation() + axis * q[body.idx_q];
-        data.S_W.col(body.idx_v) << Eigen::Vector3d::Zero(), axis;
+        const Eigen::Vector3d axis_W = R_WJ * body.axis_B;
+        R_WB = R_WJ;
+        p_WB = p_WJ + axis_W * q[body.idx_q];
+        auto S = data.S_W.col(body.idx_v);
+        S.head<3>().setZero();
+        S.tail<3>() = axis_W;
         break;
       }
       case JointType::kFixed:
-        X_WB = X_WJ;
+      case JointType::kFloating:
+        R_WB = R_WJ;
+        p_WB = p_WJ;
         break;
     }
   }
