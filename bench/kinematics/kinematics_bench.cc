@@ -62,15 +62,16 @@ void BenchForwardKinematics(benchmark::State& state, const BenchModel* model) {
   }
 }
 
-// Forward kinematics and then the pose of every frame: what a caller pays who reads all frames.
+// Forward kinematics and then the pose of every frame, stored (as Pinocchio's
+// framesForwardKinematics stores data.oMf): what a caller pays who reads all frames.
 void BenchForwardKinematicsAllFrames(benchmark::State& state, const BenchModel* model) {
   Fixture f(*model);
+  std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> X_WF(
+      f.model.num_frames());
   for (auto _ : state) {
     ForwardKinematics(f.model, f.data, f.q);
-    for (int i = 0; i < f.model.num_frames(); ++i) {
-      Eigen::Isometry3d X_WF = FramePose(f.model, f.data, i);
-      benchmark::DoNotOptimize(X_WF);
-    }
+    for (int i = 0; i < f.model.num_frames(); ++i) X_WF[i] = FramePose(f.model, f.data, i);
+    benchmark::DoNotOptimize(X_WF.data());
     benchmark::ClobberMemory();
   }
 }

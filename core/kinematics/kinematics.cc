@@ -171,29 +171,38 @@ void ForwardKinematics(const Model& model, KinematicsData& data,
   }
 }
 
-Eigen::Isometry3d FramePose(const Model& model, const KinematicsData& data, int frame_index) {
-  CheckFrame(model, frame_index, "FramePose");
-  const Frame& frame = model.frames[frame_index];
-  if (frame.kind == Frame::Kind::kBody) return data.X_WB[frame.body];  // X_BF is the identity
-  return data.X_WB[frame.body] * frame.X_BF;
+namespace internal {
+void ThrowFrameOutOfRange(const Model& model, int frame_index, const char* algorithm) {
+  CheckFrame(model, frame_index, algorithm);
+  throw std::logic_error("unreachable");  // CheckFrame threw for an out-of-range index
 }
+}  // namespace internal
 
 void FrameJacobian(const Model& model, const KinematicsData& data, int frame_index,
                    JacobianFrame frame, Eigen::Ref<Matrix6Xd> J) {
   CheckFrame(model, frame_index, "FrameJacobian");
   CheckColumns(model, J.cols(), "FrameJacobian");
   J.setZero();
-  const Eigen::Isometry3d X_WF = FramePose(model, data, frame_index);
-  const Eigen::Vector3d p_WF = X_WF.translation();
-  const Eigen::Matrix3d R_FW = X_WF.linear().transpose();
-  for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
+  const Frame& f = model.frames[frame_index];
+  const Eigen::Isometry3d& X_WB = data.X_WB[f.body];
+  Eigen::Vector3d p_WF = X_WB.translation();
+  p_WF.noalias() += X_WB.linear() * f.X_BF.translation();
+  const bool world = frame == JacobianFrame::kWorld;
+  Eigen::Matrix3d R_FW;
+  if (!world) R_FW.noalias() = f.X_BF.linear().transpose() * X_WB.linear().transpose();
+  for (int b = f.body; b >= 0; b = model.bodies[b].parent) {
     const Body& body = model.bodies[b];
     for (int k = body.idx_v; k < body.idx_v + NumJointDofs(body); ++k) {
       const auto S = data.S_W.col(k);
-      if (frame == JacobianFrame::kWorld) {
-        J.col(k) << S.head<3>(), PointVelocity(S, p_WF);
+      const Eigen::Vector3d w = S.head<3>();
+      const Eigen::Vector3d v = S.tail<3>() + w.cross(p_WF);  // velocity of the frame origin
+      auto column = J.col(k);
+      if (world) {
+        column.head<3>() = w;
+        column.tail<3>() = v;
       } else {
-        J.col(k) << R_FW * S.head<3>(), R_FW * PointVelocity(S, p_WF);
+        column.head<3>().noalias() = R_FW * w;
+        column.tail<3>().noalias() = R_FW * v;
       }
     }
   }
@@ -204,8 +213,13 @@ void PointJacobian(const Model& model, const KinematicsData& data, int frame_ind
   CheckFrame(model, frame_index, "PointJacobian");
   CheckColumns(model, J.cols(), "PointJacobian");
   J.setZero();
-  const Eigen::Vector3d p_WP = FramePose(model, data, frame_index) * p_FP;
-  for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
+  const Frame& f = model.frames[frame_index];
+  const Eigen::Isometry3d& X_WB = data.X_WB[f.body];
+  Eigen::Vector3d p_BP = f.X_BF.translation();
+  p_BP.noalias() += f.X_BF.linear() * p_FP;
+  Eigen::Vector3d p_WP = X_WB.translation();
+  p_WP.noalias() += X_WB.linear() * p_BP;
+  for (int b = f.body; b >= 0; b = model.bodies[b].parent) {
     const Body& body = model.bodies[b];
     for (int k = body.idx_v; k < body.idx_v + NumJointDofs(body); ++k) {
       J.col(k) = PointVelocity(data.S_W.col(k), p_WP);
@@ -228,37 +242,58 @@ void CenterOfMass(const Model& model, KinematicsData& data) {
 
 void CentroidalMomentumMatrix(const Model& model, KinematicsData& data) {
   CheckData(model, data, "CentroidalMomentumMatrix");
-  ComputeSubtreeMasses(model, data);
   const int n = model.num_bodies();
   const bool welded_root = n > 0 && model.bodies[0].joint_type == JointType::kFixed;
+  // One forward pass for the body CoMs and inertias about the world origin, one backward pass
+  // for the subtree inertias (whose mass and first moment are the subtree masses and moments).
   for (int b = 0; b < n; ++b) {
+    const BodyInertia& inertia = model.bodies[b].inertia;
+    const Eigen::Isometry3d& X_WB = data.X_WB[b];
+    const Eigen::Matrix3d R = X_WB.linear();
+    Eigen::Vector3d c = X_WB.translation();
+    c.noalias() += R * inertia.p_BBcm;
+    data.p_WBcm.col(b) = c;
     WorldInertia& I = data.body_inertia_W[b];
     if (b == 0 && welded_root) {
       I = WorldInertia();
     } else {
-      const double m = model.bodies[b].inertia.mass;
-      const Eigen::Matrix3d& R = data.X_WB[b].linear();
-      const Eigen::Vector3d c = data.p_WBcm.col(b);
+      const double m = inertia.mass;
+      const Eigen::Vector3d mc = m * c;
       // Rotational inertia about the world origin: R I_cm R^T + m (|c|^2 1 - c c^T).
-      const Eigen::Matrix3d RI = R * model.bodies[b].inertia.I_Bcm;
+      Eigen::Matrix3d RI;
+      RI.noalias() = R * inertia.I_Bcm;
       I.I_O.noalias() = RI * R.transpose();
-      I.I_O.noalias() -= (m * c) * c.transpose();
-      I.I_O.diagonal().array() += m * c.squaredNorm();
+      I.I_O.noalias() -= mc * c.transpose();
+      I.I_O.diagonal().array() += mc.dot(c);
       I.mass = m;
-      I.first_moment = m * c;
+      I.first_moment = mc;
     }
     data.subtree_inertia_W[b] = I;
   }
   for (int b = n - 1; b > 0; --b) {
     data.subtree_inertia_W[model.bodies[b].parent] += data.subtree_inertia_W[b];
   }
-  const double inverse_mass = InverseOrZero(n > 0 ? data.subtree_mass[0] : 0.0);
+  for (int b = 0; b < n; ++b) {
+    data.subtree_mass[b] = data.subtree_inertia_W[b].mass;
+    data.subtree_first_moment_W.col(b) = data.subtree_inertia_W[b].first_moment;
+  }
+  const double total = n > 0 ? data.subtree_mass[0] : 0.0;
+  data.p_WCm = total > 0.0 ? Eigen::Vector3d(data.subtree_first_moment_W.col(0) / total)
+                           : Eigen::Vector3d::Zero();
+  const double inverse_mass = InverseOrZero(total);
   const Eigen::Vector3d& c = data.p_WCm;
   for (int k = 0; k < model.nv; ++k) {
-    // Momentum of the subtree moved by dof k: [angular about O; linear] = I_sub S_k.
-    const Vector6d momentum = data.subtree_inertia_W[data.dof_body[k]].Momentum(data.S_W.col(k));
-    const Eigen::Vector3d linear = momentum.tail<3>();
-    data.A.col(k) << linear, momentum.head<3>() - c.cross(linear);
+    // Momentum of the subtree moved by dof k, I_sub S_k: linear m v - h x w, angular about the
+    // origin I_O w + h x v, then about the CoM: minus c x linear.
+    const WorldInertia& I = data.subtree_inertia_W[data.dof_body[k]];
+    const auto S = data.S_W.col(k);
+    const Eigen::Vector3d w = S.head<3>(), v = S.tail<3>();
+    const Eigen::Vector3d linear = I.mass * v - I.first_moment.cross(w);
+    Eigen::Vector3d angular = I.first_moment.cross(v) - c.cross(linear);
+    angular.noalias() += I.I_O * w;
+    auto A = data.A.col(k);
+    A.head<3>() = linear;
+    A.tail<3>() = angular;
     data.J_com.col(k) = inverse_mass * linear;
   }
 }

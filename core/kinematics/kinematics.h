@@ -30,8 +30,8 @@ void ForwardKinematics(const Model& model, KinematicsData& data,
 /// Pose X_WF of frame F in world (translation in m, world axes), X_WB of the frame's body times
 /// the model's X_BF, computed from the body poses on each call (a few ns), so it is never stale.
 /// @pre ForwardKinematics was called for the current q. @throws std::invalid_argument if the
-/// frame index is out of range.
-Eigen::Isometry3d FramePose(const Model& model, const KinematicsData& data, int frame_index);
+/// frame index is out of range. Inline: callers that read many frames pay no call overhead.
+inline Eigen::Isometry3d FramePose(const Model& model, const KinematicsData& data, int frame_index);
 
 /// Which axes a frame Jacobian is expressed in.
 enum class JacobianFrame {
@@ -66,5 +66,25 @@ void CentroidalMomentumMatrix(const Model& model, KinematicsData& data);
 /// O(n). @pre ForwardKinematics was called. @throws std::invalid_argument if v.size() != nv.
 void CentroidalMomentumDerivatives(const Model& model, KinematicsData& data,
                                    const Eigen::Ref<const Eigen::VectorXd>& v);
+
+namespace internal {
+/// Throws the std::invalid_argument of an out-of-range frame index (kept out of line).
+[[noreturn]] void ThrowFrameOutOfRange(const Model& model, int frame_index, const char* algorithm);
+}  // namespace internal
+
+inline Eigen::Isometry3d FramePose(const Model& model, const KinematicsData& data,
+                                   int frame_index) {
+  if (static_cast<unsigned>(frame_index) >= static_cast<unsigned>(model.num_frames())) {
+    internal::ThrowFrameOutOfRange(model, frame_index, "FramePose");
+  }
+  const Frame& frame = model.frames[frame_index];
+  const Eigen::Isometry3d& X_WB = data.X_WB[frame.body];
+  if (frame.kind == Frame::Kind::kBody) return X_WB;  // X_BF is the identity
+  // The 4 x 4 product (vectorised by Eigen): both last rows are exactly [0 0 0 1], so the
+  // result's is too, and its blocks are R_WB R_BF and R_WB p_BF + p_WB.
+  Eigen::Isometry3d X_WF;
+  X_WF.matrix().noalias() = X_WB.matrix() * frame.X_BF.matrix();
+  return X_WF;
+}
 
 }  // namespace wbp
