@@ -5,6 +5,7 @@
 //   pinocchio_bench DIR/*.txt [Google Benchmark flags]
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -19,8 +20,8 @@
 #include "pinocchio/algorithm/centroidal.hpp"
 #include "pinocchio/algorithm/frames.hpp"
 #include "pinocchio/algorithm/jacobian.hpp"
-#include "pinocchio/algorithm/kinematics.hpp"
 #include "pinocchio/algorithm/joint-configuration.hpp"
+#include "pinocchio/algorithm/kinematics.hpp"
 #include "pinocchio/multibody.hpp"
 #include "pinocchio/parsers/urdf.hpp"
 
@@ -84,7 +85,8 @@ std::unique_ptr<Case> ReadCase(const std::string& path) {
     double value;
     in >> name >> value;
     if (name.rfind("base_", 0) == 0) {
-      const char* base[] = {"base_x", "base_y", "base_z", "base_qx", "base_qy", "base_qz", "base_qw"};
+      const char* base[] = {"base_x",  "base_y",  "base_z", "base_qx",
+                            "base_qy", "base_qz", "base_qw"};
       for (int k = 0; k < 7; ++k) {
         if (name == base[k]) c->q[k] = value;
       }

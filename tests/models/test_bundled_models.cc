@@ -345,10 +345,10 @@ TEST_P(BundledModelTest, MatchesGeneratorKinematicsReference) {
         for (int j = 0; j < 3; ++j) R_WF(i, j) = R[i][j];
       }
       EXPECT_LT(
-          (FramePose(model, data, frame).translation() - Eigen::Vector3d(p[0], p[1], p[2])).norm(),
+          (FramePose(model_, data, frame).translation() - Eigen::Vector3d(p[0], p[1], p[2])).norm(),
           1e-12)
           << name << ": " << frame_name;
-      EXPECT_LT((FramePose(model, data, frame).linear() - R_WF).norm(), 1e-12)
+      EXPECT_LT((FramePose(model_, data, frame).linear() - R_WF).norm(), 1e-12)
           << name << ": " << frame_name;
       ++frames;
     }
