@@ -2,7 +2,7 @@
 """Table of wbp's kinematics timings next to Pinocchio's, from the Google Benchmark JSON files of
 bench_kinematics and pinocchio_bench (run with --benchmark_repetitions and
 --benchmark_format=json, or several runs each: every file's medians are pooled per benchmark and
-the median of those is shown). Prints a Markdown table: median CPU time (ns) and wbp/Pinocchio.
+the median of those is shown). Prints a Markdown table: median CPU (or, with --time real, wall-clock) time (ns) and wbp/Pinocchio.
 
   compare.py --wbp wbp_1.json [wbp_2.json ...] --pinocchio pin_1.json [pin_2.json ...]
 """
@@ -22,8 +22,9 @@ OPERATIONS = [
 MODELS = ["humanoid", "quadruped", "solo12", "hyq", "hyq78", "panda"]
 
 
-def medians(paths):
-    """benchmark run name -> list of median CPU times (ns), one per file."""
+def medians(paths, field):
+    """benchmark run name -> list of median times (ns, `field` cpu_time or real_time), one per
+    file."""
     out = {}
     for path in paths:
         with open(path) as f:
@@ -34,7 +35,7 @@ def medians(paths):
                 continue
             name = b["run_name"] if "run_name" in b else b["name"]
             scale = {"ns": 1.0, "us": 1e3, "ms": 1e6}[b.get("time_unit", "ns")]
-            per_run.setdefault(name, []).append(b["cpu_time"] * scale)
+            per_run.setdefault(name, []).append(b[field] * scale)
         for name, times in per_run.items():
             out.setdefault(name, []).append(statistics.median(times))
     return out
@@ -44,8 +45,11 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--wbp", nargs="+", required=True)
     parser.add_argument("--pinocchio", nargs="+", required=True)
+    parser.add_argument("--time", choices=["cpu", "real"], default="cpu",
+                        help="CPU time (default) or wall-clock time")
     args = parser.parse_args()
-    ours, theirs = medians(args.wbp), medians(args.pinocchio)
+    field = args.time + "_time"
+    ours, theirs = medians(args.wbp, field), medians(args.pinocchio, field)
 
     def lookup(table, operation, model):
         for name, times in table.items():
