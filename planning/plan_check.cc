@@ -263,7 +263,7 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
       const ContactModel& contact = plan.contacts[j];
       const PlanContactState& s = knot.contacts[j];
       const std::string& name = contact.name;
-      const Eigen::Isometry3d& X_WF = data.X_WF[frame_index[j]];
+      const Eigen::Isometry3d X_WF = FramePose(model, data, frame_index[j]);
       for (std::size_t i = 0; i < s.points_W.size(); ++i) {
         acc.Add(kContactPoint, MaxAbs(s.points_W[i] - X_WF * contact.points_on_frame[i]), k, name,
                 PointName(i));

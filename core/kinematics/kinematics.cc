@@ -11,8 +11,7 @@ namespace {
 
 // Size checks are cheap next to the algorithms; they turn a caller's mistake into a message.
 void CheckData(const Model& model, const KinematicsData& data, const char* algorithm) {
-  if (static_cast<int>(data.X_WB.size()) != model.num_bodies() ||
-      static_cast<int>(data.X_WF.size()) != model.num_frames() || data.S_W.cols() != model.nv) {
+  if (static_cast<int>(data.X_WB.size()) != model.num_bodies() || data.S_W.cols() != model.nv) {
     throw std::invalid_argument(std::string(algorithm) +
                                 ": KinematicsData was not built for model '" + model.name +
                                 "' (sizes differ)");
@@ -62,25 +61,41 @@ void ComputeSubtreeMasses(const Model& model, KinematicsData& data) {
 
 double InverseOrZero(double x) { return x > 0.0 ? 1.0 / x : 0.0; }
 
-// R_out = R * Rot(axis, angle) for a unit axis, with a cheap path for the coordinate axes that
-// most URDF joints use (Rodrigues' formula otherwise).
-void RotateAboutAxis(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis, double angle,
-                     Eigen::Ref<Eigen::Matrix3d> R_out) {
-  const double c = std::cos(angle), s = std::sin(angle);
+// Index k of the coordinate axis +-e_k that `axis` is, with its sign in `sign`; -1 (and sign 1)
+// for any other axis. Most URDF joints turn about a coordinate axis.
+int CoordinateAxis(const Eigen::Vector3d& axis, double* sign) {
+  *sign = 1.0;
   for (int k = 0; k < 3; ++k) {
-    const int a = (k + 1) % 3, b = (k + 2) % 3;
-    if (axis[a] == 0.0 && axis[b] == 0.0 && std::abs(axis[k]) == 1.0) {
-      const double sk = axis[k] * s;  // rotation about +e_k or -e_k
-      R_out.col(k) = R.col(k);
-      R_out.col(a) = c * R.col(a) + sk * R.col(b);
-      R_out.col(b) = c * R.col(b) - sk * R.col(a);
-      return;
+    if (axis[(k + 1) % 3] == 0.0 && axis[(k + 2) % 3] == 0.0 && std::abs(axis[k]) == 1.0) {
+      *sign = axis[k];
+      return k;
     }
+  }
+  return -1;
+}
+
+// R_out = R * Rot(axis, angle) for a unit axis and axis_W = R axis, with a cheap path for the
+// coordinate axes (Rodrigues' formula otherwise). R_out must not alias R.
+template <typename Rotation>
+void RotateAboutAxis(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis, double angle,
+                     Eigen::MatrixBase<Rotation>& R_out, Eigen::Vector3d& axis_W) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  double sign;
+  const int k = CoordinateAxis(axis, &sign);
+  if (k >= 0) {
+    const int a = (k + 1) % 3, b = (k + 2) % 3;
+    const double sk = sign * s;  // rotation about +e_k or -e_k
+    R_out.col(k) = R.col(k);
+    R_out.col(a) = c * R.col(a) + sk * R.col(b);
+    R_out.col(b) = c * R.col(b) - sk * R.col(a);
+    axis_W = sign * R.col(k);
+    return;
   }
   Eigen::Matrix3d rotation = (1.0 - c) * axis * axis.transpose();
   rotation.diagonal().array() += c;
   rotation += s * Skew(axis);
   R_out.noalias() = R * rotation;
+  axis_W.noalias() = R * axis;
 }
 
 }  // namespace
@@ -93,73 +108,101 @@ void ForwardKinematics(const Model& model, KinematicsData& data,
                                 ", expected nq = " + std::to_string(model.nq) + " for model '" +
                                 model.name + "'");
   }
-  for (int b = 0; b < model.num_bodies(); ++b) {
+  const int n = model.num_bodies();
+  for (int b = 0; b < n; ++b) {
     const Body& body = model.bodies[b];
+    // Only the linear and translation blocks are written: the last row stays [0 0 0 1].
     Eigen::Isometry3d& X_WB = data.X_WB[b];
-    // X_WJ: the joint frame before the joint's motion (parent pose times X_PB0).
-    Eigen::Isometry3d X_WJ = body.X_PB0;
-    if (body.parent >= 0) X_WJ = data.X_WB[body.parent] * body.X_PB0;
-    switch (body.joint_type) {
-      case JointType::kFloating: {
-        const Eigen::Quaterniond quat(q[body.idx_q + 3], q[body.idx_q + 4], q[body.idx_q + 5],
-                                      q[body.idx_q + 6]);
-        X_WB.linear() = quat.normalized().toRotationMatrix();
-        X_WB.translation() = q.segment<3>(body.idx_q);
-        const Eigen::Matrix3d& R = X_WB.linear();
-        const Eigen::Vector3d& p = X_WB.translation();
-        for (int k = 0; k < 3; ++k) {
-          // Body-fixed columns Ad_{X_WB} e_k: rotation about the base origin, then translation.
-          const Eigen::Vector3d axis = R.col(k);
-          data.S_W.col(body.idx_v + k) << axis, p.cross(axis);
-          data.S_W.col(body.idx_v + 3 + k) << Eigen::Vector3d::Zero(), axis;
-        }
-        break;
+    auto R_WB = X_WB.linear();
+    auto p_WB = X_WB.translation();
+    if (body.joint_type == JointType::kFloating) {
+      const Eigen::Quaterniond quat(q[body.idx_q + 3], q[body.idx_q + 4], q[body.idx_q + 5],
+                                    q[body.idx_q + 6]);
+      R_WB = quat.normalized().toRotationMatrix();
+      p_WB = q.segment<3>(body.idx_q);
+      for (int k = 0; k < 3; ++k) {
+        // Body-fixed columns Ad_{X_WB} e_k: rotation about the base origin, then translation.
+        auto S_rotation = data.S_W.col(body.idx_v + k);
+        auto S_translation = data.S_W.col(body.idx_v + 3 + k);
+        S_rotation.head<3>() = R_WB.col(k);
+        S_rotation.tail<3>() = p_WB.cross(R_WB.col(k));
+        S_translation.head<3>().setZero();
+        S_translation.tail<3>() = R_WB.col(k);
       }
+      continue;
+    }
+    // The joint frame J before the joint's motion: X_WJ = X_WP X_PB0 (parent pose).
+    Eigen::Matrix3d R_WJ;
+    Eigen::Vector3d p_WJ;
+    if (body.parent >= 0) {
+      const Eigen::Isometry3d& X_WP = data.X_WB[body.parent];
+      R_WJ.noalias() = X_WP.linear() * body.X_PB0.linear();
+      p_WJ.noalias() = X_WP.linear() * body.X_PB0.translation();
+      p_WJ += X_WP.translation();
+    } else {
+      R_WJ = body.X_PB0.linear();
+      p_WJ = body.X_PB0.translation();
+    }
+    switch (body.joint_type) {
       case JointType::kRevolute: {
-        RotateAboutAxis(X_WJ.linear(), body.axis_B, q[body.idx_q], X_WB.linear());
-        X_WB.translation() = X_WJ.translation();
-        const Eigen::Vector3d axis = X_WJ.linear() * body.axis_B;
-        data.S_W.col(body.idx_v) << axis, X_WB.translation().cross(axis);
+        Eigen::Vector3d axis_W;
+        RotateAboutAxis(R_WJ, body.axis_B, q[body.idx_q], R_WB, axis_W);
+        p_WB = p_WJ;
+        auto S = data.S_W.col(body.idx_v);
+        S.head<3>() = axis_W;
+        S.tail<3>() = p_WJ.cross(axis_W);
         break;
       }
       case JointType::kPrismatic: {
-        const Eigen::Vector3d axis = X_WJ.linear() * body.axis_B;
-        X_WB.linear() = X_WJ.linear();
-        X_WB.translation() = X_WJ.translation() + axis * q[body.idx_q];
-        data.S_W.col(body.idx_v) << Eigen::Vector3d::Zero(), axis;
+        const Eigen::Vector3d axis_W = R_WJ * body.axis_B;
+        R_WB = R_WJ;
+        p_WB = p_WJ + axis_W * q[body.idx_q];
+        auto S = data.S_W.col(body.idx_v);
+        S.head<3>().setZero();
+        S.tail<3>() = axis_W;
         break;
       }
       case JointType::kFixed:
-        X_WB = X_WJ;
+      case JointType::kFloating:
+        R_WB = R_WJ;
+        p_WB = p_WJ;
         break;
     }
   }
-  for (int f = 0; f < model.num_frames(); ++f) {
-    const Frame& frame = model.frames[f];
-    if (frame.kind == Frame::Kind::kBody) {
-      data.X_WF[f] = data.X_WB[frame.body];  // X_BF is the identity
-    } else {
-      data.X_WF[f] = data.X_WB[frame.body] * frame.X_BF;
-    }
-  }
 }
+
+namespace internal {
+void ThrowFrameOutOfRange(const Model& model, int frame_index, const char* algorithm) {
+  CheckFrame(model, frame_index, algorithm);
+  throw std::logic_error("unreachable");  // CheckFrame threw for an out-of-range index
+}
+}  // namespace internal
 
 void FrameJacobian(const Model& model, const KinematicsData& data, int frame_index,
                    JacobianFrame frame, Eigen::Ref<Matrix6Xd> J) {
   CheckFrame(model, frame_index, "FrameJacobian");
   CheckColumns(model, J.cols(), "FrameJacobian");
   J.setZero();
-  const Eigen::Isometry3d& X_WF = data.X_WF[frame_index];
-  const Eigen::Vector3d& p_WF = X_WF.translation();
-  const Eigen::Matrix3d R_FW = X_WF.linear().transpose();
-  for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
+  const Frame& f = model.frames[frame_index];
+  const Eigen::Isometry3d& X_WB = data.X_WB[f.body];
+  Eigen::Vector3d p_WF = X_WB.translation();
+  p_WF.noalias() += X_WB.linear() * f.X_BF.translation();
+  const bool world = frame == JacobianFrame::kWorld;
+  Eigen::Matrix3d R_FW;
+  if (!world) R_FW.noalias() = f.X_BF.linear().transpose() * X_WB.linear().transpose();
+  for (int b = f.body; b >= 0; b = model.bodies[b].parent) {
     const Body& body = model.bodies[b];
     for (int k = body.idx_v; k < body.idx_v + NumJointDofs(body); ++k) {
       const auto S = data.S_W.col(k);
-      if (frame == JacobianFrame::kWorld) {
-        J.col(k) << S.head<3>(), PointVelocity(S, p_WF);
+      const Eigen::Vector3d w = S.head<3>();
+      const Eigen::Vector3d v = S.tail<3>() + w.cross(p_WF);  // velocity of the frame origin
+      auto column = J.col(k);
+      if (world) {
+        column.head<3>() = w;
+        column.tail<3>() = v;
       } else {
-        J.col(k) << R_FW * S.head<3>(), R_FW * PointVelocity(S, p_WF);
+        column.head<3>().noalias() = R_FW * w;
+        column.tail<3>().noalias() = R_FW * v;
       }
     }
   }
@@ -170,8 +213,13 @@ void PointJacobian(const Model& model, const KinematicsData& data, int frame_ind
   CheckFrame(model, frame_index, "PointJacobian");
   CheckColumns(model, J.cols(), "PointJacobian");
   J.setZero();
-  const Eigen::Vector3d p_WP = data.X_WF[frame_index] * p_FP;
-  for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
+  const Frame& f = model.frames[frame_index];
+  const Eigen::Isometry3d& X_WB = data.X_WB[f.body];
+  Eigen::Vector3d p_BP = f.X_BF.translation();
+  p_BP.noalias() += f.X_BF.linear() * p_FP;
+  Eigen::Vector3d p_WP = X_WB.translation();
+  p_WP.noalias() += X_WB.linear() * p_BP;
+  for (int b = f.body; b >= 0; b = model.bodies[b].parent) {
     const Body& body = model.bodies[b];
     for (int k = body.idx_v; k < body.idx_v + NumJointDofs(body); ++k) {
       J.col(k) = PointVelocity(data.S_W.col(k), p_WP);
@@ -194,37 +242,58 @@ void CenterOfMass(const Model& model, KinematicsData& data) {
 
 void CentroidalMomentumMatrix(const Model& model, KinematicsData& data) {
   CheckData(model, data, "CentroidalMomentumMatrix");
-  ComputeSubtreeMasses(model, data);
   const int n = model.num_bodies();
   const bool welded_root = n > 0 && model.bodies[0].joint_type == JointType::kFixed;
+  // One forward pass for the body CoMs and inertias about the world origin, one backward pass
+  // for the subtree inertias (whose mass and first moment are the subtree masses and moments).
   for (int b = 0; b < n; ++b) {
+    const BodyInertia& inertia = model.bodies[b].inertia;
+    const Eigen::Isometry3d& X_WB = data.X_WB[b];
+    const Eigen::Matrix3d R = X_WB.linear();
+    Eigen::Vector3d c = X_WB.translation();
+    c.noalias() += R * inertia.p_BBcm;
+    data.p_WBcm.col(b) = c;
     WorldInertia& I = data.body_inertia_W[b];
     if (b == 0 && welded_root) {
       I = WorldInertia();
     } else {
-      const double m = model.bodies[b].inertia.mass;
-      const Eigen::Matrix3d& R = data.X_WB[b].linear();
-      const Eigen::Vector3d c = data.p_WBcm.col(b);
+      const double m = inertia.mass;
+      const Eigen::Vector3d mc = m * c;
       // Rotational inertia about the world origin: R I_cm R^T + m (|c|^2 1 - c c^T).
-      const Eigen::Matrix3d RI = R * model.bodies[b].inertia.I_Bcm;
+      Eigen::Matrix3d RI;
+      RI.noalias() = R * inertia.I_Bcm;
       I.I_O.noalias() = RI * R.transpose();
-      I.I_O.noalias() -= (m * c) * c.transpose();
-      I.I_O.diagonal().array() += m * c.squaredNorm();
+      I.I_O.noalias() -= mc * c.transpose();
+      I.I_O.diagonal().array() += mc.dot(c);
       I.mass = m;
-      I.first_moment = m * c;
+      I.first_moment = mc;
     }
     data.subtree_inertia_W[b] = I;
   }
   for (int b = n - 1; b > 0; --b) {
     data.subtree_inertia_W[model.bodies[b].parent] += data.subtree_inertia_W[b];
   }
-  const double inverse_mass = InverseOrZero(n > 0 ? data.subtree_mass[0] : 0.0);
+  for (int b = 0; b < n; ++b) {
+    data.subtree_mass[b] = data.subtree_inertia_W[b].mass;
+    data.subtree_first_moment_W.col(b) = data.subtree_inertia_W[b].first_moment;
+  }
+  const double total = n > 0 ? data.subtree_mass[0] : 0.0;
+  data.p_WCm = total > 0.0 ? Eigen::Vector3d(data.subtree_first_moment_W.col(0) / total)
+                           : Eigen::Vector3d::Zero();
+  const double inverse_mass = InverseOrZero(total);
   const Eigen::Vector3d& c = data.p_WCm;
   for (int k = 0; k < model.nv; ++k) {
-    // Momentum of the subtree moved by dof k: [angular about O; linear] = I_sub S_k.
-    const Vector6d momentum = data.subtree_inertia_W[data.dof_body[k]].Momentum(data.S_W.col(k));
-    const Eigen::Vector3d linear = momentum.tail<3>();
-    data.A.col(k) << linear, momentum.head<3>() - c.cross(linear);
+    // Momentum of the subtree moved by dof k, I_sub S_k: linear m v - h x w, angular about the
+    // origin I_O w + h x v, then about the CoM: minus c x linear.
+    const WorldInertia& I = data.subtree_inertia_W[data.dof_body[k]];
+    const auto S = data.S_W.col(k);
+    const Eigen::Vector3d w = S.head<3>(), v = S.tail<3>();
+    const Eigen::Vector3d linear = I.mass * v - I.first_moment.cross(w);
+    Eigen::Vector3d angular = I.first_moment.cross(v) - c.cross(linear);
+    angular.noalias() += I.I_O * w;
+    auto A = data.A.col(k);
+    A.head<3>() = linear;
+    A.tail<3>() = angular;
     data.J_com.col(k) = inverse_mass * linear;
   }
 }

@@ -40,7 +40,7 @@ class FrameHeightConstraint : public wbp::PostureConstraint {
   }
   void EvaluateTangentIn(const wbp::PostureKinematics& kinematics, wbp::TermData* workspace,
                          Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* J_tangent) const override {
-    g[0] = kinematics.data().X_WF[frame_].translation().z();
+    g[0] = wbp::FramePose(kinematics.model(), kinematics.data(), frame_).translation().z();
     if (!J_tangent) return;
     Eigen::Matrix3Xd& J_P = static_cast<Workspace*>(workspace)->J_P;
     wbp::PointJacobian(kinematics.model(), kinematics.data(), frame_, Eigen::Vector3d::Zero(), J_P);

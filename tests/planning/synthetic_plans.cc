@@ -64,7 +64,10 @@ SyntheticPlan StandingQuadruped() {
   ForwardKinematics(*model, data, q);
   double z = 0.0;
   for (const char* leg : legs) {
-    z += data.X_WF[model->GetFrame(std::string(leg) + "_foot_contact")].translation().z() / 4.0;
+    z += FramePose(*model, data, model->GetFrame(std::string(leg) + "_foot_contact"))
+             .translation()
+             .z() /
+         4.0;
   }
   q[2] -= z;
   ForwardKinematics(*model, data, q);
@@ -84,7 +87,7 @@ SyntheticPlan StandingQuadruped() {
     c.cone.edges = 4;
     c.schedule.assign(5, true);
     plan.contacts.push_back(c);
-    feet.push_back(data.X_WF[model->GetFrame(c.frame)].translation());
+    feet.push_back(FramePose(*model, data, model->GetFrame(c.frame)).translation());
   }
   // Vertical forces f: sum f = m g, sum f (c - r)_x = sum f (c - r)_y = 0 (least norm).
   const double weight = model->total_mass * -model->gravity_W.z();
@@ -196,7 +199,7 @@ SyntheticPlan FlyingHumanoid() {
     }
     ForwardKinematics(*model, data, knot.q);
     for (const ContactModel& c : plan.contacts) {
-      const Eigen::Isometry3d& X_WF = data.X_WF[model->GetFrame(c.frame)];
+      const Eigen::Isometry3d X_WF = FramePose(*model, data, model->GetFrame(c.frame));
       PlanContactState s;
       for (const Eigen::Vector3d& p_FP : c.points_on_frame) s.points_W.push_back(X_WF * p_FP);
       knot.contacts.push_back(s);

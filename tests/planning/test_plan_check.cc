@@ -120,7 +120,7 @@ TEST(PlanCheck, ConfigurationPerturbationFailsKinematicsAndIntegration) {
   ForwardKinematics(*s.model, data, s.plan.knots[2].q);
   CentroidalMomentumMatrix(*s.model, data);
   const Eigen::Vector3d foot =
-      data.X_WF[s.model->GetFrame("front_left_foot_contact")].translation();
+      FramePose(*s.model, data, s.model->GetFrame("front_left_foot_contact")).translation();
   const int j = Contact(s.plan, "front_left");
   ExpectFails(report, "contact_point",
               (foot - s.plan.knots[2].contacts[j].points_W[0]).cwiseAbs().maxCoeff(), 2,
@@ -282,7 +282,8 @@ TEST(PlanCheck, GraspAndSurfaceLimits) {
   // Torque about the hand's frame y axis of 7 N m (limit 5).
   KinematicsData data(*s.model);
   ForwardKinematics(*s.model, data, knot.q);
-  const Eigen::Matrix3d R_WF = data.X_WF[s.model->GetFrame("r_hand_grasp")].linear();
+  const Eigen::Matrix3d R_WF =
+      FramePose(*s.model, data, s.model->GetFrame("r_hand_grasp")).linear();
   knot.contacts[hand].torque_W = R_WF * Eigen::Vector3d(0.0, 7.0, 0.0);
   // The sole: 100 N up with a torque putting the centre of pressure 0.3 m ahead of the sole's
   // centre in world x, i.e. outside its 0.24 m x 0.12 m corner hull.
@@ -331,10 +332,11 @@ TEST(PlanCheck, CollisionPairsUseFclDistances) {
   // the distance of the centres minus both radii.
   KinematicsData data(*s.model);
   ForwardKinematics(*s.model, data, s.plan.knots[0].q);
-  const double expected = (data.X_WF[s.model->GetFrame("front_left_foot")].translation() -
-                           data.X_WF[s.model->GetFrame("hind_left_foot")].translation())
-                              .norm() -
-                          0.02;
+  const double expected =
+      (FramePose(*s.model, data, s.model->GetFrame("front_left_foot")).translation() -
+       FramePose(*s.model, data, s.model->GetFrame("hind_left_foot")).translation())
+          .norm() -
+      0.02;
   s.plan.collision_pairs.push_back(
       {"front_left_foot_collision", "hind_left_foot_collision", expected - 0.001});
   const PlanCheckReport apart = Check(s);
