@@ -8,7 +8,8 @@ target_include_directories(wbp_solvers PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${WBP_INCLUDE_INSTALL_DIR}>)
 target_link_libraries(wbp_solvers PUBLIC wbp_core PRIVATE $<BUILD_INTERFACE:wbp_options>)
-target_sources(wbp_solvers PRIVATE solver.cc solve_preparation.cc solver_factory.cc pipeline_solver.cc)
+target_sources(wbp_solvers PRIVATE solver.cc solve_preparation.cc solve_run.cc
+  unit_quaternion_rows.cc multipliers.cc solver_factory.cc pipeline_solver.cc)
 
 add_subdirectory(nlopt)
 add_subdirectory(ipopt)

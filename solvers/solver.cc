@@ -1,6 +1,9 @@
 #include "solvers/solver.h"
 
+#include <algorithm>
 #include <cmath>
+#include <exception>
+#include <string>
 
 namespace wbp {
 
@@ -24,6 +27,81 @@ const char* ToString(SolveStatus status) {
       return "backend not built";
   }
   return "unknown";
+}
+
+const char* ToString(MultiplierSource source) {
+  switch (source) {
+    case MultiplierSource::kNone:
+      return "none";
+    case MultiplierSource::kSolver:
+      return "solver";
+    case MultiplierSource::kLeastSquares:
+      return "least squares";
+  }
+  return "unknown";
+}
+
+WarmStart WarmStart::FromResult(const SolveResult& result) {
+  WarmStart start;
+  start.x = result.x;
+  start.constraint_multipliers = result.constraint_multipliers;
+  start.lower_bound_multipliers = result.lower_bound_multipliers;
+  start.upper_bound_multipliers = result.upper_bound_multipliers;
+  start.quaternion_multipliers = result.quaternion_multipliers;
+  return start;
+}
+
+SolveLimits SolveLimits::WithinSeconds(double seconds) {
+  SolveLimits limits;
+  const auto now = Clock::now();
+  // Past ~1e9 s the conversion would overflow; such a budget is no limit.
+  if (std::isfinite(seconds) && seconds < 1e9)
+    limits.deadline = now + std::chrono::duration_cast<Clock::duration>(
+                                std::chrono::duration<double>(std::max(seconds, 0.0)));
+  return limits;
+}
+
+SolveResult Solver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
+  WarmStart start;
+  start.x = x0;
+  return Solve(problem, start, SolveLimits());
+}
+
+SolveResult Solver::Solve(Problem& problem, const WarmStart& start, const SolveLimits& limits) {
+  SolveResult invalid;
+  invalid.solver = name();
+  invalid.status = SolveStatus::kInvalidProblem;
+  try {
+    if (!problem.finalized()) problem.Finalize();
+  } catch (const std::exception& e) {
+    invalid.message = name() + ": Problem::Finalize: " + e.what();
+    return invalid;
+  }
+  const auto check = [&](const Eigen::VectorXd& v, const char* what, size_t expected) {
+    if (v.size() == 0 || v.size() == static_cast<Eigen::Index>(expected)) return true;
+    invalid.message = name() + ": the warm start's " + what + " has size " +
+                      std::to_string(v.size()) + ", expected " + std::to_string(expected) +
+                      " (or empty)";
+    return false;
+  };
+  const size_t n = static_cast<size_t>(problem.num_variables());
+  if (!check(start.x, "x", n) ||
+      !check(start.constraint_multipliers, "constraint_multipliers",
+             static_cast<size_t>(problem.num_constraints())) ||
+      !check(start.lower_bound_multipliers, "lower_bound_multipliers", n) ||
+      !check(start.upper_bound_multipliers, "upper_bound_multipliers", n) ||
+      !check(start.quaternion_multipliers, "quaternion_multipliers",
+             problem.unit_quaternion_offsets().size()))
+    return invalid;
+  try {
+    return DoSolve(problem, start, limits);
+  } catch (const std::exception& e) {
+    // Every backend catches its own failures; this keeps the promise that Solve never throws
+    // should one slip through.
+    invalid.status = SolveStatus::kNumericalError;
+    invalid.message = name() + ": unexpected exception: " + e.what();
+    return invalid;
+  }
 }
 
 bool CommonSolverOptions::Validate(std::string* error) const {

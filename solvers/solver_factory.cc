@@ -25,7 +25,10 @@ class NotBuiltSolver : public Solver {
   NotBuiltSolver(std::string name, std::string cmake_option)
       : name_(std::move(name)), cmake_option_(std::move(cmake_option)) {}
   std::string name() const override { return name_; }
-  SolveResult Solve(Problem& problem, const Eigen::VectorXd& x0) override {
+
+ protected:
+  SolveResult DoSolve(Problem& problem, const WarmStart& start,
+                      const SolveLimits& limits) override {
     SolveResult result;
     result.status = SolveStatus::kNotBuilt;
     result.solver = name_;
@@ -99,9 +102,11 @@ std::unique_ptr<Solver> MakeSolver(const std::string& name, const CommonSolverOp
   if (name == "ipopt") return MakeIpopt(common);
   if (name == "ceres") return MakeCeres(common);
   if (name == "ceres+slsqp")
-    return std::make_unique<PipelineSolver>(MakeCeres(common), MakeSlsqp(common));
+    return std::make_unique<PipelineSolver>(MakeCeres(common), MakeSlsqp(common),
+                                            common.max_seconds);
   if (name == "ceres+ipopt")
-    return std::make_unique<PipelineSolver>(MakeCeres(common), MakeIpopt(common));
+    return std::make_unique<PipelineSolver>(MakeCeres(common), MakeIpopt(common),
+                                            common.max_seconds);
   std::ostringstream message;
   message << "MakeSolver: unknown solver \"" << name << "\"; known solvers:";
   for (const char* known : kKnownSolvers) message << " \"" << known << "\"";

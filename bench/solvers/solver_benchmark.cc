@@ -3,11 +3,17 @@
 // Prints a Markdown table; docs/benchmarks.md records a run.
 //
 //   solver_benchmark [--knots 10,20,50,100,200] [--repeats 3] [--slsqp-budget 30]
+//                    [--resolve-knots 41,101] [--resolve-only 1]
 //
 // Each (backend, N) is solved `repeats` times from the problem's own initial guess and the
 // median wall time is reported (a single run once a solve takes over 2 s). SLSQP is dense
 // (cost per iteration ~ n^3), so it is skipped at a size where its time, extrapolated
 // cubically from the previous size, would exceed --slsqp-budget seconds.
+//
+// A second table measures re-planning: the swing-up over 2 s is solved, then the same knots
+// over 2.04 s (the goal reached 2% later) are solved cold (from the problem's initial guess)
+// and warm (WarmStart::FromResult of the first solution: x and multipliers; IPOPT uses both,
+// SLSQP and Ceres only x). Medians of `repeats` runs of iterations and wall time.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -69,6 +75,49 @@ Row Measure(const std::string& backend, int knots, int repeats) {
   return row;
 }
 
+struct ResolveRow {
+  std::string backend;
+  int knots = 0;
+  std::string cold_status, warm_status;
+  int cold_iterations = 0, warm_iterations = 0;
+  double cold_seconds = 0.0, warm_seconds = 0.0;
+};
+
+template <typename T>
+T Median(std::vector<T> values) {
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+ResolveRow MeasureResolve(const std::string& backend, int knots, int repeats) {
+  ResolveRow row;
+  row.backend = backend;
+  row.knots = knots;
+  std::vector<int> cold_iterations, warm_iterations;
+  std::vector<double> cold_seconds, warm_seconds;
+  for (int r = 0; r < repeats; ++r) {
+    wbp::testing::TestProblem first = wbp::testing::MakePendulumSwingUp(knots, 2.0);
+    const wbp::SolveResult previous = MakeBackend(backend)->Solve(first.problem);
+    wbp::testing::TestProblem cold_problem = wbp::testing::MakePendulumSwingUp(knots, 2.04);
+    const wbp::SolveResult cold = MakeBackend(backend)->Solve(cold_problem.problem);
+    wbp::testing::TestProblem warm_problem = wbp::testing::MakePendulumSwingUp(knots, 2.04);
+    const wbp::SolveResult warm =
+        MakeBackend(backend)->Solve(warm_problem.problem, wbp::WarmStart::FromResult(previous));
+    row.cold_status = wbp::ToString(cold.status);
+    row.warm_status = wbp::ToString(warm.status);
+    cold_iterations.push_back(cold.iterations);
+    warm_iterations.push_back(warm.iterations);
+    cold_seconds.push_back(cold.wall_seconds);
+    warm_seconds.push_back(warm.wall_seconds);
+    if (cold.wall_seconds + warm.wall_seconds > 4.0) break;
+  }
+  row.cold_iterations = Median(cold_iterations);
+  row.warm_iterations = Median(warm_iterations);
+  row.cold_seconds = Median(cold_seconds);
+  row.warm_seconds = Median(warm_seconds);
+  return row;
+}
+
 std::vector<int> ParseList(const std::string& text) {
   std::vector<int> values;
   std::stringstream in(text);
@@ -77,18 +126,27 @@ std::vector<int> ParseList(const std::string& text) {
   return values;
 }
 
+void PrintSolveTable(const std::vector<std::string>& backends, const std::vector<int>& knot_counts,
+                     int repeats, double slsqp_budget);
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<int> knot_counts = {10, 20, 50, 100, 200};
   int repeats = 3;
   double slsqp_budget = 30.0;
+  std::vector<int> resolve_knots = {41, 101};
+  bool resolve_only = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--knots") {
       knot_counts = ParseList(argv[i + 1]);
     } else if (flag == "--repeats") {
       repeats = std::max(1, std::atoi(argv[i + 1]));
+    } else if (flag == "--resolve-knots") {
+      resolve_knots = ParseList(argv[i + 1]);
+    } else if (flag == "--resolve-only") {
+      resolve_only = std::atoi(argv[i + 1]) != 0;
     } else if (flag == "--slsqp-budget") {
       slsqp_budget = std::atof(argv[i + 1]);
     } else {
@@ -103,6 +161,29 @@ int main(int argc, char** argv) {
                   "ipopt (limited-memory)");
 #endif
 
+  if (!resolve_only) PrintSolveTable(backends, knot_counts, repeats, slsqp_budget);
+
+  std::printf(
+      "\n| backend | N knots | cold status | cold iterations | cold time [s] | warm status | "
+      "warm iterations | warm time [s] |\n");
+  std::printf("|---|---:|---|---:|---:|---|---:|---:|\n");
+  for (const std::string& backend : backends) {
+    for (int knots : resolve_knots) {
+      if (backend.find("slsqp") != std::string::npos && knots > 60) continue;  // dense, slow
+      const ResolveRow row = MeasureResolve(backend, knots, repeats);
+      std::printf("| %s | %d | %s | %d | %.4f | %s | %d | %.4f |\n", row.backend.c_str(),
+                  row.knots, row.cold_status.c_str(), row.cold_iterations, row.cold_seconds,
+                  row.warm_status.c_str(), row.warm_iterations, row.warm_seconds);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
+namespace {
+
+void PrintSolveTable(const std::vector<std::string>& backends, const std::vector<int>& knot_counts,
+                     int repeats, double slsqp_budget) {
   std::printf(
       "| backend | N knots | variables | rows | Jacobian nnz | status | iterations | "
       "time [s] | time / iteration [ms] | cost |\n");
@@ -133,5 +214,6 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
   }
-  return 0;
 }
+
+}  // namespace

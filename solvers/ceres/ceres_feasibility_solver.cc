@@ -14,6 +14,8 @@
 
 #include "core/nlp/violation_report.h"
 #include "solvers/solve_preparation.h"
+#include "solvers/solve_run.h"
+#include "solvers/unit_quaternion_rows.h"
 
 namespace wbp {
 namespace {
@@ -168,13 +170,13 @@ class PullResidual : public ceres::CostFunction {
   const double* weight_;
 };
 
-/// Per-iteration bookkeeping: the user's callback, the early stop once feasible, the count
-/// of iterations across stages.
+/// Per-iteration bookkeeping: the user's callback and the deadline (SolveRun), the early stop
+/// once feasible, the count of iterations across stages.
 class ProgressCallback : public ceres::IterationCallback {
  public:
   ProgressCallback(Problem& problem, const double* x, const CeresFeasibilityOptions& options,
-                   std::chrono::steady_clock::time_point start)
-      : problem_(problem), x_(x, problem.num_variables()), options_(options), start_(start) {}
+                   SolveRun& run)
+      : problem_(problem), x_(x, problem.num_variables()), options_(options), run_(run) {}
 
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
     if (summary.iteration > 0) ++iterations_;
@@ -183,19 +185,14 @@ class ProgressCallback : public ceres::IterationCallback {
       violation = problem_.MaxViolation(x_);
     } catch (const std::exception&) {
     }
-    if (options_.callback && summary.iteration > 0) {
+    if (summary.iteration > 0) {
       IterationInfo info;
       info.iteration = iterations_;
       info.cost = summary.cost;
       info.max_violation = violation;
-      info.elapsed_seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-      bool keep_going = false;
-      try {
-        keep_going = options_.callback(info);
-      } catch (const std::exception&) {
-      }
-      if (!keep_going) {
+      if (!run_.OnIteration(info)) {
+        // A time stop keeps the point (Ceres' own limit would too); a callback stop aborts.
+        if (run_.stop() == SolveRun::Stop::kTimeLimit) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
         cancelled_ = true;
         return ceres::SOLVER_ABORT;
       }
@@ -212,7 +209,7 @@ class ProgressCallback : public ceres::IterationCallback {
   Problem& problem_;
   Eigen::Map<const Eigen::VectorXd> x_;
   const CeresFeasibilityOptions& options_;
-  const std::chrono::steady_clock::time_point start_;
+  SolveRun& run_;
   int iterations_ = 0;
   bool cancelled_ = false;
 };
@@ -283,28 +280,18 @@ CeresFeasibilitySolver::CeresFeasibilitySolver()
 CeresFeasibilitySolver::CeresFeasibilitySolver(CeresFeasibilityOptions options)
     : options_(std::move(options)) {}
 
-SolveResult CeresFeasibilitySolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
-  const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
+SolveResult CeresFeasibilitySolver::DoSolve(Problem& problem, const WarmStart& start,
+                                            const SolveLimits& limits) {
+  SolveRun run(name(), options_, limits);
   SolveResult result;
-  result.solver = name();
-  auto finish = [&](SolveStatus status, std::string message) {
-    result.status = status;
-    result.message = "ceres: " + std::move(message);
-    result.wall_seconds = elapsed();
-    return result;
-  };
-
   std::string error;
-  if (!options_.Validate(&error)) return finish(SolveStatus::kInvalidProblem, error);
+  if (!options_.Validate(&error)) return run.Finish(result, SolveStatus::kInvalidProblem, error);
   Eigen::VectorXd x;
-  if (!PrepareProblemForSolve(problem, x0, &x, &error))
-    return finish(SolveStatus::kInvalidProblem, error);
+  if (!PrepareProblemForSolve(problem, start.x, &x, &error))
+    return run.Finish(result, SolveStatus::kInvalidProblem, error);
   const int m = problem.num_constraints();
   if (!x.allFinite())
-    return finish(SolveStatus::kInvalidProblem, "the initial point is not finite");
+    return run.Finish(result, SolveStatus::kInvalidProblem, "the initial point is not finite");
 
   // Ceres needs a seed within the bounds and unit quaternions.
   x = x.cwiseMax(problem.x_lower()).cwiseMin(problem.x_upper());
@@ -398,18 +385,15 @@ SolveResult CeresFeasibilitySolver::Solve(Problem& problem, const Eigen::VectorX
   cache.PrepareForEvaluation(true, true);
   if (!cache.ok()) {
     result.x = x;
-    std::string where = cache.non_finite();
-    try {
-      const std::string described = problem.DescribeNonFinite(x);
-      if (!described.empty()) where = described;
-    } catch (const std::exception&) {
-    }
-    return finish(SolveStatus::kNumericalError,
-                  "the problem does not evaluate at the (clamped) initial point: " +
-                      (where.empty() ? cache.error() : "non-finite value in " + where));
+    SolveRun::EvaluateFinalPoint(problem, &result, &error);
+    return run.Finish(result, SolveStatus::kNumericalError,
+                      "the problem does not evaluate at the (clamped) initial point: " +
+                          (cache.non_finite().empty() && !cache.error().empty()
+                               ? cache.error()
+                               : DescribeNonFiniteAt(problem, x, cache.non_finite())));
   }
 
-  ProgressCallback progress(problem, x.data(), options_, start);
+  ProgressCallback progress(problem, x.data(), options_, run);
   ceres::Solver::Options solver_options;
   ParseLinearSolver(options_.linear_solver, &solver_options.linear_solver_type);
   solver_options.function_tolerance = options_.function_tolerance;
@@ -448,7 +432,7 @@ SolveResult CeresFeasibilitySolver::Solve(Problem& problem, const Eigen::VectorX
       pull_weight = 0.0;
     }
     const int iterations_left = options_.max_iterations - progress.iterations();
-    const double seconds_left = options_.max_seconds - elapsed();
+    const double seconds_left = run.SecondsLeft();
     if (iterations_left <= 0 || seconds_left <= 0.0) {
       stopped_by_limit = true;
       break;
@@ -460,7 +444,7 @@ SolveResult CeresFeasibilitySolver::Solve(Problem& problem, const Eigen::VectorX
     solver_options.max_solver_time_in_seconds = seconds_left;
     std::string invalid;
     if (!solver_options.IsValid(&invalid))
-      return finish(SolveStatus::kInvalidProblem, "invalid Ceres options: " + invalid);
+      return run.Finish(result, SolveStatus::kInvalidProblem, "invalid Ceres options: " + invalid);
     ceres::Solver::Summary summary;
     ceres::Solve(solver_options, &ceres_problem, &summary);
     residual_evaluations += summary.num_residual_evaluations;
@@ -468,38 +452,48 @@ SolveResult CeresFeasibilitySolver::Solve(Problem& problem, const Eigen::VectorX
             << ceres::TerminationTypeToString(summary.termination_type) << " (" << summary.message
             << ")";
     if (progress.cancelled() || summary.termination_type == ceres::FAILURE) break;
-    if (summary.termination_type == ceres::NO_CONVERGENCE) stopped_by_limit = true;
+    if (summary.termination_type == ceres::NO_CONVERGENCE ||
+        run.stop() == SolveRun::Stop::kTimeLimit) {
+      stopped_by_limit = true;
+      break;
+    }
   }
 
   result.x = x;
   result.iterations = progress.iterations();
   result.function_evaluations = residual_evaluations;
-  try {
-    result.cost = problem.EvaluateCost(x, nullptr);
-    result.max_violation = problem.MaxViolation(x);
-  } catch (const std::exception& e) {
-    return finish(SolveStatus::kNumericalError,
-                  std::string("evaluating the final point threw: ") + e.what());
-  }
+  const bool evaluated = SolveRun::EvaluateFinalPoint(problem, &result, &error);
   const double tolerance = options_.feasibility_tolerance;
   if (!cache.error().empty()) message << "; " << cache.error();
   if (progress.cancelled())
-    return finish(SolveStatus::kCancelled, "stopped by the iteration callback; " + message.str());
-  if (!std::isfinite(result.max_violation) ||
+    return run.Finish(result, run.StopStatus(), run.StopMessage() + "; " + message.str());
+  if (!evaluated || !std::isfinite(result.max_violation) ||
       (!cache.non_finite().empty() && result.max_violation > tolerance)) {
-    message << "; non-finite value in "
-            << (cache.non_finite().empty() ? std::string("the final point's constraints")
-                                           : cache.non_finite());
-    return finish(SolveStatus::kNumericalError, message.str());
+    if (!evaluated) message << "; " << error;
+    message << "; "
+            << DescribeNonFiniteAt(problem, x,
+                                   cache.non_finite().empty()
+                                       ? std::string("the final point's constraints")
+                                       : cache.non_finite());
+    return run.Finish(result, SolveStatus::kNumericalError, message.str());
   }
-  if (result.max_violation <= tolerance) return finish(SolveStatus::kSolved, message.str());
-  message << "; " << MakeViolationReport(problem, x, tolerance).Summary();
+  if (result.max_violation <= tolerance)
+    return run.Finish(result, SolveStatus::kSolved, message.str());
+  try {
+    message << "; " << MakeViolationReport(problem, x, tolerance).Summary();
+  } catch (const std::exception& e) {
+    message << "; " << e.what();
+  }
   if (stopped_by_limit) {
-    const bool out_of_time = elapsed() >= options_.max_seconds;
-    return finish(out_of_time ? SolveStatus::kTimeLimit : SolveStatus::kIterationLimit,
-                  message.str());
+    if (run.PastDeadline() || run.stop() == SolveRun::Stop::kTimeLimit)
+      return run.Finish(result, SolveStatus::kTimeLimit,
+                        run.TimeLimitCause() + "; " + message.str());
+    if (progress.iterations() >= options_.max_iterations)
+      return run.Finish(result, SolveStatus::kIterationLimit,
+                        run.IterationLimitCause() + "; " + message.str());
+    return run.Finish(result, SolveStatus::kIterationLimit, message.str());
   }
-  return finish(SolveStatus::kInfeasible, message.str());
+  return run.Finish(result, SolveStatus::kInfeasible, message.str());
 }
 
 }  // namespace wbp

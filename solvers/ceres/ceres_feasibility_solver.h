@@ -54,7 +54,10 @@ class CeresFeasibilitySolver : public Solver {
   std::string name() const override { return "ceres"; }
   const CeresFeasibilityOptions& options() const { return options_; }
   CeresFeasibilityOptions& mutable_options() { return options_; }
-  SolveResult Solve(Problem& problem, const Eigen::VectorXd& x0 = Eigen::VectorXd()) override;
+
+ protected:
+  SolveResult DoSolve(Problem& problem, const WarmStart& start,
+                      const SolveLimits& limits) override;
 
  private:
   CeresFeasibilityOptions options_;

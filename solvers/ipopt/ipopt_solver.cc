@@ -1,15 +1,9 @@
 #include "solvers/ipopt/ipopt_solver.h"
 
-#include <dlfcn.h>
-
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <exception>
 #include <limits>
 #include <map>
@@ -18,7 +12,10 @@
 #include <utility>
 
 #include "core/nlp/violation_report.h"
+#include "solvers/ipopt/mumps_guard.h"
 #include "solvers/solve_preparation.h"
+#include "solvers/solve_run.h"
+#include "solvers/unit_quaternion_rows.h"
 
 namespace wbp {
 namespace {
@@ -26,22 +23,19 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
-/// What made the adapter stop IPOPT from its intermediate callback.
-enum class StopReason { kNone, kUserCallback, kTimeLimit };
-
 /// IPOPT's view of a wbp Problem, with one equality row |q|^2 = 1 appended per unit quaternion.
 /// Holds every evaluation buffer, so the evaluation callbacks do not allocate.
 class ProblemTnlp : public Ipopt::TNLP {
  public:
-  ProblemTnlp(Problem& problem, const Eigen::VectorXd& x0, const IpoptOptions& options,
-              bool exact_hessian)
+  ProblemTnlp(Problem& problem, const WarmStart& start, const IpoptOptions& options,
+              bool exact_hessian, SolveRun& run)
       : problem_(problem),
         options_(options),
         exact_hessian_(exact_hessian),
-        x0_(x0),
-        quaternions_(problem.unit_quaternion_offsets()),
+        start_(start),
+        quaternions_(problem),
         num_problem_rows_(problem.num_constraints()),
-        start_(std::chrono::steady_clock::now()) {
+        run_(run) {
     g_.resize(num_problem_rows_);
     gradient_.resize(problem.num_variables());
     jacobian_values_.resize(static_cast<int>(problem.jacobian_rows().size()));
@@ -55,9 +49,9 @@ class ProblemTnlp : public Ipopt::TNLP {
         index_of[{hessian_rows_[k], hessian_cols_[k]}] = k;
       // d2(|q|^2)/dq2 = 2 I: one diagonal entry per quaternion coordinate, merged with the
       // problem's own entry where it has one (IPOPT gets unique triplets).
-      for (int offset : quaternions_) {
+      for (int q = 0; q < quaternions_.num_rows(); ++q) {
         for (int i = 0; i < 4; ++i) {
-          const int v = offset + i;
+          const int v = quaternions_.jacobian_column(q, i);
           auto it = index_of.find({v, v});
           if (it == index_of.end()) {
             it = index_of.emplace(std::make_pair(v, v), static_cast<int>(hessian_rows_.size()))
@@ -74,8 +68,9 @@ class ProblemTnlp : public Ipopt::TNLP {
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
     n = problem_.num_variables();
-    m = num_problem_rows_ + static_cast<int>(quaternions_.size());
-    nnz_jac_g = static_cast<Index>(problem_.jacobian_rows().size() + 4 * quaternions_.size());
+    m = num_problem_rows_ + quaternions_.num_rows();
+    nnz_jac_g = static_cast<Index>(problem_.jacobian_rows().size()) +
+                quaternions_.num_jacobian_entries();
     nnz_h_lag = exact_hessian_ ? static_cast<Index>(hessian_rows_.size()) : 0;
     index_style = C_STYLE;
     return true;
@@ -94,14 +89,30 @@ class ProblemTnlp : public Ipopt::TNLP {
       g_l[r] = finite(problem_.g_lower()[r]);
       g_u[r] = finite(problem_.g_upper()[r]);
     }
-    for (Index r = num_problem_rows_; r < m; ++r) g_l[r] = g_u[r] = 1.0;
+    for (Index r = num_problem_rows_; r < m; ++r) g_l[r] = g_u[r] = 0.0;  // |q|^2 - 1 = 0
     return true;
   }
 
   bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U,
                           Index m, bool init_lambda, Number* lambda) override {
-    if (init_z || init_lambda) return false;
-    if (init_x) Eigen::Map<Eigen::VectorXd>(x, n) = x0_;
+    // A dual start is asked for only with warm_start_init_point, which Solve sets only when
+    // the warm start has multipliers; missing ones start at 0.
+    if ((init_z || init_lambda) && !start_.has_multipliers()) return false;
+    if (init_x) Eigen::Map<Eigen::VectorXd>(x, n) = start_.x;
+    if (init_z) {
+      Eigen::Map<Eigen::VectorXd> lower(z_L, n), upper(z_U, n);
+      lower.setZero();
+      upper.setZero();
+      if (start_.lower_bound_multipliers.size() == n) lower = start_.lower_bound_multipliers;
+      if (start_.upper_bound_multipliers.size() == n) upper = start_.upper_bound_multipliers;
+    }
+    if (init_lambda) {
+      Eigen::Map<Eigen::VectorXd> all(lambda, m);
+      all.setZero();
+      all.head(num_problem_rows_) = start_.constraint_multipliers;
+      if (start_.quaternion_multipliers.size() == quaternions_.num_rows())
+        all.tail(quaternions_.num_rows()) = start_.quaternion_multipliers;
+    }
     return true;
   }
 
@@ -131,8 +142,7 @@ class ProblemTnlp : public Ipopt::TNLP {
       Eigen::Map<const Eigen::VectorXd> xv(x, n);
       problem_.EvaluateConstraints(xv, g_);
       Eigen::Map<Eigen::VectorXd>(g, num_problem_rows_) = g_;
-      for (size_t k = 0; k < quaternions_.size(); ++k)
-        g[num_problem_rows_ + k] = xv.segment<4>(quaternions_[k]).squaredNorm();
+      quaternions_.Residuals(x, g + num_problem_rows_);
       if (!g_.allFinite()) {
         for (int r = 0; r < num_problem_rows_; ++r)
           if (!std::isfinite(g_[r])) {
@@ -152,10 +162,10 @@ class ProblemTnlp : public Ipopt::TNLP {
         jCol[k] = problem_.jacobian_cols()[k];
       }
       int k = problem_nnz;
-      for (size_t q = 0; q < quaternions_.size(); ++q)
+      for (int q = 0; q < quaternions_.num_rows(); ++q)
         for (int i = 0; i < 4; ++i, ++k) {
-          iRow[k] = num_problem_rows_ + static_cast<int>(q);
-          jCol[k] = quaternions_[q] + i;
+          iRow[k] = num_problem_rows_ + q;
+          jCol[k] = quaternions_.jacobian_column(q, i);
         }
       return true;
     }
@@ -163,9 +173,7 @@ class ProblemTnlp : public Ipopt::TNLP {
       Eigen::Map<const Eigen::VectorXd> xv(x, n);
       problem_.EvaluateJacobian(xv, jacobian_values_);
       Eigen::Map<Eigen::VectorXd>(values, problem_nnz) = jacobian_values_;
-      int k = problem_nnz;
-      for (int offset : quaternions_)
-        for (int i = 0; i < 4; ++i) values[k++] = 2.0 * x[offset + i];
+      quaternions_.JacobianValues(x, values + problem_nnz);
       if (!jacobian_values_.allFinite()) {
         for (int e = 0; e < problem_nnz; ++e)
           if (!std::isfinite(jacobian_values_[e])) {
@@ -196,7 +204,8 @@ class ProblemTnlp : public Ipopt::TNLP {
       Eigen::Map<Eigen::VectorXd> out(values, nele_hess);
       out.setZero();
       out.head(problem_hessian_values_.size()) = problem_hessian_values_;
-      for (size_t q = 0; q < quaternions_.size(); ++q)
+      // The Hessian of mu_q (|q|^2 - 1) is 2 mu_q I.
+      for (int q = 0; q < quaternions_.num_rows(); ++q)
         for (int i = 0; i < 4; ++i)
           out[quaternion_hessian_index_[4 * q + i]] += 2.0 * lambda[num_problem_rows_ + q];
       if (!problem_hessian_values_.allFinite()) NoteNonFinite("the Lagrangian Hessian");
@@ -208,6 +217,11 @@ class ProblemTnlp : public Ipopt::TNLP {
                          Number obj_value, const Ipopt::IpoptData* ip_data,
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override {
     if (x != nullptr) x_final_ = Eigen::Map<const Eigen::VectorXd>(x, n);
+    if (z_L != nullptr && z_U != nullptr && lambda != nullptr) {
+      z_lower_final_ = Eigen::Map<const Eigen::VectorXd>(z_L, n);
+      z_upper_final_ = Eigen::Map<const Eigen::VectorXd>(z_U, n);
+      lambda_final_ = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+    }
   }
 
   bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number obj_value, Number inf_pr,
@@ -215,36 +229,19 @@ class ProblemTnlp : public Ipopt::TNLP {
                              Number alpha_du, Number alpha_pr, Index ls_trials,
                              const Ipopt::IpoptData* ip_data,
                              Ipopt::IpoptCalculatedQuantities* ip_cq) override {
-    const double elapsed = ElapsedSeconds();
-    if (elapsed > options_.max_seconds) {
-      stop_reason_ = StopReason::kTimeLimit;
-      return false;
-    }
-    if (options_.callback) {
-      IterationInfo info;
-      info.iteration = iter;
-      info.cost = obj_value;
-      info.max_violation = inf_pr;
-      info.elapsed_seconds = elapsed;
-      bool keep_going = false;
-      try {
-        keep_going = options_.callback(info);
-      } catch (const std::exception& e) {
-        error_ = std::string("the iteration callback threw: ") + e.what();
-      }
-      if (!keep_going) {
-        stop_reason_ = StopReason::kUserCallback;
-        return false;
-      }
-    }
-    return true;
+    IterationInfo info;
+    info.iteration = iter;
+    info.cost = obj_value;
+    info.max_violation = inf_pr;
+    return run_.OnIteration(info);
   }
 
-  double ElapsedSeconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
   const Eigen::VectorXd& x_final() const { return x_final_; }
-  StopReason stop_reason() const { return stop_reason_; }
+  /// IPOPT's final multipliers (empty if it returned none): z_L, z_U and lambda over every
+  /// IPOPT row (the problem's, then the |q|^2 = 1 rows).
+  const Eigen::VectorXd& z_lower_final() const { return z_lower_final_; }
+  const Eigen::VectorXd& z_upper_final() const { return z_upper_final_; }
+  const Eigen::VectorXd& lambda_final() const { return lambda_final_; }
   const std::string& non_finite() const { return non_finite_; }
   /// The point of the first non-finite evaluation (empty if none).
   const Eigen::VectorXd& non_finite_x() const { return non_finite_x_; }
@@ -275,15 +272,14 @@ class ProblemTnlp : public Ipopt::TNLP {
   Problem& problem_;
   const IpoptOptions& options_;
   const bool exact_hessian_;
-  const Eigen::VectorXd x0_;
-  const std::vector<int> quaternions_;
+  const WarmStart& start_;
+  const UnitQuaternionRows quaternions_;
   const int num_problem_rows_;
-  const std::chrono::steady_clock::time_point start_;
+  SolveRun& run_;
   Eigen::VectorXd g_, gradient_, jacobian_values_, problem_hessian_values_, problem_lambda_;
   std::vector<int> hessian_rows_, hessian_cols_;
   std::vector<int> quaternion_hessian_index_;
-  Eigen::VectorXd x_final_;
-  StopReason stop_reason_ = StopReason::kNone;
+  Eigen::VectorXd x_final_, z_lower_final_, z_upper_final_, lambda_final_;
   std::string non_finite_;
   Eigen::VectorXd non_finite_x_;
   const Number* current_x_ = nullptr;
@@ -335,14 +331,6 @@ const char* IpoptStatusName(Ipopt::ApplicationReturnStatus status) {
   return "unknown IPOPT status";
 }
 
-// The worst violation including the |q|^2 = 1 rows the adapter adds.
-double ViolationWithQuaternions(Problem& problem, const Eigen::VectorXd& x) {
-  double violation = problem.MaxViolation(x);
-  for (int offset : problem.unit_quaternion_offsets())
-    violation = std::max(violation, std::abs(x.segment<4>(offset).squaredNorm() - 1.0));
-  return violation;
-}
-
 }  // namespace
 
 bool IpoptOptions::Validate(std::string* error) const {
@@ -362,6 +350,12 @@ bool IpoptOptions::Validate(std::string* error) const {
   if (limited_memory_history <= 0) return fail("limited_memory_history must be positive");
   if (!(infinite_bound > 0.0) || !std::isfinite(infinite_bound))
     return fail("infinite_bound must be positive and finite");
+  if (!(warm_start_bound_push > 0.0 && warm_start_bound_push < 0.5))
+    return fail("warm_start_bound_push must be in (0, 0.5)");
+  if (!(warm_start_mult_bound_push > 0.0) || !std::isfinite(warm_start_mult_bound_push))
+    return fail("warm_start_mult_bound_push must be positive and finite");
+  if (!(warm_start_mu_init > 0.0) || !std::isfinite(warm_start_mu_init))
+    return fail("warm_start_mu_init must be positive and finite");
   return true;
 }
 
@@ -369,32 +363,36 @@ IpoptSolver::IpoptSolver() : IpoptSolver(IpoptOptions()) {}
 
 IpoptSolver::IpoptSolver(IpoptOptions options) : options_(std::move(options)) {}
 
-SolveResult IpoptSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
-  const auto start = std::chrono::steady_clock::now();
+SolveResult IpoptSolver::DoSolve(Problem& problem, const WarmStart& warm_start,
+                                 const SolveLimits& limits) {
+  SolveRun run(name(), options_, limits);
   SolveResult result;
-  result.solver = name();
-  auto finish = [&](SolveStatus status, std::string message) {
-    result.status = status;
-    result.message = "ipopt: " + std::move(message);
-    result.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return result;
-  };
-
   std::string error;
-  if (!options_.Validate(&error)) return finish(SolveStatus::kInvalidProblem, error);
-  Eigen::VectorXd start_x;
-  if (!PrepareProblemForSolve(problem, x0, &start_x, &error))
-    return finish(SolveStatus::kInvalidProblem, error);
+  if (!options_.Validate(&error)) return run.Finish(result, SolveStatus::kInvalidProblem, error);
+  WarmStart start = warm_start;
+  if (!PrepareProblemForSolve(problem, warm_start.x, &start.x, &error))
+    return run.Finish(result, SolveStatus::kInvalidProblem, error);
+  const int n = problem.num_variables(), m = problem.num_constraints();
 
   bool exact_hessian = problem.has_exact_hessian();
   if (options_.hessian == "exact" && !exact_hessian)
-    return finish(SolveStatus::kInvalidProblem,
-                  "hessian = \"exact\" but some constraint or cost term provides no Hessian "
-                  "(use \"limited-memory\" or \"auto\")");
+    return run.Finish(result, SolveStatus::kInvalidProblem,
+                      "hessian = \"exact\" but some constraint or cost term provides no Hessian "
+                      "(use \"limited-memory\" or \"auto\")");
   if (options_.hessian == "limited-memory") exact_hessian = false;
 
-  Ipopt::SmartPtr<ProblemTnlp> tnlp = new ProblemTnlp(problem, start_x, options_, exact_hessian);
+  // MUMPS is serialised by wbp's dmumps_c override when that is the one IPOPT calls, else by
+  // holding this lock for the whole solve (see mumps_guard.h).
+  std::unique_lock<std::mutex> whole_solve_lock = LockIpoptSolveIfNeeded();
+  const double seconds_left = run.SecondsLeft();
+  if (seconds_left <= 0.0) {
+    run.NoteTimeLimit(0);
+    result.x = start.x;
+    SolveRun::EvaluateFinalPoint(problem, &result, &error);
+    return run.Finish(result, SolveStatus::kTimeLimit, run.StopMessage());
+  }
+
+  Ipopt::SmartPtr<ProblemTnlp> tnlp = new ProblemTnlp(problem, start, options_, exact_hessian, run);
   // A console journal only when output is wanted (print_level 0 prints nothing anyway).
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app =
       new Ipopt::IpoptApplication(options_.print_level > 0);
@@ -404,7 +402,9 @@ SolveResult IpoptSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
   options_ok &= opts->SetIntegerValue("print_level", options_.print_level);
   options_ok &= opts->SetStringValue("sb", "yes");
   options_ok &= opts->SetIntegerValue("max_iter", options_.max_iterations);
-  options_ok &= opts->SetNumericValue("max_cpu_time", options_.max_seconds);
+  // IPOPT's own CPU-time limit is a backstop; the wall-clock deadline is checked every
+  // iteration (intermediate_callback).
+  options_ok &= opts->SetNumericValue("max_cpu_time", seconds_left);
   options_ok &= opts->SetNumericValue("tol", options_.optimality_tolerance);
   options_ok &= opts->SetNumericValue("constr_viol_tol", options_.feasibility_tolerance);
   options_ok &=
@@ -417,17 +417,32 @@ SolveResult IpoptSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
       opts->SetIntegerValue("limited_memory_max_history", options_.limited_memory_history);
   options_ok &= opts->SetNumericValue("nlp_lower_bound_inf", -options_.infinite_bound);
   options_ok &= opts->SetNumericValue("nlp_upper_bound_inf", options_.infinite_bound);
-  if (!options_ok) return finish(SolveStatus::kInvalidProblem, "IPOPT rejected an option");
-
-  Ipopt::ApplicationReturnStatus status;
-  {
-    // "": do not read an ipopt.opt from the working directory; only our options apply.
-    status = app->Initialize("");
-    if (status != Ipopt::Solve_Succeeded)
-      return finish(SolveStatus::kInvalidProblem,
-                    std::string("IpoptApplication::Initialize failed: ") + IpoptStatusName(status));
-    status = app->OptimizeTNLP(Ipopt::GetRawPtr(tnlp));
+  const bool dual_warm_start = start.has_multipliers();
+  if (dual_warm_start) {
+    // Start from the given primal-dual point, pushed only slightly into the interior, with a
+    // barrier parameter that matches a nearly converged point.
+    options_ok &= opts->SetStringValue("warm_start_init_point", "yes");
+    options_ok &= opts->SetNumericValue("warm_start_bound_push", options_.warm_start_bound_push);
+    options_ok &= opts->SetNumericValue("warm_start_bound_frac", options_.warm_start_bound_push);
+    options_ok &=
+        opts->SetNumericValue("warm_start_slack_bound_push", options_.warm_start_bound_push);
+    options_ok &=
+        opts->SetNumericValue("warm_start_slack_bound_frac", options_.warm_start_bound_push);
+    options_ok &=
+        opts->SetNumericValue("warm_start_mult_bound_push", options_.warm_start_mult_bound_push);
+    options_ok &= opts->SetNumericValue("mu_init", options_.warm_start_mu_init);
   }
+  if (!options_ok)
+    return run.Finish(result, SolveStatus::kInvalidProblem, "IPOPT rejected an option");
+
+  // "": do not read an ipopt.opt from the working directory; only our options apply.
+  Ipopt::ApplicationReturnStatus status = app->Initialize("");
+  if (status != Ipopt::Solve_Succeeded)
+    return run.Finish(result, SolveStatus::kInvalidProblem,
+                      std::string("IpoptApplication::Initialize failed: ") +
+                          IpoptStatusName(status));
+  status = app->OptimizeTNLP(Ipopt::GetRawPtr(tnlp));
+  if (whole_solve_lock.owns_lock()) whole_solve_lock.unlock();
 
   if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats)) {
     result.iterations = stats->IterationCount();
@@ -435,30 +450,35 @@ SolveResult IpoptSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
     stats->NumberOfEvaluations(obj, con, grad, jac, hess);
     result.function_evaluations = obj;
   }
-  result.x = tnlp->x_final().size() == problem.num_variables() ? tnlp->x_final() : start_x;
-  try {
-    result.cost = problem.EvaluateCost(result.x, nullptr);
-    result.max_violation = ViolationWithQuaternions(problem, result.x);
-  } catch (const std::exception& e) {
-    return finish(SolveStatus::kNumericalError,
-                  std::string("evaluating the final point threw: ") + e.what());
+  result.x = tnlp->x_final().size() == n ? tnlp->x_final() : start.x;
+  const int num_quaternions = static_cast<int>(problem.unit_quaternion_offsets().size());
+  if (tnlp->x_final().size() == n && tnlp->lambda_final().size() == m + num_quaternions) {
+    result.multiplier_source = MultiplierSource::kSolver;
+    result.constraint_multipliers = tnlp->lambda_final().head(m);
+    result.quaternion_multipliers = tnlp->lambda_final().tail(num_quaternions);
+    result.lower_bound_multipliers = tnlp->z_lower_final();
+    result.upper_bound_multipliers = tnlp->z_upper_final();
   }
+  const bool evaluated = SolveRun::EvaluateFinalPoint(problem, &result, &error);
 
   const double tolerance = options_.feasibility_tolerance;
-  const bool feasible = result.max_violation <= tolerance;
+  const bool feasible = evaluated && result.max_violation <= tolerance;
   std::ostringstream message;
+  if (run.stop() != SolveRun::Stop::kNone) message << run.StopMessage() << " (";
   message << IpoptStatusName(status) << " after " << result.iterations << " iterations";
+  if (run.stop() != SolveRun::Stop::kNone) message << ")";
+  if (dual_warm_start) message << " from a primal-dual warm start";
   if (!tnlp->error().empty()) message << "; " << tnlp->error();
-  if (!tnlp->non_finite().empty() && (status == Ipopt::Invalid_Number_Detected || !feasible)) {
-    std::string where = tnlp->non_finite();
+  if (!evaluated) message << "; " << error;
+  if (!tnlp->non_finite().empty() && (status == Ipopt::Invalid_Number_Detected || !feasible))
+    message << "; " << DescribeNonFiniteAt(problem, tnlp->non_finite_x(), tnlp->non_finite());
+  if (evaluated && !feasible) {
     try {
-      const std::string described = problem.DescribeNonFinite(tnlp->non_finite_x());
-      if (!described.empty()) where = described;
-    } catch (const std::exception&) {
+      message << "; " << MakeViolationReport(problem, result.x, tolerance).Summary();
+    } catch (const std::exception& e) {
+      message << "; " << e.what();
     }
-    message << "; non-finite value in " << where;
   }
-  if (!feasible) message << "; " << MakeViolationReport(problem, result.x, tolerance).Summary();
 
   SolveStatus mapped = SolveStatus::kNumericalError;
   switch (status) {
@@ -472,13 +492,14 @@ SolveResult IpoptSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
       break;
     case Ipopt::Maximum_Iterations_Exceeded:
       mapped = SolveStatus::kIterationLimit;
+      message << "; " << run.IterationLimitCause();
       break;
     case Ipopt::Maximum_CpuTime_Exceeded:
       mapped = SolveStatus::kTimeLimit;
+      message << "; " << run.TimeLimitCause();
       break;
     case Ipopt::User_Requested_Stop:
-      mapped = tnlp->stop_reason() == StopReason::kTimeLimit ? SolveStatus::kTimeLimit
-                                                             : SolveStatus::kCancelled;
+      mapped = run.stop() == SolveRun::Stop::kNone ? SolveStatus::kCancelled : run.StopStatus();
       break;
     case Ipopt::Restoration_Failed:
       mapped = feasible ? SolveStatus::kNumericalError : SolveStatus::kInfeasible;
@@ -496,38 +517,9 @@ SolveResult IpoptSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
   // infeasibility. (Other NaN-related ends map to kNumericalError above.)
   if (!tnlp->non_finite().empty() && status == Ipopt::Restoration_Failed)
     mapped = SolveStatus::kNumericalError;
-  return finish(mapped, message.str());
+  if (!evaluated && (mapped == SolveStatus::kSolved || mapped == SolveStatus::kInfeasible))
+    mapped = SolveStatus::kNumericalError;
+  return run.Finish(result, mapped, message.str());
 }
 
 }  // namespace wbp
-
-// IPOPT 3.11 calls sequential MUMPS without a lock, and MUMPS is not re-entrant (its fake MPI
-// layer and Fortran module state are process-wide): two IPOPT solves in two threads crash in
-// dmumps_c. IPOPT 3.14 puts a mutex around those calls; for 3.11 we do the same by
-// interposing dmumps_c, the only MUMPS symbol libipopt imports: this definition precedes
-// libdmumps_seq in the dynamic lookup order (libwbp_solvers is loaded before IPOPT's own
-// dependencies), takes the lock and forwards to the real one. Everything else in a solve
-// (evaluations, line search) still runs in parallel. See docs/solvers.md.
-namespace {
-std::mutex& MumpsMutex() {
-  static std::mutex mutex;
-  return mutex;
-}
-}  // namespace
-
-extern "C" void dmumps_c(void* id) {
-  using MumpsFunction = void (*)(void*);
-  static const MumpsFunction real = [] {
-    void* symbol = dlsym(RTLD_NEXT, "dmumps_c");
-    if (symbol == nullptr) {
-      std::fprintf(stderr, "wbp: cannot find MUMPS' dmumps_c behind wbp's wrapper: %s\n",
-                   dlerror());
-      std::abort();
-    }
-    MumpsFunction function;
-    std::memcpy(&function, &symbol, sizeof(function));
-    return function;
-  }();
-  std::lock_guard<std::mutex> lock(MumpsMutex());
-  real(id);
-}

@@ -24,15 +24,27 @@ struct IpoptOptions : CommonSolverOptions {
   int limited_memory_history = 6;
   /// Bounds with |value| >= this are infinite for IPOPT (its nlp_lower/upper_bound_inf).
   double infinite_bound = 1e19;
+  /// Used only for a primal-dual warm start (WarmStart with multipliers), which turns on
+  /// IPOPT's warm_start_init_point: how far x and the slacks are pushed inside their bounds
+  /// (IPOPT's warm_start_bound_push, _bound_frac, _slack_bound_push and _slack_bound_frac),
+  /// the least value of a bound multiplier (warm_start_mult_bound_push), and the initial
+  /// barrier parameter (mu_init). IPOPT's own defaults (1e-3, 1e-3, 0.1) suit a start far from
+  /// the answer; these suit a start near it (a re-solve after a small change).
+  double warm_start_bound_push = 1e-6;
+  double warm_start_mult_bound_push = 1e-6;
+  double warm_start_mu_init = 1e-6;
 
   /// Fills `error` and returns false if an option (common or IPOPT's) is out of range.
   bool Validate(std::string* error) const;
 };
 
 /// Solves a Problem with IPOPT. One IpoptApplication is created per Solve, so one IpoptSolver
-/// may be reused, and two instances may solve in two threads at once (the MUMPS factorisation
-/// is serialised by a process-wide mutex, see docs/solvers.md). Unit quaternions of the
-/// problem get an extra equality row |q|^2 = 1 (with its exact Hessian).
+/// may be reused, and two instances may solve in two threads at once (the MUMPS calls, or the
+/// whole solve where that cannot be guaranteed, are serialised by a process-wide mutex: see
+/// solvers/ipopt/mumps_guard.h and docs/solvers.md). Unit quaternions of the problem get an
+/// extra equality row |q|^2 - 1 = 0 (UnitQuaternionRows, with its exact Hessian).
+/// Multipliers: IPOPT's final lambda, z_L and z_U (MultiplierSource::kSolver). Warm start:
+/// x always; with multipliers, IPOPT's warm_start_init_point from the given lambda, z_L, z_U.
 class IpoptSolver : public Solver {
  public:
   /// With default options.
@@ -41,7 +53,10 @@ class IpoptSolver : public Solver {
   std::string name() const override { return "ipopt"; }
   const IpoptOptions& options() const { return options_; }
   IpoptOptions& mutable_options() { return options_; }
-  SolveResult Solve(Problem& problem, const Eigen::VectorXd& x0 = Eigen::VectorXd()) override;
+
+ protected:
+  SolveResult DoSolve(Problem& problem, const WarmStart& start,
+                      const SolveLimits& limits) override;
 
  private:
   IpoptOptions options_;

@@ -12,22 +12,26 @@
 #include <vector>
 
 #include "core/nlp/violation_report.h"
+#include "solvers/multipliers.h"
 #include "solvers/solve_preparation.h"
+#include "solvers/solve_run.h"
+#include "solvers/unit_quaternion_rows.h"
 
 namespace wbp {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 /// Why the solve was stopped from inside a callback.
-enum class StopReason { kNone, kNumericalError, kCancelled, kCallbackError, kIterationLimit };
+enum class StopReason { kNone, kNumericalError, kCallback, kIterationLimit };
 
 /// Everything one Solve needs; lives on the stack of Solve (one per solve, per thread).
 struct SlsqpContext {
-  SlsqpContext(Problem& p, const SlsqpOptions& o) : problem(p), options(o) {}
+  SlsqpContext(Problem& p, const SlsqpOptions& o, SolveRun& r)
+      : problem(p), options(o), run(r), quaternions(p) {}
 
   Problem& problem;
   const SlsqpOptions& options;
+  SolveRun& run;
+  const UnitQuaternionRows quaternions;
   int n = 0;
   // Row maps: equality k is g[equality_rows[k]] - equality_values[k]; inequality k is
   // inequality_signs[k] * (g[inequality_rows[k]] - inequality_bounds[k]) <= 0.
@@ -36,27 +40,23 @@ struct SlsqpContext {
   std::vector<int> inequality_rows;
   std::vector<double> inequality_signs;
   std::vector<double> inequality_bounds;
-  std::vector<int> quaternion_offsets;
   // Per Jacobian triplet: its equality index (or -1) and up to two inequality indices.
   std::vector<int> triplet_equality;
   std::vector<int> triplet_inequality_lower;
   std::vector<int> triplet_inequality_upper;
 
   // Evaluation caches: NLopt calls the objective and both constraint functions at the same x.
-  Eigen::VectorXd g, jacobian, gradient;
+  Eigen::VectorXd g, jacobian, gradient, quaternion_jacobian;
   Eigen::VectorXd g_x, jacobian_x;
   bool g_valid = false, jacobian_valid = false;
 
   // Progress and stop state.
-  Clock::time_point start;
   int evaluations = 0;        // Objective evaluations (NLopt's count).
   int iterations = 0;         // Gradient evaluations at a new point: SLSQP's major iterations.
   Eigen::VectorXd iterate_x;  // Where the last gradient was evaluated.
   bool has_iterate = false;
   StopReason stop = StopReason::kNone;
   std::string stop_message;
-
-  double Elapsed() const { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
   static bool Same(const Eigen::VectorXd& cached, const double* x, int n) {
     for (int i = 0; i < n; ++i)
@@ -82,15 +82,9 @@ struct SlsqpContext {
   /// Records a non-finite evaluation at x and stops NLopt.
   [[noreturn]] void FailNonFinite(const double* x, const char* what) {
     stop = StopReason::kNumericalError;
-    std::string detail;
-    try {
-      detail = problem.DescribeNonFinite(Eigen::Map<const Eigen::VectorXd>(x, n));
-    } catch (const std::exception& error) {
-      detail = error.what();
-    }
-    if (detail.empty()) detail = std::string("a non-finite ") + what;
-    stop_message = "evaluation returned a non-finite value at evaluation " +
-                   std::to_string(evaluations) + ": " + detail;
+    stop_message = DescribeNonFiniteAt(problem, Eigen::Map<const Eigen::VectorXd>(x, n),
+                                       std::string("a ") + what) +
+                   " (at evaluation " + std::to_string(evaluations + 1) + ")";
     throw nlopt::forced_stop();
   }
 
@@ -104,15 +98,13 @@ struct SlsqpContext {
 /// Worst violation of the problem at x, including |q|^2 = 1 of the unit quaternions.
 double Violation(SlsqpContext& context, const Eigen::Ref<const Eigen::VectorXd>& x,
                  std::string* quaternion_note) {
-  double violation = context.problem.MaxViolation(x);
-  for (int offset : context.quaternion_offsets) {
-    const double error = std::abs(x.segment<4>(offset).squaredNorm() - 1.0);
-    if (error > violation && quaternion_note)
-      *quaternion_note =
-          context.problem.variable_name(offset) + " |q|^2 = 1 violated by " + std::to_string(error);
-    violation = std::max(violation, error);
-  }
-  return violation;
+  const double violation = context.problem.MaxViolation(x);
+  int worst = -1;
+  const double quaternion_violation = context.quaternions.MaxViolation(x, &worst);
+  if (quaternion_violation > violation && quaternion_note && worst >= 0)
+    *quaternion_note = context.quaternions.RowName(context.problem, worst) + " violated by " +
+                       std::to_string(quaternion_violation);
+  return std::max(violation, quaternion_violation);
 }
 
 /// Feasibility polish: up to `max_steps` minimum-norm Gauss-Newton steps x += d, A d = -r, on
@@ -128,7 +120,7 @@ bool PolishFeasibility(SlsqpContext& context, const std::vector<double>& x_lower
   const std::vector<int>& cols = context.problem.jacobian_cols();
   const int num_equalities = static_cast<int>(context.equality_rows.size());
   const int num_inequalities = static_cast<int>(context.inequality_rows.size());
-  const int num_quaternions = static_cast<int>(context.quaternion_offsets.size());
+  const int num_quaternions = context.quaternions.num_rows();
   std::vector<int> row_of_equality(num_equalities), row_of_inequality(num_inequalities);
   for (int step = 0; step < max_steps; ++step) {
     context.Update(y.data(), true);
@@ -158,11 +150,12 @@ bool PolishFeasibility(SlsqpContext& context, const std::vector<double>& x_lower
       if (const int k = context.triplet_inequality_upper[t]; k >= 0 && row_of_inequality[k] >= 0)
         A(row_of_inequality[k], cols[t]) += value;
     }
-    for (int q = 0; q < num_quaternions; ++q) {
-      const int offset = context.quaternion_offsets[q];
-      r[rows + q] = y.segment<4>(offset).squaredNorm() - 1.0;
-      A.block<1, 4>(rows + q, offset) = 2.0 * y.segment<4>(offset).transpose();
-    }
+    context.quaternions.Residuals(y.data(), r.data() + rows);
+    Eigen::VectorXd quaternion_jacobian(context.quaternions.num_jacobian_entries());
+    context.quaternions.JacobianValues(y.data(), quaternion_jacobian.data());
+    for (int q = 0; q < num_quaternions; ++q)
+      for (int i = 0; i < 4; ++i)
+        A(rows + q, context.quaternions.jacobian_column(q, i)) = quaternion_jacobian[4 * q + i];
     // Minimum-norm step within the bounds: a variable the step would push past a bound moves
     // onto that bound and leaves the least-squares problem; the others are solved again.
     Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
@@ -221,26 +214,13 @@ double Objective(unsigned n, const double* x, double* grad, void* data) {
   ++context->iterations;
   context->iterate_x = xv;
   context->has_iterate = true;
-  if (options.callback) {
-    IterationInfo info;
-    info.iteration = context->iterations;
-    info.cost = cost;
-    info.max_violation = Violation(*context, xv, nullptr);
-    info.elapsed_seconds = context->Elapsed();
-    bool keep_going = true;
-    try {
-      keep_going = options.callback(info);
-    } catch (const std::exception& error) {
-      context->stop = StopReason::kCallbackError;
-      context->stop_message = std::string("the iteration callback threw: ") + error.what();
-      throw nlopt::forced_stop();
-    }
-    if (!keep_going) {
-      context->stop = StopReason::kCancelled;
-      context->stop_message =
-          "the iteration callback asked to stop at iteration " + std::to_string(info.iteration);
-      throw nlopt::forced_stop();
-    }
+  IterationInfo info;
+  info.iteration = context->iterations;
+  info.cost = cost;
+  info.max_violation = options.callback ? Violation(*context, xv, nullptr) : 0.0;
+  if (!context->run.OnIteration(info)) {
+    context->stop = StopReason::kCallback;
+    throw nlopt::forced_stop();
   }
   return cost;
 }
@@ -252,12 +232,7 @@ void EqualityConstraints(unsigned m, double* result, unsigned n, const double* x
   const int num_rows = static_cast<int>(context->equality_rows.size());
   for (int k = 0; k < num_rows; ++k)
     result[k] = context->g[context->equality_rows[k]] - context->equality_values[k];
-  for (size_t q = 0; q < context->quaternion_offsets.size(); ++q) {
-    const double* quaternion = x + context->quaternion_offsets[q];
-    double norm2 = 0.0;
-    for (int i = 0; i < 4; ++i) norm2 += quaternion[i] * quaternion[i];
-    result[num_rows + q] = norm2 - 1.0;
-  }
+  context->quaternions.Residuals(x, result + num_rows);
   SlsqpContext::CheckFinite(context, result, m, x, "equality constraint value");
   if (!grad) return;
   std::fill(grad, grad + static_cast<size_t>(m) * n, 0.0);
@@ -266,10 +241,11 @@ void EqualityConstraints(unsigned m, double* result, unsigned n, const double* x
     const int k = context->triplet_equality[t];
     if (k >= 0) grad[static_cast<size_t>(k) * n + cols[t]] += context->jacobian[t];
   }
-  for (size_t q = 0; q < context->quaternion_offsets.size(); ++q) {
-    const int offset = context->quaternion_offsets[q];
-    for (int i = 0; i < 4; ++i) grad[(num_rows + q) * n + offset + i] = 2.0 * x[offset + i];
-  }
+  context->quaternions.JacobianValues(x, context->quaternion_jacobian.data());
+  for (int q = 0; q < context->quaternions.num_rows(); ++q)
+    for (int i = 0; i < 4; ++i)
+      grad[static_cast<size_t>(num_rows + q) * n + context->quaternions.jacobian_column(q, i)] =
+          context->quaternion_jacobian[4 * q + i];
   SlsqpContext::CheckFinite(context, grad, static_cast<size_t>(m) * n, x, "Jacobian entry");
 }
 
@@ -344,27 +320,19 @@ bool SlsqpOptions::Validate(std::string* error) const {
 SlsqpSolver::SlsqpSolver() = default;
 SlsqpSolver::SlsqpSolver(SlsqpOptions options) : options_(std::move(options)) {}
 
-SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
-  const Clock::time_point start = Clock::now();
+SolveResult SlsqpSolver::DoSolve(Problem& problem, const WarmStart& start,
+                                 const SolveLimits& limits) {
+  SolveRun run(name(), options_, limits);
   SolveResult result;
-  result.solver = name();
-  auto finish = [&](SolveStatus status, std::string message) {
-    result.status = status;
-    result.message = std::move(message);
-    result.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    return result;
-  };
-
   std::string error;
-  if (!options_.Validate(&error)) return finish(SolveStatus::kInvalidProblem, error);
+  if (!options_.Validate(&error)) return run.Finish(result, SolveStatus::kInvalidProblem, error);
   Eigen::VectorXd start_point;
-  if (!PrepareProblemForSolve(problem, x0, &start_point, &error))
-    return finish(SolveStatus::kInvalidProblem, error);
+  if (!PrepareProblemForSolve(problem, start.x, &start_point, &error))
+    return run.Finish(result, SolveStatus::kInvalidProblem, error);
   const int n = problem.num_variables(), m = problem.num_constraints();
 
-  SlsqpContext context(problem, options_);
+  SlsqpContext context(problem, options_, run);
   context.n = n;
-  context.start = start;
   const double inf = options_.infinite_bound;
   const Eigen::VectorXd& lower = problem.g_lower();
   const Eigen::VectorXd& upper = problem.g_upper();
@@ -389,7 +357,7 @@ SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
       context.inequality_bounds.push_back(upper[r]);
     }
   }
-  context.quaternion_offsets = problem.unit_quaternion_offsets();
+  context.quaternion_jacobian = Eigen::VectorXd::Zero(context.quaternions.num_jacobian_entries());
   const std::vector<int>& rows = problem.jacobian_rows();
   for (int row : rows) {
     context.triplet_equality.push_back(row_equality[row]);
@@ -409,13 +377,13 @@ SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
     x_lower[i] = problem.x_lower()[i] <= -inf ? -HUGE_VAL : problem.x_lower()[i];
     x_upper[i] = problem.x_upper()[i] >= inf ? HUGE_VAL : problem.x_upper()[i];
     if (!std::isfinite(start_point[i]))
-      return finish(SolveStatus::kInvalidProblem,
-                    "start value of " + problem.variable_name(i) + " is not finite");
+      return run.Finish(result, SolveStatus::kInvalidProblem,
+                        "start value of " + problem.variable_name(i) + " is not finite");
     x[i] = std::min(std::max(start_point[i], x_lower[i]), x_upper[i]);
   }
 
   const int num_equalities =
-      static_cast<int>(context.equality_rows.size() + context.quaternion_offsets.size());
+      static_cast<int>(context.equality_rows.size()) + context.quaternions.num_rows();
   const int num_inequalities = static_cast<int>(context.inequality_rows.size());
   double cost = 0.0;
   nlopt::result nlopt_result = nlopt::FAILURE;
@@ -439,7 +407,15 @@ SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
     if (options_.ftol_absolute > 0.0) opt.set_ftol_abs(options_.ftol_absolute);
     if (options_.xtol_relative > 0.0) opt.set_xtol_rel(options_.xtol_relative);
     if (options_.max_evaluations > 0) opt.set_maxeval(options_.max_evaluations);
-    opt.set_maxtime(options_.max_seconds);
+    // NLopt's clock starts here; the budget is what is left of the whole call's.
+    const double seconds_left = run.SecondsLeft();
+    if (seconds_left <= 0.0) {
+      run.NoteTimeLimit(0);
+      result.x = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+      SolveRun::EvaluateFinalPoint(problem, &result, &error);
+      return run.Finish(result, SolveStatus::kTimeLimit, run.StopMessage());
+    }
+    opt.set_maxtime(seconds_left);
     try {
       nlopt_result = opt.optimize(x, cost);
     } catch (const nlopt::forced_stop&) {
@@ -456,7 +432,8 @@ SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
       nlopt_message = e.what();
     }
   } catch (const std::exception& e) {
-    return finish(SolveStatus::kInvalidProblem, std::string("NLopt set-up failed: ") + e.what());
+    return run.Finish(result, SolveStatus::kInvalidProblem,
+                      std::string("NLopt set-up failed: ") + e.what());
   }
   // NLopt 2.7's ftol/xtol tests ignore feasibility: SLSQP may stop where the cost stalls
   // while rows are still off by 1e-6..1e-4. Polish such a stop onto the constraints.
@@ -464,12 +441,12 @@ SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
                        nlopt_result == nlopt::ROUNDOFF_LIMITED;
   bool finite = true;
   for (double value : x) finite = finite && std::isfinite(value);
-  if (stalled && finite && options_.polish_steps > 0 && context.stop == StopReason::kNone &&
-      Violation(context, Eigen::Map<const Eigen::VectorXd>(x.data(), n), nullptr) >
-          options_.feasibility_tolerance) {
+  if (stalled && finite && options_.polish_steps > 0 && context.stop == StopReason::kNone) {
     try {
-      polished =
-          PolishFeasibility(context, x_lower, x_upper, options_.polish_steps, x, &polish_steps);
+      if (Violation(context, Eigen::Map<const Eigen::VectorXd>(x.data(), n), nullptr) >
+          options_.feasibility_tolerance)
+        polished =
+            PolishFeasibility(context, x_lower, x_upper, options_.polish_steps, x, &polish_steps);
     } catch (const std::exception&) {
       polished = false;  // x is untouched; the stop is reported as it is
     }
@@ -481,25 +458,39 @@ SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
   const std::string nlopt_name = NloptResultName(nlopt_result);
   if (context.stop == StopReason::kNumericalError) {
     // NLopt's x is its best point so far; report the cost there if it is finite.
-    if (result.x.allFinite()) {
-      result.cost = problem.EvaluateCost(result.x, nullptr);
-      result.max_violation = Violation(context, result.x, nullptr);
-    }
-    return finish(SolveStatus::kNumericalError, context.stop_message);
+    if (result.x.allFinite()) SolveRun::EvaluateFinalPoint(problem, &result, &error);
+    return run.Finish(result, SolveStatus::kNumericalError, context.stop_message);
   }
   if (!result.x.allFinite())
-    return finish(SolveStatus::kNumericalError,
-                  nlopt_name + ": NLopt returned a non-finite point" +
-                      (nlopt_message.empty() ? "" : " (" + nlopt_message + ")"));
-  result.cost = problem.EvaluateCost(result.x, nullptr);
+    return run.Finish(result, SolveStatus::kNumericalError,
+                      nlopt_name + ": NLopt returned a non-finite point" +
+                          (nlopt_message.empty() ? "" : " (" + nlopt_message + ")"));
+  // The final point is evaluated inside a try: Solve never throws.
+  if (!SolveRun::EvaluateFinalPoint(problem, &result, &error)) {
+    const SolveStatus status =
+        context.stop == StopReason::kCallback ? run.StopStatus() : SolveStatus::kNumericalError;
+    const std::string cause = context.stop == StopReason::kCallback ? run.StopMessage() + "; " : "";
+    return run.Finish(result, status,
+                      cause + error + "; " + DescribeNonFiniteAt(problem, result.x, "the cost"));
+  }
   std::string quaternion_note;
-  result.max_violation = Violation(context, result.x, &quaternion_note);
+  try {
+    result.max_violation = Violation(context, result.x, &quaternion_note);
+  } catch (const std::exception&) {
+  }
+  // NLopt 2.7 exposes no multipliers: estimate them from the stationarity at the final point.
+  EstimateLeastSquaresMultipliers(problem, 10.0 * options_.feasibility_tolerance, &result);
   const bool feasible = result.max_violation <= options_.feasibility_tolerance;
   auto infeasibility = [&]() {
     std::string text = "max violation " + std::to_string(result.max_violation) + " > " +
                        std::to_string(options_.feasibility_tolerance) + ": ";
     if (!quaternion_note.empty()) return text + quaternion_note;
-    return text + MakeViolationReport(problem, result.x, options_.feasibility_tolerance).Summary();
+    try {
+      return text +
+             MakeViolationReport(problem, result.x, options_.feasibility_tolerance).Summary();
+    } catch (const std::exception& e) {
+      return text + e.what();
+    }
   };
   const std::string counts =
       " after " + std::to_string(result.iterations) + " iterations (" +
@@ -511,41 +502,44 @@ SolveResult SlsqpSolver::Solve(Problem& problem, const Eigen::VectorXd& x0) {
   switch (nlopt_result) {
     case nlopt::FORCED_STOP:
       if (context.stop == StopReason::kIterationLimit)
-        return finish(SolveStatus::kIterationLimit, "max_iterations (" +
-                                                        std::to_string(options_.max_iterations) +
-                                                        " SLSQP iterations) reached" + counts +
-                                                        (feasible ? "" : "; " + infeasibility()));
-      if (context.stop == StopReason::kCancelled || context.stop == StopReason::kCallbackError)
-        return finish(SolveStatus::kCancelled, context.stop_message);
-      return finish(SolveStatus::kCancelled, nlopt_name + counts);
+        return run.Finish(result, SolveStatus::kIterationLimit,
+                          run.IterationLimitCause() + counts +
+                              (feasible ? "" : "; " + infeasibility()));
+      if (context.stop == StopReason::kCallback)
+        return run.Finish(result, run.StopStatus(), run.StopMessage());
+      return run.Finish(result, SolveStatus::kCancelled, nlopt_name + counts);
     case nlopt::MAXEVAL_REACHED:
-      return finish(SolveStatus::kIterationLimit, nlopt_name + ": max_evaluations (" +
-                                                      std::to_string(options_.max_evaluations) +
-                                                      " objective evaluations) reached" + counts +
-                                                      (feasible ? "" : "; " + infeasibility()));
+      return run.Finish(result, SolveStatus::kIterationLimit,
+                        nlopt_name + ": max_evaluations (" +
+                            std::to_string(options_.max_evaluations) +
+                            " objective evaluations) reached" + counts +
+                            (feasible ? "" : "; " + infeasibility()));
     case nlopt::MAXTIME_REACHED:
-      return finish(SolveStatus::kTimeLimit,
-                    nlopt_name + ": max_seconds (" + std::to_string(options_.max_seconds) +
-                        " s) reached" + counts + (feasible ? "" : "; " + infeasibility()));
+      return run.Finish(result, SolveStatus::kTimeLimit,
+                        run.TimeLimitCause() + " (" + nlopt_name + ")" + counts +
+                            (feasible ? "" : "; " + infeasibility()));
     case nlopt::INVALID_ARGS:
-      return finish(SolveStatus::kInvalidProblem, nlopt_name + ": " + nlopt_message);
+      return run.Finish(result, SolveStatus::kInvalidProblem, nlopt_name + ": " + nlopt_message);
     case nlopt::OUT_OF_MEMORY:
-      return finish(SolveStatus::kNumericalError, nlopt_name + ": out of memory");
+      return run.Finish(result, SolveStatus::kNumericalError, nlopt_name + ": out of memory");
     case nlopt::SUCCESS:
     case nlopt::STOPVAL_REACHED:
     case nlopt::FTOL_REACHED:
     case nlopt::XTOL_REACHED:
     case nlopt::ROUNDOFF_LIMITED:
-      if (feasible) return finish(SolveStatus::kSolved, nlopt_name + ": converged" + counts);
-      return finish(SolveStatus::kInfeasible, nlopt_name + ": converged to an infeasible point" +
-                                                  counts + "; " + infeasibility());
+      if (feasible)
+        return run.Finish(result, SolveStatus::kSolved, nlopt_name + ": converged" + counts);
+      return run.Finish(result, SolveStatus::kInfeasible,
+                        nlopt_name + ": converged to an infeasible point" + counts + "; " +
+                            infeasibility());
     case nlopt::FAILURE:
     default: {
       const std::string what =
           nlopt_name + (nlopt_message.empty() ? "" : " (" + nlopt_message + ")") + counts;
-      if (!feasible) return finish(SolveStatus::kInfeasible, what + "; " + infeasibility());
-      return finish(SolveStatus::kNumericalError,
-                    what + " at a feasible point (cost " + std::to_string(result.cost) + ")");
+      if (!feasible)
+        return run.Finish(result, SolveStatus::kInfeasible, what + "; " + infeasibility());
+      return run.Finish(result, SolveStatus::kNumericalError,
+                        what + " at a feasible point (cost " + std::to_string(result.cost) + ")");
     }
   }
 }

@@ -64,7 +64,10 @@ class SlsqpSolver : public Solver {
   std::string name() const override { return "slsqp"; }
   const SlsqpOptions& options() const { return options_; }
   SlsqpOptions& mutable_options() { return options_; }
-  SolveResult Solve(Problem& problem, const Eigen::VectorXd& x0 = Eigen::VectorXd()) override;
+
+ protected:
+  SolveResult DoSolve(Problem& problem, const WarmStart& start,
+                      const SolveLimits& limits) override;
 
  private:
   SlsqpOptions options_;

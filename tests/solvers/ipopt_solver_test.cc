@@ -5,6 +5,8 @@
 #include <cmath>
 #include <thread>
 
+#include "solvers/ipopt/mumps_guard.h"
+#include "tests/solvers/concurrent_ipopt_solves.h"
 #include "tests/solvers/solver_test_problems.h"
 
 namespace wbp {
@@ -173,6 +175,25 @@ TEST(IpoptSolverTest, TwoSolvesInTwoThreads) {
   for (std::thread& thread : threads) thread.join();
   EXPECT_EQ(solved[0], kSolvesPerThread);
   EXPECT_EQ(solved[1], kSolvesPerThread);
+}
+
+// Linked normally (libwbp_solvers before IPOPT's dependencies), IPOPT calls wbp's dmumps_c
+// override: the start-up check sees it called and says where it lives.
+TEST(IpoptSolverTest, MumpsOverrideIsInUseWhenLinkedNormally) {
+  const MumpsProtectionReport& report = IpoptMumpsProtection();
+  EXPECT_EQ(report.protection, MumpsProtection::kInterposer) << report.reason;
+  EXPECT_NE(report.reason.find("libwbp_solvers"), std::string::npos) << report.reason;
+}
+
+// The fallback, forced: every solve holds the process-wide lock, so solves in two threads
+// never overlap and all succeed. (mumps_rtld_local_test reaches the fallback the real way.)
+TEST(IpoptSolverTest, WholeSolveLockSerialisesSolves) {
+  ForceIpoptWholeSolveLock(true);
+  bool overlapped = true;
+  const int solved = solvers_testing::ConcurrentHs71Solves(5, &overlapped);
+  ForceIpoptWholeSolveLock(false);
+  EXPECT_EQ(solved, 10);
+  EXPECT_FALSE(overlapped);
 }
 
 }  // namespace

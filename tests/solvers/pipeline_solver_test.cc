@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 
 #include "tests/nlp/test_problems.h"
 #include "tests/solvers/solver_test_problems.h"
@@ -97,6 +99,56 @@ TEST(PipelineSolverTest, CeresPointAlsoRescuesIpoptFromThePoorSeed) {
   const SolveResult result = MakeSolver("ceres+ipopt")->Solve(piped.problem, x0);
   ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
   EXPECT_LE(piped.problem.MaxViolation(result.x), 1e-6);
+}
+
+// max_seconds holds for the pipeline as a whole. Each iteration sleeps 50 ms in the callback;
+// the Ceres stage of the slow problem uses part of the 0.3 s budget and IPOPT, which alone
+// would run until its own 0.3 s were spent, gets only what is left.
+TEST(PipelineSolverTest, MaxSecondsLimitsBothStagesTogether) {
+  if (!Built("ceres+ipopt")) GTEST_SKIP() << "ceres or ipopt not built";
+  CommonSolverOptions options;
+  options.max_seconds = 0.3;
+  options.callback = [](const IterationInfo&) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    return true;
+  };
+  Problem alone = solvers_testing::MakeSlowConvergenceProblem();
+  const SolveResult ipopt_alone = MakeSolver("ipopt", options)->Solve(alone);
+  ASSERT_EQ(ipopt_alone.status, SolveStatus::kTimeLimit) << ipopt_alone.message;
+
+  Problem problem = solvers_testing::MakeSlowConvergenceProblem();
+  auto pipeline = MakeSolver("ceres+ipopt", options);
+  const SolveResult result = pipeline->Solve(problem);
+  EXPECT_EQ(result.status, SolveStatus::kTimeLimit) << result.message;
+  EXPECT_NE(result.message.find("max_seconds"), std::string::npos) << result.message;
+  const auto& stages = static_cast<PipelineSolver&>(*pipeline).stage_results();
+  double total = 0.0;
+  for (const SolveResult& stage : stages) total += stage.wall_seconds;
+  // One sleeping iteration past the deadline at most, with room for a loaded machine; without
+  // the shared deadline this is about ceres' time + 0.3 s.
+  EXPECT_LT(total, options.max_seconds + 0.15) << result.message;
+  EXPECT_EQ(result.x.size(), problem.num_variables());
+}
+
+// A caller's deadline that has passed: the pipeline stops in its first stage and does not run
+// the second; so does a second solve (a restart) given the same, spent, limits.
+TEST(PipelineSolverTest, ASpentDeadlineStopsEveryStageAndRestart) {
+  if (!Built("ceres+ipopt")) GTEST_SKIP() << "ceres or ipopt not built";
+  Problem problem = solvers_testing::MakeHs71Problem();
+  auto pipeline = MakeSolver("ceres+ipopt");
+  const SolveLimits spent = SolveLimits::WithinSeconds(0.0);
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const SolveResult result = pipeline->Solve(problem, WarmStart(), spent);
+    EXPECT_EQ(result.status, SolveStatus::kTimeLimit) << result.message;
+    EXPECT_NE(result.message.find("deadline"), std::string::npos) << result.message;
+    EXPECT_EQ(static_cast<PipelineSolver&>(*pipeline).stage_results().size(), 1u);
+    EXPECT_EQ(result.x.size(), problem.num_variables());
+  }
+  for (const std::string& backend : AvailableSolvers()) {
+    const SolveResult result = MakeSolver(backend)->Solve(problem, WarmStart(), spent);
+    EXPECT_EQ(result.status, SolveStatus::kTimeLimit) << backend << ": " << result.message;
+    EXPECT_EQ(result.iterations, 0) << backend;
+  }
 }
 
 }  // namespace

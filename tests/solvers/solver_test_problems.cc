@@ -240,4 +240,47 @@ Problem MakeBoundedQuadraticProblem() {
   return problem;
 }
 
+Problem MakeSlowConvergenceProblem(int nan_after) {
+  Problem problem;
+  const BlockId x = problem.AddVariableBlock(VariableBlock::Free("x", 2, Vec({6.0, 0.0})));
+  problem.AddConstraint(
+      std::make_shared<LambdaConstraint>(
+          "exp_row", 2, Vec({3.0}), Vec({3.0}),
+          [](const Eigen::VectorXd& v, Eigen::VectorXd* g, Eigen::MatrixXd* J) {
+            (*g)[0] = std::exp(v[0]) + v[1];
+            if (J) *J << std::exp(v[0]), 1.0;
+          },
+          [](const Eigen::VectorXd& v, const Eigen::VectorXd& l, Eigen::MatrixXd* H) {
+            H->setZero();
+            (*H)(0, 0) = l[0] * std::exp(v[0]);
+          }),
+      {x});
+  auto evaluations = std::make_shared<int>(0);
+  problem.AddConstraint(
+      std::make_shared<LambdaConstraint>(
+          "far_bound", 2, Vec({-kInf}), Vec({100.0}),
+          [evaluations, nan_after](const Eigen::VectorXd& v, Eigen::VectorXd* g,
+                                   Eigen::MatrixXd* J) {
+            const bool nan = nan_after >= 0 && ++*evaluations > nan_after;
+            const double value = nan ? std::numeric_limits<double>::quiet_NaN() : 1.0;
+            (*g)[0] = value * v[1];
+            if (J) *J << 0.0, value;
+          },
+          [](const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::MatrixXd* H) {
+            H->setZero();
+          }),
+      {x});
+  problem.AddCost(std::make_shared<LambdaCost>(
+                      "distance", 2,
+                      [](const Eigen::VectorXd& v, Eigen::VectorXd* grad) {
+                        if (grad) *grad << 2.0 * (v[0] - 1.0), 2.0 * (v[1] - 2.0);
+                        return (v[0] - 1.0) * (v[0] - 1.0) + (v[1] - 2.0) * (v[1] - 2.0);
+                      },
+                      [](const Eigen::VectorXd&, Eigen::MatrixXd* H) {
+                        *H = 2.0 * Eigen::MatrixXd::Identity(2, 2);
+                      }),
+                  {x});
+  return problem;
+}
+
 }  // namespace wbp::solvers_testing

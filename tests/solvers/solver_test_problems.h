@@ -34,4 +34,11 @@ extern const double kQuaternionOptimum;
 /// Optimum (2, 0), cost 2.
 Problem MakeBoundedQuadraticProblem();
 
+/// min (x0 - 1)^2 + (x1 - 2)^2 s.t. exp(x0) + x1 = 3 ("exp_row") and x1 <= 100
+/// ("far_bound", inactive), from (6, 0): exp(6) ~ 403 is far from 3, so every backend (Ceres
+/// included) needs several iterations. With nan_after >= 0, "far_bound" returns NaN (value
+/// and Jacobian) from its evaluation nan_after + 1 on: a NaN that appears mid-solve.
+/// Exact Hessians.
+Problem MakeSlowConvergenceProblem(int nan_after = -1);
+
 }  // namespace wbp::solvers_testing
