@@ -111,7 +111,8 @@ bool EstimateLeastSquaresMultipliers(Problem& problem, double active_tolerance,
           break;
       }
     }
-    y = rows.empty() ? Eigen::VectorXd() : Eigen::VectorXd(A.completeOrthogonalDecomposition().solve(-gradient));
+    y = rows.empty() ? Eigen::VectorXd()
+                     : Eigen::VectorXd(A.completeOrthogonalDecomposition().solve(-gradient));
     // The row whose multiplier has the most wrong sign does not hold the point: drop it.
     int worst = -1;
     double worst_value = 0.0;

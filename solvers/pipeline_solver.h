@@ -30,8 +30,7 @@ class PipelineSolver : public Solver {
   const std::vector<SolveResult>& stage_results() const { return stage_results_; }
 
  protected:
-  SolveResult DoSolve(Problem& problem, const WarmStart& start,
-                      const SolveLimits& limits) override;
+  SolveResult DoSolve(Problem& problem, const WarmStart& start, const SolveLimits& limits) override;
 
  private:
   std::unique_ptr<Solver> feasibility_;

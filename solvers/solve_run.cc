@@ -23,8 +23,7 @@ SolveRun::SolveRun(std::string backend, const CommonSolverOptions& options,
                    const SolveLimits& limits)
     : backend_(std::move(backend)), options_(options), start_(Clock::now()) {
   deadline_ = Clock::time_point::max();
-  if (std::isfinite(options.max_seconds) && options.max_seconds > 0.0 &&
-      options.max_seconds < 1e9)
+  if (std::isfinite(options.max_seconds) && options.max_seconds > 0.0 && options.max_seconds < 1e9)
     deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(
                              std::chrono::duration<double>(options.max_seconds));
   if (limits.deadline < deadline_) {
@@ -57,8 +56,8 @@ bool SolveRun::OnIteration(IterationInfo info) {
         "the iteration callback asked to stop at iteration " + std::to_string(info.iteration);
   } catch (const std::exception& e) {
     stop_ = Stop::kCallbackThrew;
-    stop_message_ = "the iteration callback threw at iteration " +
-                    std::to_string(info.iteration) + ": " + e.what();
+    stop_message_ = "the iteration callback threw at iteration " + std::to_string(info.iteration) +
+                    ": " + e.what();
   } catch (...) {
     stop_ = Stop::kCallbackThrew;
     stop_message_ = "the iteration callback threw a non-standard exception at iteration " +

@@ -85,8 +85,12 @@ SolveResult Solver::Solve(Problem& problem, const WarmStart& start, const SolveL
     return false;
   };
   const size_t n = static_cast<size_t>(problem.num_variables());
-  if (!check(start.x, "x", n) ||
-      !check(start.constraint_multipliers, "constraint_multipliers",
+  if (start.x.size() != 0 && start.x.size() != static_cast<Eigen::Index>(n)) {
+    invalid.message = name() + ": initial point has size " + std::to_string(start.x.size()) +
+                      ", expected " + std::to_string(n);
+    return invalid;
+  }
+  if (!check(start.constraint_multipliers, "constraint_multipliers",
              static_cast<size_t>(problem.num_constraints())) ||
       !check(start.lower_bound_multipliers, "lower_bound_multipliers", n) ||
       !check(start.upper_bound_multipliers, "upper_bound_multipliers", n) ||

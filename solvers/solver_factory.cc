@@ -32,8 +32,9 @@ class NotBuiltSolver : public Solver {
     SolveResult result;
     result.status = SolveStatus::kNotBuilt;
     result.solver = name_;
-    result.message = "solver \"" + name_ + "\" is not built into this wbp: configure with -D" +
-                     cmake_option_ + "=ON (and its Debian package installed) and rebuild";
+    result.message = name_ + ": solver \"" + name_ +
+                     "\" is not built into this wbp: configure with -D" + cmake_option_ +
+                     "=ON (and its Debian package installed) and rebuild";
     return result;
   }
 

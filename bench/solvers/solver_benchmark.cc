@@ -171,8 +171,8 @@ int main(int argc, char** argv) {
     for (int knots : resolve_knots) {
       if (backend.find("slsqp") != std::string::npos && knots > 60) continue;  // dense, slow
       const ResolveRow row = MeasureResolve(backend, knots, repeats);
-      std::printf("| %s | %d | %s | %d | %.4f | %s | %d | %.4f |\n", row.backend.c_str(),
-                  row.knots, row.cold_status.c_str(), row.cold_iterations, row.cold_seconds,
+      std::printf("| %s | %d | %s | %d | %.4f | %s | %d | %.4f |\n", row.backend.c_str(), row.knots,
+                  row.cold_status.c_str(), row.cold_iterations, row.cold_seconds,
                   row.warm_status.c_str(), row.warm_iterations, row.warm_seconds);
       std::fflush(stdout);
     }

@@ -45,7 +45,8 @@ struct CeresFeasibilityOptions : CommonSolverOptions {
 /// inequality rows one-sided residuals (max(0, g - upper) or min(0, g - lower)), variable bounds
 /// are Ceres parameter bounds and unit quaternions (w, x, y, z) live on
 /// ceres::QuaternionManifold. Status: kSolved iff the final worst violation is within
-/// feasibility_tolerance (the cost is reported but not minimised).
+/// feasibility_tolerance (the cost is reported but not minimised). Warm start: x only. No
+/// multipliers (the cost is not part of the problem Ceres solves): MultiplierSource::kNone.
 class CeresFeasibilitySolver : public Solver {
  public:
   /// With default options.
@@ -56,8 +57,7 @@ class CeresFeasibilitySolver : public Solver {
   CeresFeasibilityOptions& mutable_options() { return options_; }
 
  protected:
-  SolveResult DoSolve(Problem& problem, const WarmStart& start,
-                      const SolveLimits& limits) override;
+  SolveResult DoSolve(Problem& problem, const WarmStart& start, const SolveLimits& limits) override;
 
  private:
   CeresFeasibilityOptions options_;

@@ -69,8 +69,8 @@ class ProblemTnlp : public Ipopt::TNLP {
                     IndexStyleEnum& index_style) override {
     n = problem_.num_variables();
     m = num_problem_rows_ + quaternions_.num_rows();
-    nnz_jac_g = static_cast<Index>(problem_.jacobian_rows().size()) +
-                quaternions_.num_jacobian_entries();
+    nnz_jac_g =
+        static_cast<Index>(problem_.jacobian_rows().size()) + quaternions_.num_jacobian_entries();
     nnz_h_lag = exact_hessian_ ? static_cast<Index>(hessian_rows_.size()) : 0;
     index_style = C_STYLE;
     return true;
@@ -438,9 +438,9 @@ SolveResult IpoptSolver::DoSolve(Problem& problem, const WarmStart& warm_start,
   // "": do not read an ipopt.opt from the working directory; only our options apply.
   Ipopt::ApplicationReturnStatus status = app->Initialize("");
   if (status != Ipopt::Solve_Succeeded)
-    return run.Finish(result, SolveStatus::kInvalidProblem,
-                      std::string("IpoptApplication::Initialize failed: ") +
-                          IpoptStatusName(status));
+    return run.Finish(
+        result, SolveStatus::kInvalidProblem,
+        std::string("IpoptApplication::Initialize failed: ") + IpoptStatusName(status));
   status = app->OptimizeTNLP(Ipopt::GetRawPtr(tnlp));
   if (whole_solve_lock.owns_lock()) whole_solve_lock.unlock();
 

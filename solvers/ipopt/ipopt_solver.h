@@ -55,8 +55,7 @@ class IpoptSolver : public Solver {
   IpoptOptions& mutable_options() { return options_; }
 
  protected:
-  SolveResult DoSolve(Problem& problem, const WarmStart& start,
-                      const SolveLimits& limits) override;
+  SolveResult DoSolve(Problem& problem, const WarmStart& start, const SolveLimits& limits) override;
 
  private:
   IpoptOptions options_;

@@ -502,9 +502,9 @@ SolveResult SlsqpSolver::DoSolve(Problem& problem, const WarmStart& start,
   switch (nlopt_result) {
     case nlopt::FORCED_STOP:
       if (context.stop == StopReason::kIterationLimit)
-        return run.Finish(result, SolveStatus::kIterationLimit,
-                          run.IterationLimitCause() + counts +
-                              (feasible ? "" : "; " + infeasibility()));
+        return run.Finish(
+            result, SolveStatus::kIterationLimit,
+            run.IterationLimitCause() + counts + (feasible ? "" : "; " + infeasibility()));
       if (context.stop == StopReason::kCallback)
         return run.Finish(result, run.StopStatus(), run.StopMessage());
       return run.Finish(result, SolveStatus::kCancelled, nlopt_name + counts);
@@ -529,9 +529,9 @@ SolveResult SlsqpSolver::DoSolve(Problem& problem, const WarmStart& start,
     case nlopt::ROUNDOFF_LIMITED:
       if (feasible)
         return run.Finish(result, SolveStatus::kSolved, nlopt_name + ": converged" + counts);
-      return run.Finish(result, SolveStatus::kInfeasible,
-                        nlopt_name + ": converged to an infeasible point" + counts + "; " +
-                            infeasibility());
+      return run.Finish(
+          result, SolveStatus::kInfeasible,
+          nlopt_name + ": converged to an infeasible point" + counts + "; " + infeasibility());
     case nlopt::FAILURE:
     default: {
       const std::string what =

@@ -22,9 +22,14 @@
 /// the violated rows (within the bounds), kept only if they end feasible (docs/nlp.md).
 /// Status: converged (after a polish, if needed) and feasible -> kSolved; converged (or stopped by
 /// NLopt's failure / round-off) with violation > feasibility_tolerance -> kInfeasible, naming the
-/// worst rows; max_iterations or maxeval -> kIterationLimit; maxtime -> kTimeLimit; callback false
-/// -> kCancelled; a NaN or infinite value or derivative -> kNumericalError naming the term, row and
-/// variable.
+/// worst rows; max_iterations or maxeval -> kIterationLimit; max_seconds or the caller's deadline
+/// (NLopt's maxtime is what is left of it) -> kTimeLimit; callback false or throwing ->
+/// kCancelled; a NaN or infinite value or derivative -> kNumericalError naming the term, row and
+/// variable. The final point is evaluated inside a try, like everything else.
+/// Warm start: x only (SLSQP has no dual start). Multipliers: NLopt 2.7 does not expose
+/// SLSQP's; the result carries least-squares multipliers estimated from the KKT stationarity at
+/// the final point (EstimateLeastSquaresMultipliers, MultiplierSource::kLeastSquares; rows within
+/// 10 * feasibility_tolerance of a bound count as active).
 
 #include <string>
 
@@ -66,8 +71,7 @@ class SlsqpSolver : public Solver {
   SlsqpOptions& mutable_options() { return options_; }
 
  protected:
-  SolveResult DoSolve(Problem& problem, const WarmStart& start,
-                      const SolveLimits& limits) override;
+  SolveResult DoSolve(Problem& problem, const WarmStart& start, const SolveLimits& limits) override;
 
  private:
   SlsqpOptions options_;

@@ -71,8 +71,7 @@ SolveResult RunPath(const std::string& path, const std::string& backend) {
   }
   SolveResult result = MakeSolver(backend, options)->Solve(problem);
   if (result.x.size() != problem.num_variables())
-    ADD_FAILURE() << "x has size " << result.x.size() << ", expected "
-                  << problem.num_variables();
+    ADD_FAILURE() << "x has size " << result.x.size() << ", expected " << problem.num_variables();
   return result;
 }
 

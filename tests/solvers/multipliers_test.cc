@@ -21,8 +21,8 @@ namespace {
 
 using testing::TestProblem;
 
-const char* const kOptimumProblems[] = {"hs071", "hs006", "hs007",           "hs021",
-                                        "hs035", "disk_rosenbrock", "quaternion_alignment"};
+const char* const kOptimumProblems[] = {
+    "hs071", "hs006", "hs007", "hs021", "hs035", "disk_rosenbrock", "quaternion_alignment"};
 
 /// Known multipliers at the optimum (empty: not checked).
 struct KnownMultipliers {
@@ -167,8 +167,8 @@ TEST(LagrangianGradientTest, MatchesFiniteDifferences) {
     auto lagrangian = [&](const Eigen::VectorXd& y) {
       Eigen::VectorXd g(m);
       problem.EvaluateConstraints(y, g);
-      double value = problem.EvaluateCost(y, nullptr) + lambda.dot(g) - z_lower.dot(y) +
-                     z_upper.dot(y);
+      double value =
+          problem.EvaluateCost(y, nullptr) + lambda.dot(g) - z_lower.dot(y) + z_upper.dot(y);
       for (int k = 0; k < num_q; ++k)
         value += mu[k] * (y.segment<4>(problem.unit_quaternion_offsets()[k]).squaredNorm() - 1.0);
       return value;

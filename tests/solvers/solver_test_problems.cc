@@ -266,9 +266,7 @@ Problem MakeSlowConvergenceProblem(int nan_after) {
             (*g)[0] = value * v[1];
             if (J) *J << 0.0, value;
           },
-          [](const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::MatrixXd* H) {
-            H->setZero();
-          }),
+          [](const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::MatrixXd* H) { H->setZero(); }),
       {x});
   problem.AddCost(std::make_shared<LambdaCost>(
                       "distance", 2,
