@@ -13,8 +13,10 @@
 // A second table measures re-planning: the swing-up over 2 s is solved, then the same knots
 // over 2.04 s (the goal reached 2% later) are solved cold (from the problem's initial guess)
 // and warm (WarmStart::FromResult of the first solution: x and multipliers; IPOPT uses both,
-// SLSQP and Ceres only x). Medians of `repeats` runs of iterations and wall time.
+// SLSQP and Ceres only x), and from the first solution's x alone. Medians of `repeats` runs of
+// iterations and wall time.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -79,8 +81,9 @@ struct ResolveRow {
   std::string backend;
   int knots = 0;
   std::string cold_status, warm_status;
-  int cold_iterations = 0, warm_iterations = 0;
-  double cold_seconds = 0.0, warm_seconds = 0.0;
+  int cold_iterations = 0, warm_iterations = 0, primal_iterations = 0;
+  double cold_seconds = 0.0, warm_seconds = 0.0, primal_seconds = 0.0;
+  double cost_difference = 0.0;  ///< max |warm cost - cold cost| over the runs.
 };
 
 template <typename T>
@@ -93,8 +96,8 @@ ResolveRow MeasureResolve(const std::string& backend, int knots, int repeats) {
   ResolveRow row;
   row.backend = backend;
   row.knots = knots;
-  std::vector<int> cold_iterations, warm_iterations;
-  std::vector<double> cold_seconds, warm_seconds;
+  std::vector<int> cold_iterations, warm_iterations, primal_iterations;
+  std::vector<double> cold_seconds, warm_seconds, primal_seconds;
   for (int r = 0; r < repeats; ++r) {
     wbp::testing::TestProblem first = wbp::testing::MakePendulumSwingUp(knots, 2.0);
     const wbp::SolveResult previous = MakeBackend(backend)->Solve(first.problem);
@@ -103,18 +106,28 @@ ResolveRow MeasureResolve(const std::string& backend, int knots, int repeats) {
     wbp::testing::TestProblem warm_problem = wbp::testing::MakePendulumSwingUp(knots, 2.04);
     const wbp::SolveResult warm =
         MakeBackend(backend)->Solve(warm_problem.problem, wbp::WarmStart::FromResult(previous));
+    wbp::testing::TestProblem primal_problem = wbp::testing::MakePendulumSwingUp(knots, 2.04);
+    wbp::WarmStart primal_start;
+    primal_start.x = previous.x;
+    const wbp::SolveResult primal =
+        MakeBackend(backend)->Solve(primal_problem.problem, primal_start);
+    primal_iterations.push_back(primal.iterations);
+    primal_seconds.push_back(primal.wall_seconds);
+    row.cost_difference = std::max(row.cost_difference, std::abs(warm.cost - cold.cost));
     row.cold_status = wbp::ToString(cold.status);
     row.warm_status = wbp::ToString(warm.status);
     cold_iterations.push_back(cold.iterations);
     warm_iterations.push_back(warm.iterations);
     cold_seconds.push_back(cold.wall_seconds);
     warm_seconds.push_back(warm.wall_seconds);
-    if (cold.wall_seconds + warm.wall_seconds > 4.0) break;
+    if (cold.wall_seconds + warm.wall_seconds + primal.wall_seconds > 4.0) break;
   }
   row.cold_iterations = Median(cold_iterations);
   row.warm_iterations = Median(warm_iterations);
   row.cold_seconds = Median(cold_seconds);
   row.warm_seconds = Median(warm_seconds);
+  row.primal_iterations = Median(primal_iterations);
+  row.primal_seconds = Median(primal_seconds);
   return row;
 }
 
@@ -165,15 +178,17 @@ int main(int argc, char** argv) {
 
   std::printf(
       "\n| backend | N knots | cold status | cold iterations | cold time [s] | warm status | "
-      "warm iterations | warm time [s] |\n");
-  std::printf("|---|---:|---|---:|---:|---|---:|---:|\n");
+      "warm iterations | warm time [s] | x-only iterations | x-only time [s] | "
+      "\\|cost warm - cold\\| |\n");
+  std::printf("|---|---:|---|---:|---:|---|---:|---:|---:|---:|---:|\n");
   for (const std::string& backend : backends) {
     for (int knots : resolve_knots) {
       if (backend.find("slsqp") != std::string::npos && knots > 60) continue;  // dense, slow
       const ResolveRow row = MeasureResolve(backend, knots, repeats);
-      std::printf("| %s | %d | %s | %d | %.4f | %s | %d | %.4f |\n", row.backend.c_str(), row.knots,
-                  row.cold_status.c_str(), row.cold_iterations, row.cold_seconds,
-                  row.warm_status.c_str(), row.warm_iterations, row.warm_seconds);
+      std::printf("| %s | %d | %s | %d | %.4f | %s | %d | %.4f | %d | %.4f | %.1e |\n",
+                  row.backend.c_str(), row.knots, row.cold_status.c_str(), row.cold_iterations,
+                  row.cold_seconds, row.warm_status.c_str(), row.warm_iterations, row.warm_seconds,
+                  row.primal_iterations, row.primal_seconds, row.cost_difference);
       std::fflush(stdout);
     }
   }
