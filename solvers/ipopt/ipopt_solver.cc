@@ -229,6 +229,7 @@ class ProblemTnlp : public Ipopt::TNLP {
                              Number alpha_du, Number alpha_pr, Index ls_trials,
                              const Ipopt::IpoptData* ip_data,
                              Ipopt::IpoptCalculatedQuantities* ip_cq) override {
+    last_iteration_ = iter;
     IterationInfo info;
     info.iteration = iter;
     info.cost = obj_value;
@@ -237,6 +238,8 @@ class ProblemTnlp : public Ipopt::TNLP {
   }
 
   const Eigen::VectorXd& x_final() const { return x_final_; }
+  /// The last iteration number IPOPT reported to intermediate_callback (0 if none).
+  int last_iteration() const { return last_iteration_; }
   /// IPOPT's final multipliers (empty if it returned none): z_L, z_U and lambda over every
   /// IPOPT row (the problem's, then the |q|^2 = 1 rows).
   const Eigen::VectorXd& z_lower_final() const { return z_lower_final_; }
@@ -280,6 +283,7 @@ class ProblemTnlp : public Ipopt::TNLP {
   std::vector<int> hessian_rows_, hessian_cols_;
   std::vector<int> quaternion_hessian_index_;
   Eigen::VectorXd x_final_, z_lower_final_, z_upper_final_, lambda_final_;
+  int last_iteration_ = 0;
   std::string non_finite_;
   Eigen::VectorXd non_finite_x_;
   const Number* current_x_ = nullptr;
@@ -444,6 +448,9 @@ SolveResult IpoptSolver::DoSolve(Problem& problem, const WarmStart& warm_start,
   status = app->OptimizeTNLP(Ipopt::GetRawPtr(tnlp));
   if (whole_solve_lock.owns_lock()) whole_solve_lock.unlock();
 
+  // IPOPT keeps no statistics after some failures (Invalid_Number_Detected): count from the
+  // intermediate callback then.
+  result.iterations = tnlp->last_iteration();
   if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats)) {
     result.iterations = stats->IterationCount();
     Index obj = 0, con = 0, grad = 0, jac = 0, hess = 0;

@@ -190,7 +190,7 @@ bool PolishFeasibility(SlsqpContext& context, const std::vector<double>& x_lower
   return false;
 }
 
-double Objective(unsigned n, const double* x, double* grad, void* data) {
+double UnguardedObjective(unsigned n, const double* x, double* grad, void* data) {
   auto* context = static_cast<SlsqpContext*>(data);
   const Eigen::Map<const Eigen::VectorXd> xv(x, n);
   for (unsigned i = 0; i < n; ++i)
@@ -225,8 +225,8 @@ double Objective(unsigned n, const double* x, double* grad, void* data) {
   return cost;
 }
 
-void EqualityConstraints(unsigned m, double* result, unsigned n, const double* x, double* grad,
-                         void* data) {
+void UnguardedEqualityConstraints(unsigned m, double* result, unsigned n, const double* x,
+                                  double* grad, void* data) {
   auto* context = static_cast<SlsqpContext*>(data);
   context->Update(x, grad != nullptr);
   const int num_rows = static_cast<int>(context->equality_rows.size());
@@ -249,8 +249,8 @@ void EqualityConstraints(unsigned m, double* result, unsigned n, const double* x
   SlsqpContext::CheckFinite(context, grad, static_cast<size_t>(m) * n, x, "Jacobian entry");
 }
 
-void InequalityConstraints(unsigned m, double* result, unsigned n, const double* x, double* grad,
-                           void* data) {
+void UnguardedInequalityConstraints(unsigned m, double* result, unsigned n, const double* x,
+                                    double* grad, void* data) {
   auto* context = static_cast<SlsqpContext*>(data);
   context->Update(x, grad != nullptr);
   for (unsigned k = 0; k < m; ++k)
@@ -268,6 +268,39 @@ void InequalityConstraints(unsigned m, double* result, unsigned n, const double*
       grad[static_cast<size_t>(k) * n + cols[t]] += value;
   }
   SlsqpContext::CheckFinite(context, grad, static_cast<size_t>(m) * n, x, "Jacobian entry");
+}
+
+// Runs an evaluation callback for NLopt: an exception from a term stops the solve as a
+// numerical error with its what() (NLopt itself would turn it into a bare NLOPT_FAILURE).
+template <typename Evaluate>
+auto Guarded(void* data, const char* what, Evaluate&& evaluate) {
+  auto* context = static_cast<SlsqpContext*>(data);
+  try {
+    return evaluate();
+  } catch (const nlopt::forced_stop&) {
+    throw;
+  } catch (const std::exception& e) {
+    context->stop = StopReason::kNumericalError;
+    context->stop_message = std::string("evaluating the ") + what + " threw: " + e.what() +
+                            " (at evaluation " + std::to_string(context->evaluations + 1) + ")";
+    throw nlopt::forced_stop();
+  }
+}
+
+double Objective(unsigned n, const double* x, double* grad, void* data) {
+  return Guarded(data, "cost", [&] { return UnguardedObjective(n, x, grad, data); });
+}
+
+void EqualityConstraints(unsigned m, double* result, unsigned n, const double* x, double* grad,
+                         void* data) {
+  Guarded(data, "equality constraints",
+          [&] { UnguardedEqualityConstraints(m, result, n, x, grad, data); });
+}
+
+void InequalityConstraints(unsigned m, double* result, unsigned n, const double* x, double* grad,
+                           void* data) {
+  Guarded(data, "inequality constraints",
+          [&] { UnguardedInequalityConstraints(m, result, n, x, grad, data); });
 }
 
 const char* NloptResultName(nlopt::result result) {

@@ -6,6 +6,7 @@
 
 #include <cctype>
 #include <chrono>
+#include <memory>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -35,6 +36,7 @@ std::vector<Path> Paths() {
       {"callback_cancels", SolveStatus::kCancelled, {"iteration callback asked to stop"}},
       {"nan_at_start", SolveStatus::kNumericalError, {"non-finite", "log_x"}},
       {"nan_mid_solve", SolveStatus::kNumericalError, {"non-finite", "far_bound"}},
+      {"evaluation_throws", SolveStatus::kNumericalError, {"threw", "far_bound gave up"}},
       {"iteration_limit", SolveStatus::kIterationLimit, {"max_iterations (2)"}},
       {"time_limit", SolveStatus::kTimeLimit, {"max_seconds (0.05 s)"}},
       {"infeasible", SolveStatus::kInfeasible, {"disc|far_half_plane"}},
@@ -53,9 +55,17 @@ SolveResult RunPath(const std::string& path, const std::string& backend) {
     options.callback = [](const IterationInfo& info) { return info.iteration < 2; };
   } else if (path == "nan_at_start") {
     problem = solvers_testing::MakeNanProblem();
-  } else if (path == "nan_mid_solve") {
-    // The start and the first iterations evaluate; then "far_bound" turns NaN for good.
-    problem = MakeSlowConvergenceProblem(4);
+  } else if (path == "nan_mid_solve" || path == "evaluation_throws") {
+    // Iterations 1 and 2 evaluate; from then on "far_bound" is NaN, or throws, for good.
+    auto faults = std::make_shared<solvers_testing::FaultSwitch>();
+    problem = MakeSlowConvergenceProblem(faults);
+    const solvers_testing::FaultSwitch::Mode mode = path == "nan_mid_solve"
+                                                        ? solvers_testing::FaultSwitch::kNan
+                                                        : solvers_testing::FaultSwitch::kThrow;
+    options.callback = [faults, mode](const IterationInfo& info) {
+      if (info.iteration >= 2) faults->mode = mode;
+      return true;
+    };
   } else if (path == "iteration_limit") {
     options.max_iterations = 2;
   } else if (path == "time_limit") {
@@ -98,6 +108,9 @@ TEST_P(ConformanceTest, EndsAsDocumented) {
     EXPECT_TRUE(found) << "missing \"" << cause << "\"";
   }
   EXPECT_TRUE(result.x.allFinite()) << result.x.transpose();
+  if (path.name == "nan_mid_solve" || path.name == "evaluation_throws") {
+    EXPECT_GE(result.iterations, 1) << "the failure came before the first iteration";
+  }
   EXPECT_GE(result.wall_seconds, 0.0);
 }
 

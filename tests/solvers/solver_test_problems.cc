@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 
 #include "tests/solvers/lambda_terms.h"
 
@@ -240,7 +241,7 @@ Problem MakeBoundedQuadraticProblem() {
   return problem;
 }
 
-Problem MakeSlowConvergenceProblem(int nan_after) {
+Problem MakeSlowConvergenceProblem(std::shared_ptr<const FaultSwitch> faults) {
   Problem problem;
   const BlockId x = problem.AddVariableBlock(VariableBlock::Free("x", 2, Vec({6.0, 0.0})));
   problem.AddConstraint(
@@ -255,13 +256,13 @@ Problem MakeSlowConvergenceProblem(int nan_after) {
             (*H)(0, 0) = l[0] * std::exp(v[0]);
           }),
       {x});
-  auto evaluations = std::make_shared<int>(0);
   problem.AddConstraint(
       std::make_shared<LambdaConstraint>(
           "far_bound", 2, Vec({-kInf}), Vec({100.0}),
-          [evaluations, nan_after](const Eigen::VectorXd& v, Eigen::VectorXd* g,
-                                   Eigen::MatrixXd* J) {
-            const bool nan = nan_after >= 0 && ++*evaluations > nan_after;
+          [faults](const Eigen::VectorXd& v, Eigen::VectorXd* g, Eigen::MatrixXd* J) {
+            const FaultSwitch::Mode mode = faults ? faults->mode : FaultSwitch::kNone;
+            if (mode == FaultSwitch::kThrow) throw std::runtime_error("far_bound gave up");
+            const bool nan = mode == FaultSwitch::kNan;
             const double value = nan ? std::numeric_limits<double>::quiet_NaN() : 1.0;
             (*g)[0] = value * v[1];
             if (J) *J << 0.0, value;

@@ -3,6 +3,8 @@
 /// Small problems with known answers for the solver backend tests, built from the lambda
 /// terms (the solvers helper's own, alongside the shared problems of tests/nlp).
 
+#include <memory>
+
 #include "core/nlp/problem.h"
 
 namespace wbp::solvers_testing {
@@ -34,11 +36,16 @@ extern const double kQuaternionOptimum;
 /// Optimum (2, 0), cost 2.
 Problem MakeBoundedQuadraticProblem();
 
+/// What the "far_bound" row of MakeSlowConvergenceProblem does, switchable during a solve (from
+/// the iteration callback): evaluate normally, return NaN (value and Jacobian), or throw.
+struct FaultSwitch {
+  enum Mode { kNone, kNan, kThrow } mode = kNone;
+};
+
 /// min (x0 - 1)^2 + (x1 - 2)^2 s.t. exp(x0) + x1 = 3 ("exp_row") and x1 <= 100
 /// ("far_bound", inactive), from (6, 0): exp(6) ~ 403 is far from 3, so every backend (Ceres
-/// included) needs several iterations. With nan_after >= 0, "far_bound" returns NaN (value
-/// and Jacobian) from its evaluation nan_after + 1 on: a NaN that appears mid-solve.
-/// Exact Hessians.
-Problem MakeSlowConvergenceProblem(int nan_after = -1);
+/// included) needs several iterations. `faults` (if non-null) switches "far_bound" to NaN or to
+/// throwing std::runtime_error("far_bound gave up") mid-solve. Exact Hessians.
+Problem MakeSlowConvergenceProblem(std::shared_ptr<const FaultSwitch> faults = nullptr);
 
 }  // namespace wbp::solvers_testing
