@@ -44,7 +44,8 @@ class SolveRun {
   /// "the iteration callback asked to stop at iteration 2", "max_seconds (0.5 s) reached at
   /// iteration 7" ("" without a stop).
   const std::string& StopMessage() const { return stop_message_; }
-  /// "max_seconds (X s) reached" or "the caller's deadline reached", whichever is earlier.
+  /// "max_seconds (X s) reached" or "the caller's deadline (SolveLimits) reached", whichever
+  /// deadline is the earlier.
   std::string TimeLimitCause() const;
   /// "max_iterations (N) reached".
   std::string IterationLimitCause() const;
