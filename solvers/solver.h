@@ -87,8 +87,8 @@ struct SolveResult {
 /// A primal-dual start for Solve, in SolveResult's sign convention (a previous result's x and
 /// multipliers can be passed back as they are). An empty vector means "not given": an empty x
 /// starts from problem.x_initial(). Every backend uses x; only IPOPT uses the multipliers
-/// (with its warm-start options, see IpoptOptions), and only when constraint_multipliers is
-/// given; then missing bound or quaternion multipliers count as 0.
+/// (with its warm-start options, see IpoptOptions), when any of them is given; then the missing
+/// ones count as 0.
 struct WarmStart {
   Eigen::VectorXd x;
   Eigen::VectorXd constraint_multipliers;   ///< Size num_constraints, or empty.
@@ -98,8 +98,11 @@ struct WarmStart {
 
   /// x and every multiplier of `result` (to re-solve after a small change of the problem).
   static WarmStart FromResult(const SolveResult& result);
-  /// True if a dual start is given (constraint_multipliers non-empty).
-  bool has_multipliers() const { return constraint_multipliers.size() > 0; }
+  /// True if a dual start is given (any multiplier vector non-empty).
+  bool has_multipliers() const {
+    return constraint_multipliers.size() > 0 || lower_bound_multipliers.size() > 0 ||
+           upper_bound_multipliers.size() > 0 || quaternion_multipliers.size() > 0;
+  }
 };
 
 /// Limits of one Solve call on top of the backend's options. A caller that runs several

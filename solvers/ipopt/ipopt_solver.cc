@@ -109,7 +109,8 @@ class ProblemTnlp : public Ipopt::TNLP {
     if (init_lambda) {
       Eigen::Map<Eigen::VectorXd> all(lambda, m);
       all.setZero();
-      all.head(num_problem_rows_) = start_.constraint_multipliers;
+      if (start_.constraint_multipliers.size() == num_problem_rows_)
+        all.head(num_problem_rows_) = start_.constraint_multipliers;
       if (start_.quaternion_multipliers.size() == quaternions_.num_rows())
         all.tail(quaternions_.num_rows()) = start_.quaternion_multipliers;
     }

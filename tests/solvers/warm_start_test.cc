@@ -70,6 +70,23 @@ TEST(WarmStartTest, IpoptFromItsOwnSolutionTakesFewIterations) {
   EXPECT_NEAR(warm.constraint_multipliers[0], cold.constraint_multipliers[0], 1e-6);
 }
 
+// The quaternion rows' multipliers come back and go in too (Wahba's problem over a unit
+// quaternion); the pipeline hands the multipliers to its IPOPT stage.
+TEST(WarmStartTest, QuaternionMultipliersAndThePipeline) {
+  for (const std::string backend : {"ipopt", "ceres+ipopt"}) {
+    if (!Has(backend)) continue;
+    testing::TestProblem test = testing::MakeTestProblem("quaternion_alignment");
+    const SolveResult cold = MakeSolver(backend)->Solve(test.problem);
+    ASSERT_EQ(cold.status, SolveStatus::kSolved) << cold.message;
+    ASSERT_EQ(cold.quaternion_multipliers.size(), 1);
+    const SolveResult warm = MakeSolver(backend)->Solve(test.problem, WarmStart::FromResult(cold));
+    ASSERT_EQ(warm.status, SolveStatus::kSolved) << warm.message;
+    EXPECT_NE(warm.message.find("primal-dual warm start"), std::string::npos) << warm.message;
+    EXPECT_LE(warm.iterations, cold.iterations) << backend;
+    EXPECT_NEAR(warm.quaternion_multipliers[0], cold.quaternion_multipliers[0], 1e-6) << backend;
+  }
+}
+
 TEST(WarmStartTest, WrongSizesAreInvalid) {
   for (const std::string& backend : AvailableSolvers()) {
     Problem problem = solvers_testing::MakeHs71Problem();
