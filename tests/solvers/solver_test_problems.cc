@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 
 #include "tests/solvers/lambda_terms.h"
 
@@ -232,6 +233,47 @@ Problem MakeBoundedQuadraticProblem() {
                         const Eigen::Vector2d d(v[0] - 3.0, v[1] + 1.0);
                         if (grad) *grad = 2.0 * d;
                         return d.squaredNorm();
+                      },
+                      [](const Eigen::VectorXd&, Eigen::MatrixXd* H) {
+                        *H = 2.0 * Eigen::MatrixXd::Identity(2, 2);
+                      }),
+                  {x});
+  return problem;
+}
+
+Problem MakeSlowConvergenceProblem(std::shared_ptr<const FaultSwitch> faults) {
+  Problem problem;
+  const BlockId x = problem.AddVariableBlock(VariableBlock::Free("x", 2, Vec({6.0, 0.0})));
+  problem.AddConstraint(
+      std::make_shared<LambdaConstraint>(
+          "exp_row", 2, Vec({3.0}), Vec({3.0}),
+          [](const Eigen::VectorXd& v, Eigen::VectorXd* g, Eigen::MatrixXd* J) {
+            (*g)[0] = std::exp(v[0]) + v[1];
+            if (J) *J << std::exp(v[0]), 1.0;
+          },
+          [](const Eigen::VectorXd& v, const Eigen::VectorXd& l, Eigen::MatrixXd* H) {
+            H->setZero();
+            (*H)(0, 0) = l[0] * std::exp(v[0]);
+          }),
+      {x});
+  problem.AddConstraint(
+      std::make_shared<LambdaConstraint>(
+          "far_bound", 2, Vec({-kInf}), Vec({100.0}),
+          [faults](const Eigen::VectorXd& v, Eigen::VectorXd* g, Eigen::MatrixXd* J) {
+            const FaultSwitch::Mode mode = faults ? faults->mode : FaultSwitch::kNone;
+            if (mode == FaultSwitch::kThrow) throw std::runtime_error("far_bound gave up");
+            const bool nan = mode == FaultSwitch::kNan;
+            const double value = nan ? std::numeric_limits<double>::quiet_NaN() : 1.0;
+            (*g)[0] = value * v[1];
+            if (J) *J << 0.0, value;
+          },
+          [](const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::MatrixXd* H) { H->setZero(); }),
+      {x});
+  problem.AddCost(std::make_shared<LambdaCost>(
+                      "distance", 2,
+                      [](const Eigen::VectorXd& v, Eigen::VectorXd* grad) {
+                        if (grad) *grad << 2.0 * (v[0] - 1.0), 2.0 * (v[1] - 2.0);
+                        return (v[0] - 1.0) * (v[0] - 1.0) + (v[1] - 2.0) * (v[1] - 2.0);
                       },
                       [](const Eigen::VectorXd&, Eigen::MatrixXd* H) {
                         *H = 2.0 * Eigen::MatrixXd::Identity(2, 2);

@@ -3,6 +3,8 @@
 /// Small problems with known answers for the solver backend tests, built from the lambda
 /// terms (the solvers helper's own, alongside the shared problems of tests/nlp).
 
+#include <memory>
+
 #include "core/nlp/problem.h"
 
 namespace wbp::solvers_testing {
@@ -33,5 +35,17 @@ extern const double kQuaternionOptimum;
 /// Bounds only, no constraint rows: min (x0 - 3)^2 + (x1 + 1)^2 over [0, 2]^2 from (1, 1).
 /// Optimum (2, 0), cost 2.
 Problem MakeBoundedQuadraticProblem();
+
+/// What the "far_bound" row of MakeSlowConvergenceProblem does, switchable during a solve (from
+/// the iteration callback): evaluate normally, return NaN (value and Jacobian), or throw.
+struct FaultSwitch {
+  enum Mode { kNone, kNan, kThrow } mode = kNone;
+};
+
+/// min (x0 - 1)^2 + (x1 - 2)^2 s.t. exp(x0) + x1 = 3 ("exp_row") and x1 <= 100
+/// ("far_bound", inactive), from (6, 0): exp(6) ~ 403 is far from 3, so every backend (Ceres
+/// included) needs several iterations. `faults` (if non-null) switches "far_bound" to NaN or to
+/// throwing std::runtime_error("far_bound gave up") mid-solve. Exact Hessians.
+Problem MakeSlowConvergenceProblem(std::shared_ptr<const FaultSwitch> faults = nullptr);
 
 }  // namespace wbp::solvers_testing
