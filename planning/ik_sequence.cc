@@ -1,6 +1,7 @@
 #include "planning/ik_sequence.h"
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace wbp {
@@ -35,10 +36,15 @@ IkSolution SolveIk(IkProblem& problem, Solver& solver, double tolerance,
   if (!nlp.finalized()) nlp.Finalize();
   double seconds = 0.0;
   int iterations = 0, evaluations = 0;
+  // One deadline for the first attempt and every restart.
+  const SolveLimits limits = std::isfinite(restarts.max_seconds)
+                                 ? SolveLimits::WithinSeconds(restarts.max_seconds)
+                                 : SolveLimits{};
   for (int attempt = 0; attempt <= restarts.max_restarts; ++attempt) {
-    const Eigen::VectorXd x0 =
+    WarmStart start;
+    start.x =
         attempt == 0 ? Eigen::VectorXd(nlp.x_initial()) : RestartSeed(problem, restarts, attempt);
-    solution.result = solver.Solve(nlp, x0);
+    solution.result = solver.Solve(nlp, start, limits);
     seconds += solution.result.wall_seconds;
     iterations += solution.result.iterations;
     evaluations += solution.result.function_evaluations;
@@ -53,7 +59,7 @@ IkSolution SolveIk(IkProblem& problem, Solver& solver, double tolerance,
     }
     solution.ok = solution.result.ok() && worst <= tolerance;
     solution.attempts = attempt + 1;
-    if (solution.ok) break;
+    if (solution.ok || solution.result.status == SolveStatus::kTimeLimit) break;
   }
   solution.result.wall_seconds = seconds;
   solution.result.iterations = iterations;
@@ -82,10 +88,12 @@ std::vector<IkSolution> SolveIkSequence(const IkSpec& spec, const ConstraintRegi
   std::vector<IkSolution> solutions;
   std::vector<FixedPosture> fixed;
   Eigen::VectorXd seed = spec.q_seed;
+  IkRestartOptions restarts = spec.restarts;
+  restarts.max_seconds = spec.solver_options.max_seconds;  // per sample, restarts included
   for (int k = 0; k < static_cast<int>(spec.samples.size()); ++k) {
     IkProblem problem = BuildIkProblem(spec, registry, k, fixed, seed);
     solutions.push_back(
-        SolveIk(problem, solver, spec.solver_options.feasibility_tolerance, spec.restarts));
+        SolveIk(problem, solver, spec.solver_options.feasibility_tolerance, restarts));
     if (!solutions.back().ok) break;
     seed = solutions.back().q;
     fixed.push_back(FixedPosture{seed, spec.samples[k], k});

@@ -22,6 +22,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,10 +38,12 @@ namespace wbp {
 /// with every joint moved by a uniform random offset in [-r * perturbation, r * perturbation]
 /// (rad or m, clamped into the joint limits; the base is kept), from a generator seeded with
 /// `random_seed` + r, so runs are reproducible.
+/// `max_seconds` bounds the first attempt and all restarts together (one deadline).
 struct IkRestartOptions {
   int max_restarts = 0;
   double perturbation = 0.2;
   unsigned random_seed = 1;
+  double max_seconds = std::numeric_limits<double>::infinity();
 };
 
 /// A parsed IK spec. Paths are resolved against the spec's folder.

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "constraints/spec_error.h"
@@ -114,6 +116,33 @@ TEST(IkSpec, BadConstraintEntryIsReportedWhenTheProblemIsBuilt) {
 
 TEST(IkSpec, MissingFileIsARuntimeError) {
   EXPECT_THROW(LoadIkSpec(kDirectory + "/no_such_spec.yaml"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace wbp
+
+namespace wbp {
+namespace {
+
+// `solver.max_seconds` bounds a sample's first attempt and all its restarts together: an
+// unreachable target with many restarts stops at the deadline, not after restarts x budget.
+TEST(IkSequence, MaxSecondsBoundsAllRestartsTogether) {
+  IkSpec spec = LoadIkSpec(std::string(WBP_SOURCE_DIR) + "/tests/planning/specs/unreachable.yaml");
+  spec.restarts.max_restarts = 100000;  // ~25 s if each restart had its own budget
+  spec.solver_options.max_seconds = 0.3;
+  spec.solver_options.max_iterations = 100000;
+  ConstraintRegistry registry;
+  RegisterBuiltinConstraints(registry);
+  const std::unique_ptr<Solver> solver = MakeSolver("slsqp", spec.solver_options);
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<IkSolution> solutions = SolveIkSequence(spec, registry, *solver);
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(solutions.size(), 1u);
+  EXPECT_FALSE(solutions[0].ok);
+  EXPECT_LT(solutions[0].attempts, 100001);
+  // The property under test is a time limit: 0.3 s plus set-up and one evaluation's overrun.
+  EXPECT_LT(elapsed, 0.3 + 0.5) << solutions[0].attempts << " attempts";
 }
 
 }  // namespace
