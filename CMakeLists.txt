@@ -28,7 +28,7 @@ endif()
 include(CMakePackageConfigHelpers)
 find_package(PkgConfig REQUIRED)
 
-# ---- Dependencies (Debian 12 packages only; see ../shared/docs/STACK.md) -------------------------
+# ---- Dependencies (Debian 12 packages only; scripts/setup.sh installs them) -----------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED CONFIG)
 find_package(tinyxml2 REQUIRED CONFIG)

@@ -13,7 +13,7 @@ wbp_add_test(builtin_constraint_values_test SOURCES builtin_constraint_values_te
 wbp_add_test(builtin_constraint_spec_errors_test SOURCES builtin_constraint_spec_errors_test.cc
   LIBS wbp_constraints_test_support)
 
-# Collision avoidance (helper "ik"): hulls, FCL shapes, the constraint and its spec entry.
+# Collision avoidance: hulls, FCL shapes, the constraint and its spec entry.
 wbp_add_test(test_collision_convex_hull SOURCES test_collision_convex_hull.cc LIBS wbp_constraints)
 wbp_add_test(test_collision_shapes SOURCES test_collision_shapes.cc LIBS wbp_constraints fcl)
 wbp_add_test(test_collision_avoidance SOURCES test_collision_avoidance.cc

@@ -1,5 +1,5 @@
 # Solver backend tests: every backend on the shared problems (tests/nlp) and on the solvers
-# helper's own small problems.
+# tests' own small problems.
 add_library(wbp_solver_test_problems STATIC solver_test_problems.cc)
 target_link_libraries(wbp_solver_test_problems PUBLIC wbp_core PRIVATE wbp_options)
 

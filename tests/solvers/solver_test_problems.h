@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Small problems with known answers for the solver backend tests, built from the lambda
-/// terms (the solvers helper's own, alongside the shared problems of tests/nlp).
+/// terms (the solver tests' own, alongside the shared problems of tests/nlp).
 
 #include <memory>
 
