@@ -11,6 +11,8 @@ target_link_libraries(wbp_constraints
 target_sources(wbp_constraints PRIVATE
   posture_kinematics.cc
   tangent_jacobian_map.cc
+  tangent_hessian_map.cc
+  frame_pose_constraint.cc
   posture_constraint.cc
   two_posture_constraint.cc
   spec_reader.cc

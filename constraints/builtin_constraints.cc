@@ -5,6 +5,7 @@
 #include "constraints/constraint_registry.h"
 #include "constraints/fixed_orientation_constraint.h"
 #include "constraints/fixed_position_constraint.h"
+#include "constraints/frame_pose_constraint.h"
 #include "constraints/gaze_direction_constraint.h"
 #include "constraints/gaze_target_constraint.h"
 #include "constraints/joint_bounds_constraint.h"
@@ -29,6 +30,7 @@ void RegisterBuiltinConstraints(ConstraintRegistry& registry) {
   registry.Register(PointDistanceConstraintType());
   registry.Register(FixedPositionConstraintType());
   registry.Register(FixedOrientationConstraintType());
+  registry.Register(FramePoseConstraintType());
   // ---- Collision avoidance (helper "ik"): register its type on the next line. ----
   registry.Register(CollisionAvoidanceConstraintType());
 }

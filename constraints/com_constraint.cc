@@ -10,6 +10,15 @@ ComConstraint::ComConstraint(std::string name, std::shared_ptr<const PostureKine
     : PostureConstraint(std::move(name), std::move(kinematics), 3) {
   SetRowBounds(lower, upper);
   SetRowNames({this->name() + ".p_WCm[x]", this->name() + ".p_WCm[y]", this->name() + ".p_WCm[z]"});
+  SetInputs({KinematicInput::CenterOfMass()});
+}
+
+void ComConstraint::EvaluateTangentHessian(const PostureKinematics& kinematics,
+                                           const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                           Eigen::MatrixXd& H_tangent) const {
+  ComputeInputs(kinematics, true);
+  const Eigen::Matrix3d zero = Eigen::Matrix3d::Zero();
+  AddInputHessians(kinematics, lambda.data(), zero.data(), 3, H_tangent);
 }
 
 void ComConstraint::EvaluateTangent(const PostureKinematics& kinematics,

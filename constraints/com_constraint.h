@@ -12,7 +12,7 @@
 namespace wbp {
 
 /// lower <= p_WCm <= upper (m, world axes, +-inf for free). Rows "<name>.p_WCm[x|y|z]";
-/// Jacobian J_com from the shared kinematics.
+/// Jacobian J_com and Hessian (CenterOfMassHessian) from the shared kinematics.
 class ComConstraint : public PostureConstraint {
  public:
   ComConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
@@ -21,6 +21,10 @@ class ComConstraint : public PostureConstraint {
  protected:
   void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
                        Eigen::MatrixXd* J_tangent) const override;
+  bool has_tangent_hessian() const override { return true; }
+  void EvaluateTangentHessian(const PostureKinematics& kinematics,
+                              const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                              Eigen::MatrixXd& H_tangent) const override;
 };
 
 /// The registry entry of `com`. Fields: lower / upper ([x, y, z] in world, m, each entry a

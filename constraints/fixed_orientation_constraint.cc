@@ -1,6 +1,7 @@
 #include "constraints/fixed_orientation_constraint.h"
 
 #include "constraints/factory_support.h"
+#include "constraints/rotation_error.h"
 #include "constraints/spec_reader.h"
 #include "core/kinematics/kinematics.h"
 
@@ -13,7 +14,8 @@ FixedOrientationConstraint::FixedOrientationConstraint(std::string name,
     : TwoPostureConstraint(name, a, b, 3, CheckedFrameDependencies(a, name, {frame}),
                            CheckedFrameDependencies(b, name, {frame})),
       frame_(frame) {
-  SetRowNames({this->name() + ".dR[x]", this->name() + ".dR[y]", this->name() + ".dR[z]"});
+  SetRowNames({this->name() + ".log_R_ab[x]", this->name() + ".log_R_ab[y]",
+               this->name() + ".log_R_ab[z]"});
   J_F_ = Matrix6Xd::Zero(6, model().nv);
 }
 
@@ -22,16 +24,42 @@ void FixedOrientationConstraint::EvaluateTangent(const PostureKinematics& a,
                                                  Eigen::Ref<Eigen::VectorXd> g,
                                                  Eigen::MatrixXd* J_a, Eigen::MatrixXd* J_b) const {
   const Eigen::Matrix3d R_a = a.data().X_WF[frame_].linear();
-  const Eigen::Matrix3d M = R_a.transpose() * b.data().X_WF[frame_].linear();
-  g[0] = 0.5 * (M(2, 1) - M(1, 2));
-  g[1] = 0.5 * (M(0, 2) - M(2, 0));
-  g[2] = 0.5 * (M(1, 0) - M(0, 1));
-  if (!J_a) return;
-  const Eigen::Matrix3d D = 0.5 * (M.trace() * Eigen::Matrix3d::Identity() - M) * R_a.transpose();
+  const Eigen::Matrix3d R_b = b.data().X_WF[frame_].linear();
+  if (!J_a) {
+    Vec3<double> t[3], f[3];
+    for (int k = 0; k < 3; ++k) {
+      t[k] = {R_a(0, k), R_a(1, k), R_a(2, k)};
+      f[k] = {R_b(0, k), R_b(1, k), R_b(2, k)};
+    }
+    const Vec3<double> log = RotationLog(RelativeRotation(t, f));
+    g << log.x, log.y, log.z;
+    return;
+  }
+  // Inputs: the columns of R_a (0..8) and of R_b (9..17); a column u moves as w x u.
+  using T = Jet1<18>;
+  Vec3<T> t[3], f[3];
+  for (int k = 0; k < 3; ++k) {
+    t[k] = {T::Variable(R_a(0, k), 3 * k), T::Variable(R_a(1, k), 3 * k + 1),
+            T::Variable(R_a(2, k), 3 * k + 2)};
+    f[k] = {T::Variable(R_b(0, k), 9 + 3 * k), T::Variable(R_b(1, k), 10 + 3 * k),
+            T::Variable(R_b(2, k), 11 + 3 * k)};
+  }
+  const Vec3<T> log = RotationLog(RelativeRotation(t, f));
+  Eigen::Matrix3d C_a = Eigen::Matrix3d::Zero(), C_b = Eigen::Matrix3d::Zero();
+  for (int r = 0; r < 3; ++r) {
+    const T& row = log[r];
+    g[r] = row.v;
+    for (int k = 0; k < 3; ++k) {
+      // d row / d w = sum_k (d row / d u_k) . (w x u_k) = (u_k x d row / d u_k) . w.
+      const Eigen::Vector3d da = row.d.segment<3>(3 * k), db = row.d.segment<3>(9 + 3 * k);
+      C_a.row(r) += R_a.col(k).cross(da).transpose();
+      C_b.row(r) += R_b.col(k).cross(db).transpose();
+    }
+  }
   FrameJacobian(a.model(), a.data(), frame_, JacobianFrame::kWorld, J_F_);
-  J_a->noalias() = -D * J_F_.topRows<3>();
+  J_a->noalias() = C_a * J_F_.topRows<3>();
   FrameJacobian(b.model(), b.data(), frame_, JacobianFrame::kWorld, J_F_);
-  J_b->noalias() = D * J_F_.topRows<3>();
+  J_b->noalias() = C_b * J_F_.topRows<3>();
 }
 
 ConstraintType FixedOrientationConstraintType() {

@@ -11,12 +11,12 @@
 
 namespace wbp {
 
-/// Frame F has the same world orientation at postures a and b. With M = R_WF(q_a)^T R_WF(q_b)
-/// (the rotation from F at a to F at b): g = vee(M - M^T) / 2 = sin(angle) * axis = 0 (3 rows
-/// "<name>.dR[x]", in F at a). Smooth and well-posed near angle 0 (its Jacobian there has full
-/// rank 3); it also vanishes at angle pi, a point the solver only reaches from a far start.
-/// Derivative: with u = R_WF(q_a)^T (w_b - w_a) (world angular velocities of F), dM = [u]x M and
-/// dg = (trace(M) I - M) u / 2.
+/// Frame F has the same world orientation at postures a and b. With M = R_WF(q_a)' R_WF(q_b)
+/// (the rotation from F at a to F at b): g = log(M), the rotation vector (rad, in F at a;
+/// 3 rows "<name>.log_R_ab[x]") = 0. Unit slope and full rank at angle 0, and a half turn
+/// has |g| = pi, so a flipped frame does not meet it (rotation_error.h). Derivative: with
+/// u_k the columns of R_WF at a and b and d g / d u_k from the templated log map,
+/// dg = sum_k (u_k x d g / d u_k) . w (w the world angular velocity of F at that posture).
 class FixedOrientationConstraint : public TwoPostureConstraint {
  public:
   FixedOrientationConstraint(std::string name, std::shared_ptr<const PostureKinematics> a,

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "constraints/factory_support.h"
+#include "constraints/gaze_rows.h"
 #include "constraints/spec_reader.h"
 #include "core/kinematics/kinematics.h"
 
@@ -12,10 +14,12 @@ namespace wbp {
 GazeDirectionConstraint::GazeDirectionConstraint(
     std::string name, std::shared_ptr<const PostureKinematics> kinematics, int frame,
     const Eigen::Vector3d& axis_F, const Eigen::Vector3d& target_direction_W, double half_angle)
-    : PostureConstraint(name, kinematics, 1, CheckedFrameDependencies(kinematics, name, {frame})),
+    : PostureConstraint(name, kinematics, half_angle == 0.0 ? 2 : 1,
+                        CheckedFrameDependencies(kinematics, name, {frame})),
       frame_(frame),
       axis_F_(axis_F),
-      direction_W_(target_direction_W) {
+      direction_W_(target_direction_W),
+      exact_(half_angle == 0.0) {
   if (axis_F_.norm() < 1e-12 || direction_W_.norm() < 1e-12) {
     throw std::invalid_argument(this->name() + ": axis and target direction must be non-zero");
   }
@@ -24,21 +28,64 @@ GazeDirectionConstraint::GazeDirectionConstraint(
   }
   axis_F_.normalize();
   direction_W_.normalize();
-  SetRowBounds(Eigen::VectorXd::Constant(1, std::cos(half_angle)),
-               Eigen::VectorXd::Constant(1, 1.0));
-  SetRowNames({this->name() + ".cos_angle"});
-  J_F_ = Matrix6Xd::Zero(6, model().nv);
+  std::vector<KinematicInput> inputs = {KinematicInput::FrameVector(frame_, axis_F_)};
+  if (exact_) {
+    Eigen::Vector3d b1, b2;
+    OrthonormalComplement(axis_F_, &b1, &b2);
+    inputs.push_back(KinematicInput::FrameVector(frame_, b1));
+    inputs.push_back(KinematicInput::FrameVector(frame_, b2));
+    SetRowBounds(Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2));
+    SetRowNames({this->name() + ".off_axis[1]", this->name() + ".off_axis[2]"});
+  } else {
+    SetRowBounds(Eigen::VectorXd::Constant(1, -std::numeric_limits<double>::infinity()),
+                 Eigen::VectorXd::Constant(1, half_angle));
+    SetRowNames({this->name() + ".angle"});
+  }
+  SetInputs(std::move(inputs));
 }
 
 void GazeDirectionConstraint::EvaluateTangent(const PostureKinematics& kinematics,
                                               Eigen::Ref<Eigen::VectorXd> g,
                                               Eigen::MatrixXd* J_tangent) const {
-  const KinematicsData& data = kinematics.data();
-  const Eigen::Vector3d a_W = data.X_WF[frame_].linear() * axis_F_;
-  g[0] = a_W.dot(direction_W_);
-  if (!J_tangent) return;
-  FrameJacobian(kinematics.model(), data, frame_, JacobianFrame::kWorld, J_F_);
-  J_tangent->row(0).noalias() = a_W.cross(direction_W_).transpose() * J_F_.topRows<3>();
+  if (exact_) {
+    EvaluateInputRows<3>(
+        kinematics,
+        [&](const auto* y, auto* out) {
+          using T = std::remove_reference_t<decltype(out[0])>;
+          GazeOffAxisAngles(y[0], y[1], y[2], Constant3<T>(direction_W_), out);
+        },
+        g, J_tangent);
+    return;
+  }
+  EvaluateInputRows<1>(
+      kinematics,
+      [&](const auto* y, auto* out) {
+        using T = std::remove_reference_t<decltype(out[0])>;
+        out[0] = GazeAngle(y[0], Constant3<T>(direction_W_));
+      },
+      g, J_tangent);
+}
+
+void GazeDirectionConstraint::EvaluateTangentHessian(
+    const PostureKinematics& kinematics, const Eigen::Ref<const Eigen::VectorXd>& lambda,
+    Eigen::MatrixXd& H_tangent) const {
+  if (exact_) {
+    AddInputRowsHessian<3>(
+        kinematics,
+        [&](const auto* y, auto* out) {
+          using T = std::remove_reference_t<decltype(out[0])>;
+          GazeOffAxisAngles(y[0], y[1], y[2], Constant3<T>(direction_W_), out);
+        },
+        lambda, H_tangent);
+    return;
+  }
+  AddInputRowsHessian<1>(
+      kinematics,
+      [&](const auto* y, auto* out) {
+        using T = std::remove_reference_t<decltype(out[0])>;
+        out[0] = GazeAngle(y[0], Constant3<T>(direction_W_));
+      },
+      lambda, H_tangent);
 }
 
 ConstraintType GazeDirectionConstraintType() {

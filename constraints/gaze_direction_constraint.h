@@ -12,8 +12,12 @@
 namespace wbp {
 
 /// The axis a_F (unit, in frame F) seen in world, a_W = R_WF a_F, is within `half_angle` (rad)
-/// of the unit world direction d_W: g = a_W . d_W in [cos(half_angle), 1].
-/// Derivative: dg = ((a_W x d_W) . J_wWF) v, J_wWF the world angular rows of F's Jacobian.
+/// of the unit world direction d_W. Rows in rad with unit slope at their bounds:
+/// - half_angle > 0: one row, the angle atan2(|a_W x d_W|, a_W . d_W) <= half_angle
+///   ("<name>.angle");
+/// - half_angle = 0: two rows, the off-axis angles atan2(b_i . d_W, a_W . d_W) = 0 with b_1,
+///   b_2 = R_WF b_iF completing a_F to an orthonormal triad ("<name>.off_axis[1|2]"): well posed
+///   at zero, and a half turn is not a solution (gaze_rows.h).
 class GazeDirectionConstraint : public PostureConstraint {
  public:
   GazeDirectionConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
@@ -23,12 +27,16 @@ class GazeDirectionConstraint : public PostureConstraint {
  protected:
   void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
                        Eigen::MatrixXd* J_tangent) const override;
+  bool has_tangent_hessian() const override { return true; }
+  void EvaluateTangentHessian(const PostureKinematics& kinematics,
+                              const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                              Eigen::MatrixXd& H_tangent) const override;
 
  private:
   int frame_;
   Eigen::Vector3d axis_F_;
   Eigen::Vector3d direction_W_;
-  mutable Matrix6Xd J_F_;
+  bool exact_;  // half angle 0: two off-axis rows
 };
 
 /// The registry entry of `gaze_direction`. Fields: frame, axis ([x, y, z] in F, non-zero,

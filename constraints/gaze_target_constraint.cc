@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "constraints/factory_support.h"
+#include "constraints/gaze_rows.h"
 #include "constraints/spec_reader.h"
 #include "core/kinematics/kinematics.h"
 
@@ -14,39 +15,72 @@ GazeTargetConstraint::GazeTargetConstraint(std::string name,
                                            int frame, const Eigen::Vector3d& axis_F,
                                            const Eigen::Vector3d& p_FO,
                                            const Eigen::Vector3d& target_W, double half_angle)
-    : PostureConstraint(name, kinematics, 1, CheckedFrameDependencies(kinematics, name, {frame})),
+    : PostureConstraint(name, kinematics, half_angle == 0.0 ? 2 : 1,
+                        CheckedFrameDependencies(kinematics, name, {frame})),
       frame_(frame),
       axis_F_(axis_F),
       p_FO_(p_FO),
       target_W_(target_W),
-      cos_half_angle_(std::cos(half_angle)) {
+      exact_(half_angle == 0.0) {
   if (axis_F_.norm() < 1e-12) throw std::invalid_argument(this->name() + ": zero axis");
   if (!(half_angle >= 0.0 && half_angle <= M_PI)) {
     throw std::invalid_argument(this->name() + ": half angle must be in [0, pi] rad");
   }
   axis_F_.normalize();
-  SetRowBounds(Eigen::VectorXd::Zero(1),
-               Eigen::VectorXd::Constant(1, std::numeric_limits<double>::infinity()));
-  SetRowNames({this->name() + ".cone_margin"});
-  J_F_ = Matrix6Xd::Zero(6, model().nv);
-  J_O_ = Eigen::Matrix3Xd::Zero(3, model().nv);
+  std::vector<KinematicInput> inputs = {KinematicInput::FrameVector(frame_, axis_F_),
+                                        KinematicInput::Point(frame_, p_FO_)};
+  if (exact_) {
+    Eigen::Vector3d b1, b2;
+    OrthonormalComplement(axis_F_, &b1, &b2);
+    inputs.push_back(KinematicInput::FrameVector(frame_, b1));
+    inputs.push_back(KinematicInput::FrameVector(frame_, b2));
+    SetRowBounds(Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2));
+    SetRowNames({this->name() + ".off_axis[1]", this->name() + ".off_axis[2]"});
+  } else {
+    SetRowBounds(Eigen::VectorXd::Constant(1, -std::numeric_limits<double>::infinity()),
+                 Eigen::VectorXd::Constant(1, half_angle));
+    SetRowNames({this->name() + ".angle"});
+  }
+  SetInputs(std::move(inputs));
 }
+
+namespace {
+
+// y = [a_W, p_WO (, b1_W, b2_W)].
+template <bool kExact, typename T>
+void GazeTargetRows(const Vec3<T>* y, const Eigen::Vector3d& target_W, T* out) {
+  const Vec3<T> d = Constant3<T>(target_W) - y[1];
+  if constexpr (kExact) {
+    GazeOffAxisAngles(y[0], y[2], y[3], d, out);
+  } else {
+    out[0] = GazeAngle(y[0], d);
+  }
+}
+
+}  // namespace
 
 void GazeTargetConstraint::EvaluateTangent(const PostureKinematics& kinematics,
                                            Eigen::Ref<Eigen::VectorXd> g,
                                            Eigen::MatrixXd* J_tangent) const {
-  const KinematicsData& data = kinematics.data();
-  const Eigen::Isometry3d& X_WF = data.X_WF[frame_];
-  const Eigen::Vector3d a_W = X_WF.linear() * axis_F_;
-  const Eigen::Vector3d d = target_W_ - X_WF * p_FO_;
-  const double s = std::sqrt(d.squaredNorm() + kGazeTargetEpsilon * kGazeTargetEpsilon);
-  g[0] = a_W.dot(d) - cos_half_angle_ * s;
-  if (!J_tangent) return;
-  FrameJacobian(kinematics.model(), data, frame_, JacobianFrame::kWorld, J_F_);
-  PointJacobian(kinematics.model(), data, frame_, p_FO_, J_O_);
-  const Eigen::Vector3d along = a_W - (cos_half_angle_ / s) * d;
-  J_tangent->row(0).noalias() = a_W.cross(d).transpose() * J_F_.topRows<3>();
-  J_tangent->row(0).noalias() -= along.transpose() * J_O_;
+  auto exact = [&](const auto* y, auto* out) { GazeTargetRows<true>(y, target_W_, out); };
+  auto cone = [&](const auto* y, auto* out) { GazeTargetRows<false>(y, target_W_, out); };
+  if (exact_) {
+    EvaluateInputRows<4>(kinematics, exact, g, J_tangent);
+  } else {
+    EvaluateInputRows<2>(kinematics, cone, g, J_tangent);
+  }
+}
+
+void GazeTargetConstraint::EvaluateTangentHessian(const PostureKinematics& kinematics,
+                                                  const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                                  Eigen::MatrixXd& H_tangent) const {
+  auto exact = [&](const auto* y, auto* out) { GazeTargetRows<true>(y, target_W_, out); };
+  auto cone = [&](const auto* y, auto* out) { GazeTargetRows<false>(y, target_W_, out); };
+  if (exact_) {
+    AddInputRowsHessian<4>(kinematics, exact, lambda, H_tangent);
+  } else {
+    AddInputRowsHessian<2>(kinematics, cone, lambda, H_tangent);
+  }
 }
 
 ConstraintType GazeTargetConstraintType() {

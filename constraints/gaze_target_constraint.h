@@ -12,15 +12,15 @@
 namespace wbp {
 
 /// The ray from O (fixed on frame F at p_FO, m) along a_W = R_WF a_F (unit) points at the world
-/// point t_W within `half_angle` (rad). With d = t_W - p_WO and the smoothed length
-/// s = sqrt(d . d + eps^2), eps = kGazeTargetEpsilon: g = a_W . d - cos(half_angle) s >= 0.
-/// eps keeps g smooth at d = 0 (where g = -cos(half_angle) eps < 0 for half_angle < 90 deg:
-/// an eye cannot look at its own position); it shifts the cone by < eps in distance.
-/// Derivative: dg = ((a_W x d) . J_wWF - (a_W - cos(half_angle) d / s) . J_WO) v.
+/// point t_W within `half_angle` (rad). With d = t_W - p_WO, rows in rad with unit slope at
+/// their bounds (as gaze_direction, gaze_rows.h):
+/// - half_angle > 0: one row, the angle atan2(|a_W x d|, a_W . d) <= half_angle
+///   ("<name>.angle");
+/// - half_angle = 0: two rows, the off-axis angles atan2(b_i . d, a_W . d) = 0
+///   ("<name>.off_axis[1|2]").
+/// At d = 0 (the target at the origin O) the angle is undefined and its row reads 0.
 class GazeTargetConstraint : public PostureConstraint {
  public:
-  static constexpr double kGazeTargetEpsilon = 1e-6;  ///< m
-
   GazeTargetConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
                        int frame, const Eigen::Vector3d& axis_F, const Eigen::Vector3d& p_FO,
                        const Eigen::Vector3d& target_W, double half_angle);
@@ -28,15 +28,17 @@ class GazeTargetConstraint : public PostureConstraint {
  protected:
   void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
                        Eigen::MatrixXd* J_tangent) const override;
+  bool has_tangent_hessian() const override { return true; }
+  void EvaluateTangentHessian(const PostureKinematics& kinematics,
+                              const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                              Eigen::MatrixXd& H_tangent) const override;
 
  private:
   int frame_;
   Eigen::Vector3d axis_F_;
   Eigen::Vector3d p_FO_;
   Eigen::Vector3d target_W_;
-  double cos_half_angle_;
-  mutable Matrix6Xd J_F_;
-  mutable Eigen::Matrix3Xd J_O_;
+  bool exact_;  // half angle 0: two off-axis rows
 };
 
 /// The registry entry of `gaze_target`. Fields: frame, axis ([x, y, z] in F, default

@@ -30,6 +30,8 @@ class JointBoundsConstraint : public PostureConstraint {
  protected:
   void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
                        Eigen::MatrixXd* J_tangent) const override;
+  /// Linear rows: the Hessian is zero.
+  bool has_tangent_hessian() const override { return true; }
 
  private:
   std::vector<int> idx_q_;

@@ -4,48 +4,96 @@
 #include <limits>
 
 #include "constraints/factory_support.h"
-#include "constraints/rotation_math.h"
+#include "constraints/rotation_error.h"
 #include "constraints/spec_reader.h"
 #include "core/kinematics/kinematics.h"
 #include "core/model/rpy.h"
 
 namespace wbp {
+namespace {
+
+// Rows of the rotation error: the angle (1 row) or the log map (3 rows). y holds the columns
+// of R_WF, then (relative) the columns of R_WT; `R_WT` gives them when the target is fixed.
+template <bool kRelative, typename T>
+void OrientationRows(const Vec3<T>* y, const Eigen::Matrix3d& R_WT, bool exact, T* out) {
+  Vec3<T> t[3];
+  for (int k = 0; k < 3; ++k) {
+    if constexpr (kRelative) {
+      t[k] = y[3 + k];
+    } else {
+      t[k] = Constant3<T>(R_WT.col(k));
+    }
+  }
+  const RotationError<T> error = RelativeRotation(t, y);
+  if (!exact) {
+    out[0] = RotationAngle(error);
+    return;
+  }
+  const Vec3<T> log = RotationLog(error);
+  out[0] = log.x;
+  out[1] = log.y;
+  out[2] = log.z;
+}
+
+}  // namespace
+
 OrientationConstraint::OrientationConstraint(std::string name,
                                              std::shared_ptr<const PostureKinematics> kinematics,
                                              int frame, const Eigen::Matrix3d& R_target,
                                              int relative_to, double tolerance)
-    : PostureConstraint(name, kinematics, 1,
+    : PostureConstraint(name, kinematics, tolerance == 0.0 ? 3 : 1,
                         CheckedFrameDependencies(kinematics, name, {frame}, {relative_to})),
       frame_(frame),
       R_target_(R_target),
-      relative_to_(relative_to) {
+      relative_to_(relative_to),
+      exact_(tolerance == 0.0) {
   if (!(tolerance >= 0.0 && tolerance <= M_PI)) {
     throw std::invalid_argument(this->name() + ": tolerance must be in [0, pi] rad");
   }
-  SetRowBounds(Eigen::VectorXd::Constant(1, 1.0 + 2.0 * std::cos(tolerance)),
-               Eigen::VectorXd::Constant(1, 3.0));
-  SetRowNames({this->name() + ".trace(R_TF)"});
-  J_F_ = Matrix6Xd::Zero(6, model().nv);
-  J_R_ = Matrix6Xd::Zero(6, model().nv);
+  std::vector<KinematicInput> inputs;
+  for (int k = 0; k < 3; ++k)
+    inputs.push_back(KinematicInput::FrameVector(frame_, Eigen::Vector3d::Unit(k)));
+  if (relative_to_ >= 0) {
+    for (int k = 0; k < 3; ++k)
+      inputs.push_back(KinematicInput::FrameVector(relative_to_, R_target_.col(k)));
+  }
+  SetInputs(std::move(inputs));
+  if (exact_) {
+    SetRowBounds(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3));
+    SetRowNames({this->name() + ".log_R_TF[x]", this->name() + ".log_R_TF[y]",
+                 this->name() + ".log_R_TF[z]"});
+  } else {
+    SetRowBounds(Eigen::VectorXd::Constant(1, -std::numeric_limits<double>::infinity()),
+                 Eigen::VectorXd::Constant(1, tolerance));
+    SetRowNames({this->name() + ".angle"});
+  }
 }
 
 void OrientationConstraint::EvaluateTangent(const PostureKinematics& kinematics,
                                             Eigen::Ref<Eigen::VectorXd> g,
                                             Eigen::MatrixXd* J_tangent) const {
-  const Model& m = kinematics.model();
-  const KinematicsData& data = kinematics.data();
-  const Eigen::Matrix3d R_WF = data.X_WF[frame_].linear();
-  const Eigen::Matrix3d R_WT =
-      relative_to_ >= 0 ? Eigen::Matrix3d(data.X_WF[relative_to_].linear() * R_target_) : R_target_;
-  const Eigen::Matrix3d M = R_WF * R_WT.transpose();
-  g[0] = M.trace();
-  if (!J_tangent) return;
-  const Eigen::Vector3d c = TraceCrossGradient(M);
-  FrameJacobian(m, data, frame_, JacobianFrame::kWorld, J_F_);
-  J_tangent->row(0).noalias() = c.transpose() * J_F_.topRows<3>();
+  auto relative = [&](const auto* y, auto* out) {
+    OrientationRows<true>(y, R_target_, exact_, out);
+  };
+  auto world = [&](const auto* y, auto* out) { OrientationRows<false>(y, R_target_, exact_, out); };
   if (relative_to_ >= 0) {
-    FrameJacobian(m, data, relative_to_, JacobianFrame::kWorld, J_R_);
-    J_tangent->row(0).noalias() -= c.transpose() * J_R_.topRows<3>();
+    EvaluateInputRows<6>(kinematics, relative, g, J_tangent);
+  } else {
+    EvaluateInputRows<3>(kinematics, world, g, J_tangent);
+  }
+}
+
+void OrientationConstraint::EvaluateTangentHessian(const PostureKinematics& kinematics,
+                                                   const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                                   Eigen::MatrixXd& H_tangent) const {
+  auto relative = [&](const auto* y, auto* out) {
+    OrientationRows<true>(y, R_target_, exact_, out);
+  };
+  auto world = [&](const auto* y, auto* out) { OrientationRows<false>(y, R_target_, exact_, out); };
+  if (relative_to_ >= 0) {
+    AddInputRowsHessian<6>(kinematics, relative, lambda, H_tangent);
+  } else {
+    AddInputRowsHessian<3>(kinematics, world, lambda, H_tangent);
   }
 }
 

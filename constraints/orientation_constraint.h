@@ -12,11 +12,14 @@
 namespace wbp {
 
 /// The angle between frame F's orientation and a target T is at most `tolerance` (rad).
-/// T is R_WT = R_target (world) or R_WT = R_WR R_target (relative to frame R). Smooth one-row
-/// formulation: g = trace(R_WT^T R_WF) = 1 + 2 cos(angle) in [1 + 2 cos(tolerance), 3].
-/// Derivative: with M = R_WF R_WT^T and c = (M23 - M32, M31 - M13, M12 - M21),
-/// dg = c . (w_F - w_R) (world angular velocities; w_R = 0 for world). At angle 0 the gradient
-/// vanishes (g is at its maximum): use a tolerance > 0 (e.g. 0.5 deg) for a well-posed problem.
+/// T is R_WT = R_target (world) or R_WT = R_WR R_target (relative to frame R). Rows in rad,
+/// with unit slope at their bounds for every tolerance:
+/// - tolerance > 0: one row, the angle of R_TF = R_WT' R_WF, atan2(|vee(R_TF - R_TF')| / 2,
+///   (trace R_TF - 1) / 2) <= tolerance ("<name>.angle");
+/// - tolerance = 0: three rows, the rotation vector log(R_TF) = 0 (T axes, "<name>.log_R_TF[x]"),
+///   well posed (full rank) at zero error, and not met by a half turn.
+/// Value, Jacobian and Hessian come from one templated row function of the frame axes
+/// (rotation_error.h, KinematicInput frame vectors).
 class OrientationConstraint : public PostureConstraint {
  public:
   OrientationConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
@@ -26,13 +29,16 @@ class OrientationConstraint : public PostureConstraint {
  protected:
   void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
                        Eigen::MatrixXd* J_tangent) const override;
+  bool has_tangent_hessian() const override { return true; }
+  void EvaluateTangentHessian(const PostureKinematics& kinematics,
+                              const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                              Eigen::MatrixXd& H_tangent) const override;
 
  private:
   int frame_;
   Eigen::Matrix3d R_target_;
   int relative_to_;
-  mutable Matrix6Xd J_F_;
-  mutable Matrix6Xd J_R_;
+  bool exact_;  // tolerance 0: three log rows
 };
 
 /// The registry entry of `orientation`. Fields: frame, target orientation as rpy_deg

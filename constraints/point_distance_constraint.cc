@@ -13,39 +13,64 @@ PointDistanceConstraint::PointDistanceConstraint(
     std::string name, std::shared_ptr<const PostureKinematics> kinematics, int frame_a,
     const Eigen::Vector3d& p_AP, int frame_b, const Eigen::Vector3d& p_BQ, double lower,
     double upper)
-    : PostureConstraint(name, kinematics, 1,
+    : PostureConstraint(name, kinematics, upper == 0.0 ? 3 : 1,
                         CheckedFrameDependencies(kinematics, name, {frame_a, frame_b})),
       frame_a_(frame_a),
       p_AP_(p_AP),
       frame_b_(frame_b),
-      p_BQ_(p_BQ) {
+      p_BQ_(p_BQ),
+      coincident_(upper == 0.0) {
   if (!(lower >= 0.0 && lower <= upper)) {
     throw std::invalid_argument(this->name() + ": need 0 <= lower <= upper");
   }
-  SetRowBounds(Eigen::VectorXd::Constant(1, lower * lower),
-               Eigen::VectorXd::Constant(1, upper * upper));
-  SetRowNames({this->name() + ".distance_squared"});
-  J_P_ = Eigen::Matrix3Xd::Zero(3, model().nv);
-  J_Q_ = Eigen::Matrix3Xd::Zero(3, model().nv);
+  if (coincident_) {
+    SetRowBounds(Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(3));
+    SetRowNames(
+        {this->name() + ".p_PQ_W[x]", this->name() + ".p_PQ_W[y]", this->name() + ".p_PQ_W[z]"});
+  } else {
+    SetRowBounds(Eigen::VectorXd::Constant(1, lower), Eigen::VectorXd::Constant(1, upper));
+    SetRowNames({this->name() + ".distance"});
+  }
+  SetInputs({KinematicInput::Point(frame_a_, p_AP_), KinematicInput::Point(frame_b_, p_BQ_)});
 }
+
+namespace {
+
+template <typename T>
+void PointDistanceRows(const Vec3<T>* y, bool coincident, T* out) {
+  const Vec3<T> d = y[1] - y[0];
+  if (coincident) {
+    out[0] = d.x;
+    out[1] = d.y;
+    out[2] = d.z;
+    return;
+  }
+  const T d2 = Dot(d, d);
+  out[0] = ValueOf(d2) > 0.0 ? Sqrt(d2) : T(0.0);
+}
+
+}  // namespace
 
 void PointDistanceConstraint::EvaluateTangent(const PostureKinematics& kinematics,
                                               Eigen::Ref<Eigen::VectorXd> g,
                                               Eigen::MatrixXd* J_tangent) const {
-  const KinematicsData& data = kinematics.data();
-  const Eigen::Vector3d d = data.X_WF[frame_b_] * p_BQ_ - data.X_WF[frame_a_] * p_AP_;
-  g[0] = d.squaredNorm();
-  if (!J_tangent) return;
-  PointJacobian(kinematics.model(), data, frame_a_, p_AP_, J_P_);
-  PointJacobian(kinematics.model(), data, frame_b_, p_BQ_, J_Q_);
-  J_Q_ -= J_P_;
-  J_tangent->row(0).noalias() = 2.0 * d.transpose() * J_Q_;
+  EvaluateInputRows<2>(
+      kinematics, [&](const auto* y, auto* out) { PointDistanceRows(y, coincident_, out); }, g,
+      J_tangent);
+}
+
+void PointDistanceConstraint::EvaluateTangentHessian(
+    const PostureKinematics& kinematics, const Eigen::Ref<const Eigen::VectorXd>& lambda,
+    Eigen::MatrixXd& H_tangent) const {
+  AddInputRowsHessian<2>(
+      kinematics, [&](const auto* y, auto* out) { PointDistanceRows(y, coincident_, out); }, lambda,
+      H_tangent);
 }
 
 ConstraintType PointDistanceConstraintType() {
   ConstraintType type;
   type.name = "point_distance";
-  type.summary = "distance between points on two frames in [lower, upper] (squared, smooth)";
+  type.summary = "distance between points on two frames in [lower, upper] (m)";
   type.example_yaml = R"(type: point_distance
 name: hands_apart
 frame_a: l_hand_grasp

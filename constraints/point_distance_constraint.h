@@ -12,8 +12,10 @@
 namespace wbp {
 
 /// P fixed on frame A at p_AP and Q fixed on frame B at p_BQ (m): lower <= |p_WQ - p_WP| <=
-/// upper (m, upper may be +inf). Smooth formulation on the squared distance:
-/// g = |p_WQ - p_WP|^2 in [lower^2, upper^2], dg = 2 (p_WQ - p_WP)^T (J_WQ - J_WP) v.
+/// upper (m, upper may be +inf). Rows in m with unit slope at their bounds:
+/// - upper > 0: one row, the distance |p_WQ - p_WP| in [lower, upper] ("<name>.distance"); it
+///   has a kink at distance 0 (derivatives read 0 there), inside the bounds when lower = 0;
+/// - upper = 0: three rows p_WQ - p_WP = 0 ("<name>.p_PQ_W[x|y|z]"), smooth.
 class PointDistanceConstraint : public PostureConstraint {
  public:
   PointDistanceConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
@@ -23,14 +25,17 @@ class PointDistanceConstraint : public PostureConstraint {
  protected:
   void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
                        Eigen::MatrixXd* J_tangent) const override;
+  bool has_tangent_hessian() const override { return true; }
+  void EvaluateTangentHessian(const PostureKinematics& kinematics,
+                              const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                              Eigen::MatrixXd& H_tangent) const override;
 
  private:
   int frame_a_;
   Eigen::Vector3d p_AP_;
   int frame_b_;
   Eigen::Vector3d p_BQ_;
-  mutable Eigen::Matrix3Xd J_P_;
-  mutable Eigen::Matrix3Xd J_Q_;
+  bool coincident_;  // upper = 0: three rows
 };
 
 /// The registry entry of `point_distance`. Fields: frame_a, point_a ([x, y, z] in A, m,

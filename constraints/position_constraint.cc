@@ -35,6 +35,53 @@ PositionConstraint::PositionConstraint(std::string name,
   J_P_ = Eigen::Matrix3Xd::Zero(3, m.nv);
   J_work_ = Eigen::Matrix3Xd::Zero(3, m.nv);
   J_R_ = Matrix6Xd::Zero(6, m.nv);
+  std::vector<KinematicInput> inputs;
+  for (const Eigen::Vector3d& p : p_FP_) inputs.push_back(KinematicInput::Point(frame_, p));
+  if (relative_to_ >= 0) {
+    inputs.push_back(KinematicInput::Point(relative_to_, Eigen::Vector3d::Zero()));
+    for (int a = 0; a < 3; ++a) {
+      inputs.push_back(KinematicInput::FrameVector(relative_to_, Eigen::Vector3d::Unit(a)));
+    }
+  }
+  SetInputs(std::move(inputs));
+}
+
+void PositionConstraint::EvaluateTangentHessian(const PostureKinematics& kinematics,
+                                                const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                                Eigen::MatrixXd& H_tangent) const {
+  // lambda . g = sum_i sum_a lambda_ia r_a . (p_i - o) (world: r_a = e_a, o = 0).
+  ComputeInputs(kinematics, true);
+  const Eigen::VectorXd& y = input_values();
+  Eigen::VectorXd& gamma = input_gradient_workspace();
+  Eigen::MatrixXd& Gamma = input_curvature_workspace();
+  const int n = static_cast<int>(p_FP_.size());
+  gamma.setZero();
+  Gamma.setZero();
+  if (relative_to_ < 0) {
+    gamma.head(3 * n) = lambda;
+  } else {
+    const int o = 3 * n;  // R's origin, then its axes at o + 3 (a + 1)
+    Eigen::Matrix3d R;
+    for (int a = 0; a < 3; ++a) R.col(a) = y.segment<3>(o + 3 * (a + 1));
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector3d l = lambda.segment<3>(3 * i);
+      const Eigen::Vector3d r = y.segment<3>(3 * i) - y.segment<3>(o);
+      gamma.segment<3>(3 * i) = R * l;
+      gamma.segment<3>(o) -= R * l;
+      for (int a = 0; a < 3; ++a) {
+        const int ra = o + 3 * (a + 1);
+        gamma.segment<3>(ra) += l[a] * r;
+        for (int c = 0; c < 3; ++c) {
+          Gamma(ra + c, 3 * i + c) += l[a];
+          Gamma(3 * i + c, ra + c) += l[a];
+          Gamma(ra + c, o + c) -= l[a];
+          Gamma(o + c, ra + c) -= l[a];
+        }
+      }
+    }
+  }
+  AddInputHessians(kinematics, gamma.data(), Gamma.data(), static_cast<int>(gamma.size()),
+                   H_tangent);
 }
 
 void PositionConstraint::EvaluateTangent(const PostureKinematics& kinematics,

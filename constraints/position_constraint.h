@@ -16,7 +16,8 @@ namespace wbp {
 /// +-inf for free), where p_RP = R_WR^T (p_WP - p_WR) is the point in frame R (`relative_to`,
 /// -1 = world). Rows: 3 per point, named "<name>.p_<R>[x]" ("<name>.p<i>.p_<R>[x]" for
 /// several points). Jacobian: J = R_WR^T (J_WP - J_vWR + [p_WP - p_WR]x J_wWR), with J_WP the
-/// point Jacobian of P and [J_wWR; J_vWR] the world frame Jacobian of R.
+/// point Jacobian of P and [J_wWR; J_vWR] the world frame Jacobian of R. Hessian: the rows
+/// r_a . (p_WP - p_WR) in the inputs P_i, R's origin and R's axes r_a (KinematicInput).
 class PositionConstraint : public PostureConstraint {
  public:
   PositionConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
@@ -26,6 +27,10 @@ class PositionConstraint : public PostureConstraint {
  protected:
   void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
                        Eigen::MatrixXd* J_tangent) const override;
+  bool has_tangent_hessian() const override { return true; }
+  void EvaluateTangentHessian(const PostureKinematics& kinematics,
+                              const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                              Eigen::MatrixXd& H_tangent) const override;
 
  private:
   int frame_;

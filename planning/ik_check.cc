@@ -87,6 +87,20 @@ double Angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
+// The target rotation of an entry (rpy_deg or quaternion_wxyz; identity if neither).
+Eigen::Matrix3d TargetRotation(const Reader& r) {
+  Eigen::Matrix3d R_target = Eigen::Matrix3d::Identity();
+  if (r.entry["rpy_deg"]) R_target = RotationFromRpy(r.Vector("rpy_deg", {0, 0, 0}) * kDeg);
+  if (const YAML::Node w = r.entry["quaternion_wxyz"]) {
+    R_target =
+        Eigen::Quaterniond(r.Number(w[0], "quaternion_wxyz"), r.Number(w[1], "quaternion_wxyz"),
+                           r.Number(w[2], "quaternion_wxyz"), r.Number(w[3], "quaternion_wxyz"))
+            .normalized()
+            .toRotationMatrix();
+  }
+  return R_target;
+}
+
 // Excess of value over [lower, upper] (0 inside).
 double Excess(double value, double lower, double upper) {
   return std::max({0.0, lower - value, value - upper});
@@ -246,15 +260,7 @@ PostureCheck CheckIkPosture(const IkSpec& spec, const Eigen::VectorXd& q_raw, in
     } else if (check.type == "orientation") {
       const int frame = r.Frame(entry["frame"], "frame");
       const int relative = r.FrameOrWorld("relative_to");
-      Eigen::Matrix3d R_target = Eigen::Matrix3d::Identity();
-      if (entry["rpy_deg"]) R_target = RotationFromRpy(r.Vector("rpy_deg", {0, 0, 0}) * kDeg);
-      if (const YAML::Node w = entry["quaternion_wxyz"]) {
-        R_target =
-            Eigen::Quaterniond(r.Number(w[0], "quaternion_wxyz"), r.Number(w[1], "quaternion_wxyz"),
-                               r.Number(w[2], "quaternion_wxyz"), r.Number(w[3], "quaternion_wxyz"))
-                .normalized()
-                .toRotationMatrix();
-      }
+      const Eigen::Matrix3d R_target = TargetRotation(r);
       const Eigen::Matrix3d R_WT =
           relative >= 0 ? Eigen::Matrix3d(data.X_WF[relative].linear() * R_target) : R_target;
       const Eigen::AngleAxisd error(R_WT.transpose() * data.X_WF[frame].linear());
@@ -308,6 +314,72 @@ PostureCheck CheckIkPosture(const IkSpec& spec, const Eigen::VectorXd& q_raw, in
       for (Eigen::Vector2d& c : contacts) c = centroid + shrink * (c - centroid);
       check.violation = OutsideDistance(Hull2d(contacts), data.p_WCm.head<2>());
       detail << "CoM xy " << data.p_WCm.head<2>().transpose();
+      check.checked = true;
+    } else if (check.type == "frame_pose") {
+      const int frame = r.Frame(entry["frame"], "frame");
+      const int relative = r.FrameOrWorld("relative_to");
+      const Eigen::Vector3d p_FP = r.Vector("point", {0, 0, 0});
+      const Eigen::Vector3d target = r.Vector("position", {0, 0, 0});
+      Eigen::Vector3d tolerance = Eigen::Vector3d::Zero();
+      if (const YAML::Node t = entry["position_tolerance"]) {
+        tolerance = t.IsScalar() ? Eigen::Vector3d::Constant(r.Number(t, "position_tolerance"))
+                                 : r.Vector("position_tolerance", {0, 0, 0});
+      }
+      const Eigen::Isometry3d X_WR =
+          relative >= 0 ? data.X_WF[relative] : Eigen::Isometry3d::Identity();
+      const Eigen::Vector3d p = X_WR.inverse() * (data.X_WF[frame] * p_FP);
+      for (int i = 0; i < 3; ++i) {
+        const double e = Excess(p[i] - target[i], -tolerance[i], tolerance[i]);
+        if (e > check.violation) {
+          check.violation = e;
+          detail.str("");
+          detail << Axis(i) << " = " << p[i] << " (target " << target[i] << ")";
+        }
+      }
+      const Eigen::Matrix3d R_WT = X_WR.linear() * TargetRotation(r);
+      const Eigen::AngleAxisd error(R_WT.transpose() * data.X_WF[frame].linear());
+      const double angle_excess =
+          std::max(0.0, error.angle() - r.Scalar("orientation_tolerance_deg", 0.0) * kDeg);
+      if (angle_excess > check.violation) {
+        check.violation = angle_excess;
+        detail.str("");
+        detail << "angle " << error.angle() / kDeg << " deg";
+      }
+      if (detail.str().empty())
+        detail << "p " << p.transpose() << ", angle " << error.angle() << " rad";
+      check.checked = true;
+    } else if (check.type == "point_distance") {
+      const Eigen::Vector3d p_WP =
+          data.X_WF[r.Frame(entry["frame_a"], "frame_a")] * r.Vector("point_a", {0, 0, 0});
+      const Eigen::Vector3d p_WQ =
+          data.X_WF[r.Frame(entry["frame_b"], "frame_b")] * r.Vector("point_b", {0, 0, 0});
+      const double distance = (p_WQ - p_WP).norm();
+      check.violation = Excess(distance, r.Scalar("lower", 0.0), r.Scalar("upper", kInf));
+      detail << "distance " << distance << " m";
+      check.checked = true;
+    } else if (check.type == "posture") {
+      for (const char* key : {"joints", "joints_deg"}) {
+        const double unit = std::string(key) == "joints_deg" ? kDeg : 1.0;
+        const YAML::Node joints = entry[key];
+        if (!joints || !joints.IsMap()) continue;
+        for (const auto& item : joints) {
+          const auto body = model.FindJoint(item.first.Scalar());
+          if (!body) throw r.Error(item.first, key, "unknown joint '" + item.first.Scalar() + "'");
+          const Body& b = model.bodies[*body];
+          const YAML::Node range = item.second;
+          const double lower =
+              range[0] && !range[0].IsNull() ? r.Number(range[0], key) * unit : b.limits.lower;
+          const double upper =
+              range[1] && !range[1].IsNull() ? r.Number(range[1], key) * unit : b.limits.upper;
+          const double e =
+              Excess(q[b.idx_q], std::max(lower, b.limits.lower), std::min(upper, b.limits.upper));
+          if (e > check.violation) {
+            check.violation = e;
+            detail.str("");
+            detail << b.joint_name << " = " << q[b.idx_q];
+          }
+        }
+      }
       check.checked = true;
     } else if (check.type == "collision_avoidance") {
       check = CheckCollision(r, q, check);

@@ -14,9 +14,10 @@
 namespace wbp {
 
 /// The check of one spec entry at one posture. `violation` is in the entry's natural unit:
-/// m for position, com, quasi_static (distance of the CoM ground projection outside the
-/// shrunk support polygon) and collision_avoidance (how far the closest pair is below
-/// min_distance); rad for orientation and gaze (angle beyond the tolerance).
+/// m for position, frame_pose's position, com, point_distance, quasi_static (distance of the
+/// CoM ground projection outside the shrunk support polygon) and collision_avoidance (how far
+/// the closest pair is below min_distance); rad for orientation, frame_pose's orientation and
+/// gaze (angle beyond the tolerance); rad or m for posture (the joint's unit).
 struct EntryCheck {
   std::string name;
   std::string type;
@@ -37,8 +38,10 @@ struct PostureCheck {
 };
 
 /// Checks posture q (size nq) of sample `sample` of the spec (entries whose `knots`/`time`
-/// span excludes that sample are skipped). Known types: position, orientation, gaze_target,
-/// gaze_direction, com, quasi_static, collision_avoidance, joint_limits (the model's limits).
+/// span excludes that sample are skipped). Known types: position, orientation, frame_pose,
+/// gaze_target, gaze_direction, com, quasi_static, point_distance, posture, collision_avoidance,
+/// joint_limits (the model's limits). Others (fixed_position and fixed_orientation, which
+/// relate two postures, and plugin types) are listed with checked = false.
 /// @throws SpecError for an entry it cannot read.
 PostureCheck CheckIkPosture(const IkSpec& spec, const Eigen::VectorXd& q, int sample = 0);
 

@@ -26,7 +26,7 @@ Eigen::VectorXd RestartSeed(const IkProblem& problem, const IkRestartOptions& op
 }  // namespace
 
 IkSolution SolveIk(IkProblem& problem, Solver& solver, double tolerance,
-                   const IkRestartOptions& restarts) {
+                   const IkRestartOptions& restarts, const IkSpec* spec) {
   IkSolution solution;
   solution.time = problem.options().time;
   solution.knot = problem.options().knot;
@@ -52,6 +52,11 @@ IkSolution SolveIk(IkProblem& problem, Solver& solver, double tolerance,
       worst = std::max(worst, v.max_violation);
     }
     solution.ok = solution.result.ok() && worst <= tolerance;
+    if (spec) {
+      solution.check = CheckIkPosture(*spec, solution.q, solution.knot);
+      solution.independently_checked = true;
+      solution.ok = solution.ok && solution.check.worst() <= tolerance;
+    }
     solution.attempts = attempt + 1;
     if (solution.ok) break;
   }
@@ -85,7 +90,7 @@ std::vector<IkSolution> SolveIkSequence(const IkSpec& spec, const ConstraintRegi
   for (int k = 0; k < static_cast<int>(spec.samples.size()); ++k) {
     IkProblem problem = BuildIkProblem(spec, registry, k, fixed, seed);
     solutions.push_back(
-        SolveIk(problem, solver, spec.solver_options.feasibility_tolerance, spec.restarts));
+        SolveIk(problem, solver, spec.solver_options.feasibility_tolerance, spec.restarts, &spec));
     if (!solutions.back().ok) break;
     seed = solutions.back().q;
     fixed.push_back(FixedPosture{seed, spec.samples[k], k});

@@ -9,6 +9,7 @@
 
 #include "constraints/constraint_registry.h"
 #include "planning/constraint_violations.h"
+#include "planning/ik_check.h"
 #include "planning/ik_problem.h"
 #include "planning/ik_spec.h"
 #include "solvers/solver.h"
@@ -23,22 +24,30 @@ struct IkSolution {
   std::vector<ConstraintViolation> violations;
   double time = 0.0;  ///< Sample time (s).
   int knot = 0;
-  /// True if the backend reported success and every violation is within `tolerance`.
+  /// True if the backend reported success, every violation is within `tolerance` and, when
+  /// the solve was given its spec, the independent check (`check`) passes at `tolerance`.
   bool ok = false;
+  /// The independent re-check of `q` against the spec (planning/ik_check.h), in m and rad;
+  /// filled when `independently_checked`.
+  PostureCheck check;
+  bool independently_checked = false;
   double tolerance = 0.0;
   int attempts = 1;  ///< Solves run (1 + restarts used).
 };
 
-/// Solves `problem` with `solver`; a solution counts as ok when the backend reports success
-/// and every constraint is within `tolerance` (constraint units; normally the feasibility
-/// tolerance the solver was given). On failure, restarts as `restarts` says; the result's
-/// wall_seconds and iterations then add up all attempts.
+/// Solves `problem` with `solver`; a solution counts as ok when the backend reports success,
+/// every constraint row is within `tolerance` (the rows' units, m and rad for the built-in
+/// types; normally the feasibility tolerance the solver was given) and, if `spec` is given,
+/// the independent check of the posture (CheckIkPosture for sample problem.options().knot)
+/// has its worst checked violation within `tolerance`. On failure, restarts as `restarts`
+/// says; the result's wall_seconds and iterations then add up all attempts.
 IkSolution SolveIk(IkProblem& problem, Solver& solver, double tolerance,
-                   const IkRestartOptions& restarts = {});
+                   const IkRestartOptions& restarts = {}, const IkSpec* spec = nullptr);
 
 /// Solves the spec's postures in sample order. Sample k is seeded with the solution of k-1
 /// (the spec's seed for k = 0) and sees samples 0..k-1 as fixed postures. Stops at the first
-/// failed sample (its solution is the last entry). The registry must already hold the spec's
+/// failed sample (its solution is the last entry). Every posture is re-checked independently
+/// (SolveIk with the spec). The registry must already hold the spec's
 /// plugins. Restarts as the spec's `solver.restarts` says. @throws SpecError for a bad
 /// constraint entry.
 std::vector<IkSolution> SolveIkSequence(const IkSpec& spec, const ConstraintRegistry& registry,

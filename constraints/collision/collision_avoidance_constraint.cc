@@ -106,8 +106,9 @@ CollisionAvoidanceConstraint::CollisionAvoidanceConstraint(
     throw std::invalid_argument(this->name() + ": no pair of collision shapes to check");
   }
   const int rows = num_rows();
+  // Rows scaled by width / k: slope -1 per m at d = d_min, so a row violation reads metres.
   SetRowBounds(Eigen::VectorXd::Constant(rows, -std::numeric_limits<double>::infinity()),
-               Eigen::VectorXd::Ones(rows));
+               Eigen::VectorXd::Constant(rows, RowScale()));
   std::vector<std::string> names;
   if (options_.one_row_per_pair) {
     for (int i = 0; i < static_cast<int>(pairs_.size()); ++i) {
@@ -117,6 +118,10 @@ CollisionAvoidanceConstraint::CollisionAvoidanceConstraint(
     names.push_back(this->name() + "[sum of " + std::to_string(pairs_.size()) + " pairs]");
   }
   SetRowNames(std::move(names));
+}
+
+double CollisionAvoidanceConstraint::RowScale() const {
+  return (options_.influence_distance - options_.min_distance) / options_.exponent;
 }
 
 std::string CollisionAvoidanceConstraint::PairName(int i) const {
@@ -163,8 +168,9 @@ void CollisionAvoidanceConstraint::EvaluateTangent(const PostureKinematics& kine
     // phi = s^k up to s = 1 (d = d_min), then its tangent line 1 + k (s - 1): deep overlaps
     // keep a gradient that pushes apart without s^k amplifying FCL's depth noise.
     const double k = options_.exponent;
+    const double scale = width / k;
     const double s_k1 = s < 1.0 ? std::pow(s, k - 1.0) : 1.0;
-    g[row] += s < 1.0 ? s_k1 * s : 1.0 + k * (s - 1.0);
+    g[row] += scale * (s < 1.0 ? s_k1 * s : 1.0 + k * (s - 1.0));
     if (!J_tangent) continue;
     // n: direction in which moving A's witness point increases the distance.
     Eigen::Vector3d n = result.p_WA - result.p_WB;
@@ -175,7 +181,7 @@ void CollisionAvoidanceConstraint::EvaluateTangent(const PostureKinematics& kine
       n = X_WGa * info_a.p_GC - X_WGb * info_b.p_GC;  // touching: between the centres
       n = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
     }
-    const double dphi_dd = -k * s_k1 / width;
+    const double dphi_dd = -s_k1;  // scale * d phi / dd
     if (info_a.body >= 0) {
       const Eigen::Vector3d p_BA = data.X_WB[info_a.body].inverse() * result.p_WA;
       PointJacobian(m, data, info_a.body, p_BA, J_a_);

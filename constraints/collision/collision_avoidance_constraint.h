@@ -55,17 +55,18 @@ std::vector<CollisionPair> SelectCollisionPairs(const Model& model, const Collis
 /// boundary) and its tangent line 1 + k (s - 1) for s > 1 (inside the forbidden zone, so deep
 /// overlaps neither blow up the value nor amplify FCL's penetration-depth noise), and
 /// the rows are either phi <= 1, one per pair (exactly d >= d_min), or sum phi <= 1, one row
-/// for all pairs. The sum implies d >= d_min for every pair and is conservative when several
-/// pairs are inside the influence zone at once: with m pairs at the same s it needs
-/// s <= m^(-1/k), so a large k (8) makes it close to the exact per-pair set (two pairs: each
-/// must stay 9% of (d_influence - d_min) above d_min) while k = 2 is the plain squared hinge.
-/// Why this form: the set of rows never changes; a pair beyond the influence distance has value
-/// and gradient exactly 0, so its FCL query is skipped after a bounding-sphere test; phi is C1,
-/// which SQP line searches need; and the one-row form keeps dense solvers (SLSQP) fast on
-/// models with hundreds of candidate pairs.
-/// Gradient from the witness points: dd/dv = n' (J_A(p_A) - J_B(p_B)) with
-/// n = (p_A - p_B) / d, J_X(p) the Jacobian of the world point p fixed on X's body.
-/// FCL allocates internally, so this constraint's evaluation is not allocation-free.
+/// for all pairs. Each row is scaled by (d_influence - d_min) / k, so its slope at d = d_min is
+/// -1 per m and inside the forbidden zone it reads exactly d_min - d beyond its bound (m): a
+/// feasibility tolerance of 1e-6 is 1e-6 m of distance. The sum implies d >= d_min for every pair
+/// and is conservative when several pairs are inside the influence zone at once: with m pairs at
+/// the same s it needs s <= m^(-1/k), so a large k (8) makes it close to the exact per-pair set
+/// (two pairs: each must stay 9% of (d_influence - d_min) above d_min) while k = 2 is the plain
+/// squared hinge. Why this form: the set of rows never changes; a pair beyond the influence
+/// distance has value and gradient exactly 0, so its FCL query is skipped after a bounding-sphere
+/// test; phi is C1, which SQP line searches need; and the one-row form keeps dense solvers (SLSQP)
+/// fast on models with hundreds of candidate pairs. Gradient from the witness points: dd/dv = n'
+/// (J_A(p_A) - J_B(p_B)) with n = (p_A - p_B) / d, J_X(p) the Jacobian of the world point p fixed
+/// on X's body. FCL allocates internally, so this constraint's evaluation is not allocation-free.
 class CollisionAvoidanceConstraint : public PostureConstraint {
  public:
   /// @throws std::invalid_argument if min_distance is not finite, influence_distance is not
@@ -78,6 +79,8 @@ class CollisionAvoidanceConstraint : public PostureConstraint {
 
   const CollisionShapes& shapes() const { return *shapes_; }
   const std::vector<CollisionPair>& pairs() const { return pairs_; }
+  /// The row scale (d_influence - d_min) / k (m) and upper bound of every row.
+  double RowScale() const;
   const CollisionAvoidanceOptions& options() const { return options_; }
 
   /// World pose of shape i at the kinematics' current configuration.

@@ -44,3 +44,8 @@ set_tests_properties(constraints_out_of_tree_example PROPERTIES TIMEOUT 300)
 wbp_add_test(constraint_no_malloc_test SOURCES constraint_no_malloc_test.cc
   LIBS wbp_constraints_test_support)
 wbp_add_test(spec_reader_test SOURCES spec_reader_test.cc LIBS wbp_constraints_test_support)
+# Rows in physical units at their boundary (every built-in type), and the exact raw-q Hessians.
+wbp_add_test(constraint_conditioning_test SOURCES constraint_conditioning_test.cc
+  LIBS wbp_constraints_test_support wbp_planning)
+wbp_add_test(constraint_hessian_test SOURCES constraint_hessian_test.cc
+  LIBS wbp_constraints_test_support)

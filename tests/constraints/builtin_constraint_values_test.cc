@@ -6,13 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "constraints/com_constraint.h"
 #include "constraints/constraint_registry.h"
 #include "constraints/fixed_orientation_constraint.h"
 #include "constraints/fixed_position_constraint.h"
-#include "constraints/gaze_target_constraint.h"
 #include "constraints/posture_kinematics.h"
 #include "tests/constraints/constraint_test_support.h"
 
@@ -101,41 +101,69 @@ TEST(BuiltinConstraintValues, PositionInWorldAndRelative) {
   EXPECT_NEAR(g[4], 1.0, kTol);
 }
 
-TEST(BuiltinConstraintValues, OrientationTrace) {
+TEST(BuiltinConstraintValues, OrientationAngleAndLog) {
+  std::vector<std::string> names;
   EXPECT_NEAR(Values("{type: orientation, frame: tip, rpy_deg: [0, 0, 90], tolerance_deg: 1}",
-                     {kQuarter})[0],
-              3.0, kTol);
-  // 90 deg away from identity: trace = 1 + 2 cos(90 deg) = 1.
-  EXPECT_NEAR(Values("{type: orientation, frame: tip, tolerance_deg: 1}", {kQuarter})[0], 1.0,
+                     {kQuarter}, &names)[0],
+              0.0, kTol);
+  EXPECT_EQ(names[0], "orientation.angle");
+  // 90 deg away from identity: the angle row reads pi / 2 (rad).
+  EXPECT_NEAR(Values("{type: orientation, frame: tip, tolerance_deg: 1}", {kQuarter})[0], kQuarter,
               kTol);
-  // Quaternion of Rz(45 deg): 45 deg away -> 1 + 2 cos(45 deg).
+  // Quaternion of Rz(45 deg): 45 deg away.
   EXPECT_NEAR(Values("{type: orientation, frame: tip, tolerance_deg: 1, quaternion_wxyz: "
                      "[0.9238795325112867, 0, 0, 0.3826834323650898]}",
                      {kQuarter})[0],
-              1.0 + std::sqrt(2.0), 1e-9);
+              M_PI / 4, 1e-9);
   // Relative to the base (identity here): same as world.
   EXPECT_NEAR(Values("{type: orientation, frame: tip, relative_to: base, rpy_deg: [0, 0, 90], "
                      "tolerance_deg: 1}",
                      {kQuarter})[0],
-              3.0, kTol);
+              0.0, kTol);
+  // Tolerance 0: the rotation vector of R_TF = Rz(90 deg), i.e. (0, 0, pi / 2).
+  Eigen::VectorXd g =
+      Values("{type: orientation, frame: tip, tolerance_deg: 0}", {kQuarter}, &names);
+  ASSERT_EQ(g.size(), 3);
+  EXPECT_NEAR(g[0], 0.0, kTol);
+  EXPECT_NEAR(g[1], 0.0, kTol);
+  EXPECT_NEAR(g[2], kQuarter, kTol);
+  EXPECT_EQ(names[2], "orientation.log_R_TF[z]");
+  // A half turn is pi away (the old sin-vee form read 0 there).
+  g = Values("{type: orientation, frame: tip, rpy_deg: [0, 0, -90], tolerance_deg: 0}", {kQuarter});
+  EXPECT_NEAR(g.norm(), M_PI, 1e-9);
 }
 
 TEST(BuiltinConstraintValues, GazeDirectionAndTarget) {
-  // The tip's x axis points along world y.
+  std::vector<std::string> names;
+  // The tip's x axis points along world y: angle 0 to y, 90 deg to x.
   EXPECT_NEAR(Values("{type: gaze_direction, frame: tip, axis: [1, 0, 0], target_direction: "
                      "[0, 2, 0], half_angle_deg: 10}",
-                     {kQuarter})[0],
-              1.0, kTol);
+                     {kQuarter}, &names)[0],
+              0.0, kTol);
+  EXPECT_EQ(names[0], "gaze_direction.angle");
   EXPECT_NEAR(Values("{type: gaze_direction, frame: tip, axis: [1, 0, 0], target_direction: "
                      "[1, 0, 0], half_angle_deg: 10}",
                      {kQuarter})[0],
-              0.0, kTol);
-  // From the tip (1, 1, 0) along world y to (1, 3, 0): g = 2 - cos(10 deg) sqrt(4 + eps^2).
-  const double eps = GazeTargetConstraint::kGazeTargetEpsilon;
-  EXPECT_NEAR(Values("{type: gaze_target, frame: tip, axis: [1, 0, 0], target: [1, 3, 0], "
+              kQuarter, kTol);
+  // From the tip (1, 1, 0) to (2, 2, 0): 45 deg off its x axis (world y).
+  EXPECT_NEAR(Values("{type: gaze_target, frame: tip, axis: [1, 0, 0], target: [2, 2, 0], "
                      "half_angle_deg: 10}",
                      {kQuarter})[0],
-              2.0 - std::cos(10 * M_PI / 180) * std::sqrt(4 + eps * eps), kTol);
+              M_PI / 4, kTol);
+  // Zero cone: two off-axis angles, 45 deg in total, and a target behind reads pi.
+  Eigen::VectorXd g = Values(
+      "{type: gaze_target, frame: tip, axis: [1, 0, 0], target: [2, 2, 0], "
+      "half_angle_deg: 0}",
+      {kQuarter}, &names);
+  ASSERT_EQ(g.size(), 2);
+  EXPECT_NEAR(std::max(std::abs(g[0]), std::abs(g[1])), M_PI / 4, kTol);
+  EXPECT_NEAR(std::min(std::abs(g[0]), std::abs(g[1])), 0.0, kTol);
+  EXPECT_EQ(names[1], "gaze_target.off_axis[2]");
+  g = Values(
+      "{type: gaze_direction, frame: tip, axis: [1, 0, 0], target_direction: [0, -1, 0], "
+      "half_angle_deg: 0}",
+      {kQuarter});
+  EXPECT_NEAR(std::max(std::abs(g[0]), std::abs(g[1])), M_PI, kTol);
 }
 
 TEST(BuiltinConstraintValues, ComAndQuasiStatic) {
@@ -182,10 +210,16 @@ TEST(BuiltinConstraintValues, PostureBoundsIntersectUrdfLimits) {
   EXPECT_EQ(problem.g_upper()[0], 2.0);
 }
 
-TEST(BuiltinConstraintValues, PointDistanceIsSquared) {
+TEST(BuiltinConstraintValues, PointDistanceInMetres) {
   EXPECT_NEAR(
-      Values("{type: point_distance, frame_a: base, frame_b: tip, upper: 3}", {kQuarter})[0], 2.0,
-      kTol);
+      Values("{type: point_distance, frame_a: base, frame_b: tip, upper: 3}", {kQuarter})[0],
+      std::sqrt(2.0), kTol);
+  // upper = 0: the three coordinates of p_WQ - p_WP.
+  const Eigen::VectorXd g =
+      Values("{type: point_distance, frame_a: base, frame_b: tip, upper: 0}", {kQuarter});
+  ASSERT_EQ(g.size(), 3);
+  EXPECT_NEAR(g[0], 1.0, kTol);
+  EXPECT_NEAR(g[1], 1.0, kTol);
 }
 
 TEST(BuiltinConstraintValues, FixedPositionAndOrientationAcrossPostures) {
@@ -198,11 +232,15 @@ TEST(BuiltinConstraintValues, FixedPositionAndOrientationAcrossPostures) {
   EXPECT_EQ(names[0], "fixed_position@1.dp_W[x]");
   // Three postures: first-to-second and first-to-third.
   EXPECT_EQ(Values("{type: fixed_position, frame: tip}", {0.1, 0.2, 0.3}).size(), 6);
-  // M = Rz(90)^T Rz(0) = Rz(-90 deg): g = sin(-90 deg) z.
+  // M = Rz(90)^T Rz(0) = Rz(-90 deg): g = log(M) = -pi/2 z.
   g = Values("{type: fixed_orientation, frame: tip}", {kQuarter, 0.0});
   EXPECT_NEAR(g[0], 0.0, kTol);
   EXPECT_NEAR(g[1], 0.0, kTol);
-  EXPECT_NEAR(g[2], -1.0, kTol);
+  EXPECT_NEAR(g[2], -kQuarter, kTol);
+  // The elbow's limits (+-2 rad) allow no half turn; 2 rad - (-2 rad) = 4 rad = 2 pi - 2.28:
+  // the log map reads the short way round, 2 pi - 4 rad.
+  g = Values("{type: fixed_orientation, frame: tip}", {2.0, -2.0});
+  EXPECT_NEAR(g.norm(), 2 * M_PI - 4.0, 1e-9);
 }
 
 TEST(BuiltinConstraintValues, CppConstructionWithoutRegistry) {

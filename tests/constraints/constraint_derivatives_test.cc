@@ -1,11 +1,14 @@
 // Derivative check of every registered constraint type: builds each type from its
 // example_yaml on the bundled humanoid, with 1 and with 3 postures (types relating postures
-// across a span need >= 2), and checks every Jacobian entry (and the structure) against
-// central finite differences on the configuration manifold at seeded random configurations.
+// across a span need >= 2), and checks every Jacobian entry (and the structure) and, for the
+// types that provide one, the Lagrangian Hessian (raw q, quaternion included) against central
+// finite differences on the configuration manifold at seeded random configurations. The
+// kinematic types listed in kTypesWithHessians must provide one.
 
 #include <gtest/gtest.h>
 
 #include <random>
+#include <set>
 
 #include "constraints/constraint_registry.h"
 #include "constraints/posture_constraint.h"
@@ -38,6 +41,11 @@ Eigen::VectorXd RandomPoint(const Problem& problem, const Model& model, const Po
   }
   return x;
 }
+
+// Types whose every constraint block must provide an exact Hessian.
+const std::set<std::string> kTypesWithHessians = {"position",    "orientation", "gaze_direction",
+                                                  "gaze_target", "com",         "point_distance",
+                                                  "frame_pose",  "posture",     "joint_limits"};
 
 // Builds `type` from its example with n postures; returns false (and the message) if the
 // entry rejects that many postures.
@@ -81,11 +89,21 @@ std::vector<std::string> CheckTypeDerivatives(const ConstraintRegistry& registry
     if (problem.num_constraints() == 0) {
       failures.push_back("example adds no rows with " + std::to_string(n) + " postures");
     }
+    bool any_hessian = false;
+    for (const auto& binding : problem.constraints()) {
+      any_hessian = any_hessian || binding.constraint->has_hessian();
+      if (kTypesWithHessians.count(type) && !binding.constraint->has_hessian()) {
+        failures.push_back("'" + binding.constraint->name() + "' provides no Hessian");
+      }
+    }
     for (unsigned seed : {1u, 2u, 3u}) {
       const Eigen::VectorXd x = RandomPoint(problem, *model, postures, seed);
       DerivativeCheckOptions options;
-      options.check_hessian = false;
+      options.check_hessian = true;
       const DerivativeCheckResult result = CheckProblemDerivatives(problem, x, options);
+      if (any_hessian && !result.hessian_checked) {
+        failures.push_back("Hessian not checked with " + std::to_string(n) + " postures");
+      }
       if (!result.passed || result.num_checked == 0) {
         failures.push_back(std::to_string(n) + " postures, seed " + std::to_string(seed) + ":\n" +
                            result.Report());
@@ -181,6 +199,18 @@ TEST(ConstraintDerivatives, FieldVariantsHaveExactJacobians) {
       "point_b: [0, 0.1, 0.2], lower: 0.1}",
       "{type: fixed_position, frame: r_hand_grasp, point: [0.1, 0.2, 0.3]}",
       "{type: fixed_orientation, frame: head_camera}",
+      "{type: orientation, frame: l_hand_grasp, relative_to: head_camera, rpy_deg: [10, 20, 30], "
+      "tolerance_deg: 0}",
+      "{type: orientation, frame: r_foot_sole, rpy_deg: [5, -3, 20], tolerance_deg: 0}",
+      "{type: gaze_direction, frame: l_hand_grasp, axis: [0.3, -1, 0.2], target_direction: [0, "
+      "0, 1], half_angle_deg: 0}",
+      "{type: gaze_target, frame: head_camera, origin: [0.05, 0.02, 0.1], axis: [0.1, 0.2, 1], "
+      "target: [0.5, 0.5, 1], half_angle_deg: 0}",
+      "{type: point_distance, frame_a: l_hand_grasp, frame_b: r_hand_grasp, upper: 0}",
+      "{type: frame_pose, frame: r_hand_grasp, relative_to: head_camera, point: [0.02, 0, 0], "
+      "position: [0.3, -0.2, 0.1], rpy_deg: [40, -20, 100], position_tolerance: [0.01, 0, 0.02], "
+      "orientation_tolerance_deg: 4}",
+      "{type: frame_pose, frame: l_foot_sole, relative_to: r_foot_sole, position: [0, 0.2, 0]}",
   };
   for (const std::string& entry : entries) {
     SCOPED_TRACE(entry);
@@ -191,7 +221,7 @@ TEST(ConstraintDerivatives, FieldVariantsHaveExactJacobians) {
     problem.Finalize();
     for (unsigned seed : {4u, 5u}) {
       DerivativeCheckOptions options;
-      options.check_hessian = false;
+      options.check_hessian = true;
       const DerivativeCheckResult result =
           CheckProblemDerivatives(problem, RandomPoint(problem, *model, postures, seed), options);
       EXPECT_TRUE(result.passed) << "seed " << seed << ":\n" << result.Report();

@@ -147,7 +147,9 @@ TEST(CollisionAvoidance, ValuesMatchDistancesFromFclDirectly) {
   CollisionAvoidanceConstraint sum("avoid_sum", kinematics, shapes, pairs, options);
   ASSERT_EQ(per_pair.num_rows(), 7);
   ASSERT_EQ(sum.num_rows(), 1);
-  EXPECT_EQ(per_pair.upper_bounds(), Eigen::VectorXd::Ones(7));
+  // Rows scaled by (d_influence - d_min) / k: metres at the boundary.
+  const double scale = (0.3 - 0.02) / 2.0, scale_sum = (0.3 - 0.02) / 8.0;
+  EXPECT_EQ(per_pair.upper_bounds(), Eigen::VectorXd::Constant(7, scale));
   EXPECT_EQ(per_pair.row_name(0), "avoid[torso_box|lower_sphere]");
   int active = 0, overlapping = 0;
   for (unsigned seed = 1; seed <= 30; ++seed) {
@@ -168,14 +170,17 @@ TEST(CollisionAvoidance, ValuesMatchDistancesFromFclDirectly) {
       EXPECT_NEAR(reported[i], d, 1e-6) << per_pair.PairName(i);
       const double s = (0.3 - d) / (0.3 - 0.02);
       const double phi = s <= 0.0 ? 0.0 : (s < 1.0 ? s * s : 1.0 + 2.0 * (s - 1.0));
-      EXPECT_NEAR(g[i], phi, 1e-5) << per_pair.PairName(i) << " at d = " << d;
-      // phi <= 1 exactly when d >= min_distance.
-      EXPECT_EQ(g[i] <= 1.0 + 1e-9, d >= 0.02 - 1e-8) << per_pair.PairName(i) << " d = " << d;
+      EXPECT_NEAR(g[i], scale * phi, 1e-5) << per_pair.PairName(i) << " at d = " << d;
+      // phi <= 1 exactly when d >= min_distance; below it the row is d_min - d over its bound.
+      EXPECT_EQ(g[i] <= scale + 1e-9, d >= 0.02 - 1e-8) << per_pair.PairName(i) << " d = " << d;
+      if (d < 0.02) {
+        EXPECT_NEAR(g[i] - scale, 0.02 - d, 1e-5) << per_pair.PairName(i);
+      }
       total += s <= 0.0 ? 0.0 : (s < 1.0 ? std::pow(s, 8) : 1.0 + 8.0 * (s - 1.0));
       active += phi > 0.0 ? 1 : 0;
       overlapping += d < 0.0 ? 1 : 0;
     }
-    EXPECT_NEAR(g_sum[0], total, 1e-5);
+    EXPECT_NEAR(g_sum[0], scale_sum * total, 1e-5);
   }
   EXPECT_GT(active, 30);      // the test exercises the influence zone ...
   EXPECT_GT(overlapping, 0);  // ... and overlapping shapes

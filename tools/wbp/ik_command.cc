@@ -104,15 +104,33 @@ void Run(const IkArguments& arguments) {
   for (const IkSolution& s : solutions) {
     PrintSolution(report, s);
     ok = ok && s.ok;
-    // The independent re-check (planning/ik_check.h), in each entry's natural unit.
-    const PostureCheck check = CheckIkPosture(spec, s.q, s.knot);
+    // The independent re-check (planning/ik_check.h), in each entry's natural unit; a
+    // posture counts as solved only if it passes at the spec's tolerance.
+    const PostureCheck& check = s.check;
+    const double tolerance = spec.solver_options.feasibility_tolerance;
     std::string unchecked;
     for (const EntryCheck& e : check.entries) {
       if (!e.checked) unchecked += (unchecked.empty() ? "" : ", ") + e.name;
     }
+    const bool passed = check.worst() <= tolerance;
     report << "  independent check: worst " << std::scientific << std::setprecision(3)
-           << check.worst() << std::defaultfloat << " (m or rad)"
+           << check.worst() << " (m or rad), tolerance " << tolerance << std::defaultfloat
+           << (passed ? ": passed" : ": FAILED")
            << (unchecked.empty() ? "" : "; not re-checked: " + unchecked) << "\n";
+    if (!passed) {
+      for (const EntryCheck& e : check.entries) {
+        if (!e.checked || e.violation <= tolerance) continue;
+        report << "    " << e.name << " (" << e.type << ") violated by " << std::scientific
+               << std::setprecision(3) << e.violation << std::defaultfloat << " (" << e.detail
+               << ")\n";
+      }
+      if (check.joint_limit_violation > tolerance) {
+        report << "    joint limits violated by " << check.joint_limit_violation << "\n";
+      }
+      if (check.quaternion_norm_error > tolerance) {
+        report << "    base quaternion norm off by " << check.quaternion_norm_error << "\n";
+      }
+    }
   }
   if (!ok && solutions.size() < spec.samples.size()) {
     report << "stopped after posture " << solutions.back().knot << " of " << spec.samples.size()
