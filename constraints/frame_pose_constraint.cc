@@ -15,7 +15,7 @@ namespace {
 // y = [p_WP, f_1, f_2, f_3 (, p_WR, r_1, r_2, r_3)] with f_k, r_a the axes of F and R.
 template <bool kRelative, typename T>
 void FramePoseRows(const Vec3<T>* y, const Eigen::Vector3d& p_target,
-                   const Eigen::Matrix3d& R_target, bool exact_orientation, T* out) {
+                   const Eigen::Matrix3d& R_target, double tolerance, T* out) {
   Vec3<T> t[3];
   if constexpr (kRelative) {
     const Vec3<T> p_RP_W = y[0] - y[4];
@@ -29,8 +29,8 @@ void FramePoseRows(const Vec3<T>* y, const Eigen::Vector3d& p_target,
     for (int k = 0; k < 3; ++k) t[k] = Constant3<T>(R_target.col(k));
   }
   const RotationError<T> error = RelativeRotation(t, y + 1);
-  if (!exact_orientation) {
-    out[3] = RotationAngle(error);
+  if (tolerance > 0.0) {
+    out[3] = ConeRow(RotationAngleSquared(error), tolerance);
     return;
   }
   const Vec3<T> log = RotationLog(error);
@@ -53,7 +53,8 @@ FramePoseConstraint::FramePoseConstraint(std::string name,
       relative_to_(relative_to),
       p_target_(p_target),
       R_target_(R_target),
-      exact_orientation_(orientation_tolerance == 0.0) {
+      exact_orientation_(orientation_tolerance == 0.0),
+      orientation_tolerance_(orientation_tolerance) {
   if (!(orientation_tolerance >= 0.0 && orientation_tolerance <= M_PI)) {
     throw std::invalid_argument(this->name() + ": orientation tolerance must be in [0, pi] rad");
   }
@@ -86,7 +87,7 @@ FramePoseConstraint::FramePoseConstraint(std::string name,
   } else {
     lower[3] = -std::numeric_limits<double>::infinity();
     upper[3] = orientation_tolerance;
-    names.push_back(this->name() + ".angle");
+    names.push_back(this->name() + ".cone");
   }
   SetRowBounds(lower, upper);
   SetRowNames(std::move(names));
@@ -96,10 +97,10 @@ void FramePoseConstraint::EvaluateTangent(const PostureKinematics& kinematics,
                                           Eigen::Ref<Eigen::VectorXd> g,
                                           Eigen::MatrixXd* J_tangent) const {
   auto relative = [&](const auto* y, auto* out) {
-    FramePoseRows<true>(y, p_target_, R_target_, exact_orientation_, out);
+    FramePoseRows<true>(y, p_target_, R_target_, orientation_tolerance_, out);
   };
   auto world = [&](const auto* y, auto* out) {
-    FramePoseRows<false>(y, p_target_, R_target_, exact_orientation_, out);
+    FramePoseRows<false>(y, p_target_, R_target_, orientation_tolerance_, out);
   };
   if (relative_to_ >= 0) {
     EvaluateInputRows<8>(kinematics, relative, g, J_tangent);
@@ -112,10 +113,10 @@ void FramePoseConstraint::EvaluateTangentHessian(const PostureKinematics& kinema
                                                  const Eigen::Ref<const Eigen::VectorXd>& lambda,
                                                  Eigen::MatrixXd& H_tangent) const {
   auto relative = [&](const auto* y, auto* out) {
-    FramePoseRows<true>(y, p_target_, R_target_, exact_orientation_, out);
+    FramePoseRows<true>(y, p_target_, R_target_, orientation_tolerance_, out);
   };
   auto world = [&](const auto* y, auto* out) {
-    FramePoseRows<false>(y, p_target_, R_target_, exact_orientation_, out);
+    FramePoseRows<false>(y, p_target_, R_target_, orientation_tolerance_, out);
   };
   if (relative_to_ >= 0) {
     AddInputRowsHessian<8>(kinematics, relative, lambda, H_tangent);

@@ -19,7 +19,8 @@ namespace wbp {
 ///   per axis, with p_RP = R_WR' (p_WP - p_WR) (p_WP in world), "<name>.p[x|y|z]" (m);
 /// - orientation tolerance 0: 3 rows log(R_TF) = 0 (rotation vector, T axes,
 ///   "<name>.log_R_TF[x|y|z]", rad), well posed at zero error and not met by a half turn;
-///   tolerance > 0: 1 row, the angle of R_TF <= tolerance ("<name>.angle", rad).
+///   tolerance > 0: 1 row, (angle^2 + tol^2) / (2 tol) <= tol with the angle of R_TF
+///   ("<name>.cone", rad: unit slope at the bound, smooth at angle 0; ConeRow).
 /// Value, Jacobian and Hessian from one templated row function (rotation_error.h).
 class FramePoseConstraint : public PostureConstraint {
  public:
@@ -43,6 +44,7 @@ class FramePoseConstraint : public PostureConstraint {
   Eigen::Vector3d p_target_;
   Eigen::Matrix3d R_target_;
   bool exact_orientation_;
+  double orientation_tolerance_;
 };
 
 /// The registry entry of `frame_pose`. Fields: frame, point ([x, y, z] on the frame, m,

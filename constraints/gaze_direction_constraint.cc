@@ -6,6 +6,7 @@
 
 #include "constraints/factory_support.h"
 #include "constraints/gaze_rows.h"
+#include "constraints/rotation_error.h"
 #include "constraints/spec_reader.h"
 #include "core/kinematics/kinematics.h"
 
@@ -19,7 +20,8 @@ GazeDirectionConstraint::GazeDirectionConstraint(
       frame_(frame),
       axis_F_(axis_F),
       direction_W_(target_direction_W),
-      exact_(half_angle == 0.0) {
+      exact_(half_angle == 0.0),
+      half_angle_(half_angle) {
   if (axis_F_.norm() < 1e-12 || direction_W_.norm() < 1e-12) {
     throw std::invalid_argument(this->name() + ": axis and target direction must be non-zero");
   }
@@ -39,7 +41,7 @@ GazeDirectionConstraint::GazeDirectionConstraint(
   } else {
     SetRowBounds(Eigen::VectorXd::Constant(1, -std::numeric_limits<double>::infinity()),
                  Eigen::VectorXd::Constant(1, half_angle));
-    SetRowNames({this->name() + ".angle"});
+    SetRowNames({this->name() + ".cone"});
   }
   SetInputs(std::move(inputs));
 }
@@ -61,7 +63,7 @@ void GazeDirectionConstraint::EvaluateTangent(const PostureKinematics& kinematic
       kinematics,
       [&](const auto* y, auto* out) {
         using T = std::remove_reference_t<decltype(out[0])>;
-        out[0] = GazeAngle(y[0], Constant3<T>(direction_W_));
+        out[0] = ConeRow(GazeAngleSquared(y[0], Constant3<T>(direction_W_)), half_angle_);
       },
       g, J_tangent);
 }
@@ -83,7 +85,7 @@ void GazeDirectionConstraint::EvaluateTangentHessian(
       kinematics,
       [&](const auto* y, auto* out) {
         using T = std::remove_reference_t<decltype(out[0])>;
-        out[0] = GazeAngle(y[0], Constant3<T>(direction_W_));
+        out[0] = ConeRow(GazeAngleSquared(y[0], Constant3<T>(direction_W_)), half_angle_);
       },
       lambda, H_tangent);
 }

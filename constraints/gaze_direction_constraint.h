@@ -13,8 +13,9 @@ namespace wbp {
 
 /// The axis a_F (unit, in frame F) seen in world, a_W = R_WF a_F, is within `half_angle` (rad)
 /// of the unit world direction d_W. Rows in rad with unit slope at their bounds:
-/// - half_angle > 0: one row, the angle atan2(|a_W x d_W|, a_W . d_W) <= half_angle
-///   ("<name>.angle");
+/// - half_angle > 0: one row, (angle^2 + half_angle^2) / (2 half_angle) <= half_angle with the
+///   angle atan2(|a_W x d_W|, a_W . d_W) (ConeRow: unit slope at the bound, smooth on the
+///   cone's axis; "<name>.cone");
 /// - half_angle = 0: two rows, the off-axis angles atan2(b_i . d_W, a_W . d_W) = 0 with b_1,
 ///   b_2 = R_WF b_iF completing a_F to an orthonormal triad ("<name>.off_axis[1|2]"): well posed
 ///   at zero, and a half turn is not a solution (gaze_rows.h).
@@ -37,6 +38,7 @@ class GazeDirectionConstraint : public PostureConstraint {
   Eigen::Vector3d axis_F_;
   Eigen::Vector3d direction_W_;
   bool exact_;  // half angle 0: two off-axis rows
+  double half_angle_;
 };
 
 /// The registry entry of `gaze_direction`. Fields: frame, axis ([x, y, z] in F, non-zero,

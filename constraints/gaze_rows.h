@@ -9,15 +9,25 @@
 
 namespace wbp {
 
-/// The angle (rad) between the axis a and the direction d (neither need be unit):
-/// atan2(|a x d|, a . d), unit slope everywhere; at angle 0 (the cone's axis) it has a kink
-/// and its derivatives are returned as 0.
+/// The squared angle (rad^2) between the axis a and the direction d (neither need be unit),
+/// from angle = atan2(|a x d|, a . d) as (angle / |a x d|)^2 |a x d|^2, with angle / |a x d|
+/// evaluated by its series near the axis: smooth there (no kink). Opposite directions read pi^2
+/// (derivatives 0: not differentiable there).
 template <typename T>
-T GazeAngle(const Vec3<T>& a, const Vec3<T>& d) {
+T GazeAngleSquared(const Vec3<T>& a, const Vec3<T>& d) {
   const Vec3<T> n = Cross(a, d);
   const T s2 = Dot(n, n);
-  if (!(ValueOf(s2) > 0.0)) return T(std::atan2(0.0, ValueOf(Dot(a, d))));
-  return Atan2(Sqrt(s2), Dot(a, d));
+  const T c = Dot(a, d);
+  const double cv = ValueOf(c);
+  if (cv > 0.0 && ValueOf(s2) < 1e-8 * cv * cv) {
+    const T x2 = s2 / (c * c);
+    const T k = (1.0 - x2 * (1.0 / 3.0 - x2 * (1.0 / 5.0 - x2 * (1.0 / 7.0)))) / c;
+    return k * k * s2;
+  }
+  if (!(ValueOf(s2) > 0.0)) return T(cv > 0.0 ? 0.0 : M_PI * M_PI);
+  const T s = Sqrt(s2);
+  const T angle = Atan2(s, c);
+  return angle * angle;
 }
 
 /// The two off-axis angles (rad) of d seen from a frame with axis a and unit normals b1, b2

@@ -5,6 +5,7 @@
 
 #include "constraints/factory_support.h"
 #include "constraints/gaze_rows.h"
+#include "constraints/rotation_error.h"
 #include "constraints/spec_reader.h"
 #include "core/kinematics/kinematics.h"
 
@@ -21,7 +22,8 @@ GazeTargetConstraint::GazeTargetConstraint(std::string name,
       axis_F_(axis_F),
       p_FO_(p_FO),
       target_W_(target_W),
-      exact_(half_angle == 0.0) {
+      exact_(half_angle == 0.0),
+      half_angle_(half_angle) {
   if (axis_F_.norm() < 1e-12) throw std::invalid_argument(this->name() + ": zero axis");
   if (!(half_angle >= 0.0 && half_angle <= M_PI)) {
     throw std::invalid_argument(this->name() + ": half angle must be in [0, pi] rad");
@@ -39,7 +41,7 @@ GazeTargetConstraint::GazeTargetConstraint(std::string name,
   } else {
     SetRowBounds(Eigen::VectorXd::Constant(1, -std::numeric_limits<double>::infinity()),
                  Eigen::VectorXd::Constant(1, half_angle));
-    SetRowNames({this->name() + ".angle"});
+    SetRowNames({this->name() + ".cone"});
   }
   SetInputs(std::move(inputs));
 }
@@ -48,12 +50,12 @@ namespace {
 
 // y = [a_W, p_WO (, b1_W, b2_W)].
 template <bool kExact, typename T>
-void GazeTargetRows(const Vec3<T>* y, const Eigen::Vector3d& target_W, T* out) {
+void GazeTargetRows(const Vec3<T>* y, const Eigen::Vector3d& target_W, double half_angle, T* out) {
   const Vec3<T> d = Constant3<T>(target_W) - y[1];
   if constexpr (kExact) {
     GazeOffAxisAngles(y[0], y[2], y[3], d, out);
   } else {
-    out[0] = GazeAngle(y[0], d);
+    out[0] = ConeRow(GazeAngleSquared(y[0], d), half_angle);
   }
 }
 
@@ -62,8 +64,12 @@ void GazeTargetRows(const Vec3<T>* y, const Eigen::Vector3d& target_W, T* out) {
 void GazeTargetConstraint::EvaluateTangent(const PostureKinematics& kinematics,
                                            Eigen::Ref<Eigen::VectorXd> g,
                                            Eigen::MatrixXd* J_tangent) const {
-  auto exact = [&](const auto* y, auto* out) { GazeTargetRows<true>(y, target_W_, out); };
-  auto cone = [&](const auto* y, auto* out) { GazeTargetRows<false>(y, target_W_, out); };
+  auto exact = [&](const auto* y, auto* out) {
+    GazeTargetRows<true>(y, target_W_, half_angle_, out);
+  };
+  auto cone = [&](const auto* y, auto* out) {
+    GazeTargetRows<false>(y, target_W_, half_angle_, out);
+  };
   if (exact_) {
     EvaluateInputRows<4>(kinematics, exact, g, J_tangent);
   } else {
@@ -74,8 +80,12 @@ void GazeTargetConstraint::EvaluateTangent(const PostureKinematics& kinematics,
 void GazeTargetConstraint::EvaluateTangentHessian(const PostureKinematics& kinematics,
                                                   const Eigen::Ref<const Eigen::VectorXd>& lambda,
                                                   Eigen::MatrixXd& H_tangent) const {
-  auto exact = [&](const auto* y, auto* out) { GazeTargetRows<true>(y, target_W_, out); };
-  auto cone = [&](const auto* y, auto* out) { GazeTargetRows<false>(y, target_W_, out); };
+  auto exact = [&](const auto* y, auto* out) {
+    GazeTargetRows<true>(y, target_W_, half_angle_, out);
+  };
+  auto cone = [&](const auto* y, auto* out) {
+    GazeTargetRows<false>(y, target_W_, half_angle_, out);
+  };
   if (exact_) {
     AddInputRowsHessian<4>(kinematics, exact, lambda, H_tangent);
   } else {

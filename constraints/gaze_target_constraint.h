@@ -14,11 +14,11 @@ namespace wbp {
 /// The ray from O (fixed on frame F at p_FO, m) along a_W = R_WF a_F (unit) points at the world
 /// point t_W within `half_angle` (rad). With d = t_W - p_WO, rows in rad with unit slope at
 /// their bounds (as gaze_direction, gaze_rows.h):
-/// - half_angle > 0: one row, the angle atan2(|a_W x d|, a_W . d) <= half_angle
-///   ("<name>.angle");
+/// - half_angle > 0: one row, the cone row (angle^2 + half_angle^2) / (2 half_angle) <=
+///   half_angle of the angle atan2(|a_W x d|, a_W . d) ("<name>.cone");
 /// - half_angle = 0: two rows, the off-axis angles atan2(b_i . d, a_W . d) = 0
 ///   ("<name>.off_axis[1|2]").
-/// At d = 0 (the target at the origin O) the angle is undefined and its row reads 0.
+/// At d = 0 (the target at the origin O) the angle is undefined and reads pi.
 class GazeTargetConstraint : public PostureConstraint {
  public:
   GazeTargetConstraint(std::string name, std::shared_ptr<const PostureKinematics> kinematics,
@@ -39,6 +39,7 @@ class GazeTargetConstraint : public PostureConstraint {
   Eigen::Vector3d p_FO_;
   Eigen::Vector3d target_W_;
   bool exact_;  // half angle 0: two off-axis rows
+  double half_angle_;
 };
 
 /// The registry entry of `gaze_target`. Fields: frame, axis ([x, y, z] in F, default

@@ -15,7 +15,7 @@ namespace {
 // Rows of the rotation error: the angle (1 row) or the log map (3 rows). y holds the columns
 // of R_WF, then (relative) the columns of R_WT; `R_WT` gives them when the target is fixed.
 template <bool kRelative, typename T>
-void OrientationRows(const Vec3<T>* y, const Eigen::Matrix3d& R_WT, bool exact, T* out) {
+void OrientationRows(const Vec3<T>* y, const Eigen::Matrix3d& R_WT, double tolerance, T* out) {
   Vec3<T> t[3];
   for (int k = 0; k < 3; ++k) {
     if constexpr (kRelative) {
@@ -25,8 +25,8 @@ void OrientationRows(const Vec3<T>* y, const Eigen::Matrix3d& R_WT, bool exact, 
     }
   }
   const RotationError<T> error = RelativeRotation(t, y);
-  if (!exact) {
-    out[0] = RotationAngle(error);
+  if (tolerance > 0.0) {
+    out[0] = ConeRow(RotationAngleSquared(error), tolerance);
     return;
   }
   const Vec3<T> log = RotationLog(error);
@@ -46,7 +46,8 @@ OrientationConstraint::OrientationConstraint(std::string name,
       frame_(frame),
       R_target_(R_target),
       relative_to_(relative_to),
-      exact_(tolerance == 0.0) {
+      exact_(tolerance == 0.0),
+      tolerance_(tolerance) {
   if (!(tolerance >= 0.0 && tolerance <= M_PI)) {
     throw std::invalid_argument(this->name() + ": tolerance must be in [0, pi] rad");
   }
@@ -65,7 +66,7 @@ OrientationConstraint::OrientationConstraint(std::string name,
   } else {
     SetRowBounds(Eigen::VectorXd::Constant(1, -std::numeric_limits<double>::infinity()),
                  Eigen::VectorXd::Constant(1, tolerance));
-    SetRowNames({this->name() + ".angle"});
+    SetRowNames({this->name() + ".cone"});
   }
 }
 
@@ -73,9 +74,11 @@ void OrientationConstraint::EvaluateTangent(const PostureKinematics& kinematics,
                                             Eigen::Ref<Eigen::VectorXd> g,
                                             Eigen::MatrixXd* J_tangent) const {
   auto relative = [&](const auto* y, auto* out) {
-    OrientationRows<true>(y, R_target_, exact_, out);
+    OrientationRows<true>(y, R_target_, tolerance_, out);
   };
-  auto world = [&](const auto* y, auto* out) { OrientationRows<false>(y, R_target_, exact_, out); };
+  auto world = [&](const auto* y, auto* out) {
+    OrientationRows<false>(y, R_target_, tolerance_, out);
+  };
   if (relative_to_ >= 0) {
     EvaluateInputRows<6>(kinematics, relative, g, J_tangent);
   } else {
@@ -87,9 +90,11 @@ void OrientationConstraint::EvaluateTangentHessian(const PostureKinematics& kine
                                                    const Eigen::Ref<const Eigen::VectorXd>& lambda,
                                                    Eigen::MatrixXd& H_tangent) const {
   auto relative = [&](const auto* y, auto* out) {
-    OrientationRows<true>(y, R_target_, exact_, out);
+    OrientationRows<true>(y, R_target_, tolerance_, out);
   };
-  auto world = [&](const auto* y, auto* out) { OrientationRows<false>(y, R_target_, exact_, out); };
+  auto world = [&](const auto* y, auto* out) {
+    OrientationRows<false>(y, R_target_, tolerance_, out);
+  };
   if (relative_to_ >= 0) {
     AddInputRowsHessian<6>(kinematics, relative, lambda, H_tangent);
   } else {

@@ -14,8 +14,10 @@ namespace wbp {
 /// The angle between frame F's orientation and a target T is at most `tolerance` (rad).
 /// T is R_WT = R_target (world) or R_WT = R_WR R_target (relative to frame R). Rows in rad,
 /// with unit slope at their bounds for every tolerance:
-/// - tolerance > 0: one row, the angle of R_TF = R_WT' R_WF, atan2(|vee(R_TF - R_TF')| / 2,
-///   (trace R_TF - 1) / 2) <= tolerance ("<name>.angle");
+/// - tolerance > 0: one row, (angle^2 + tolerance^2) / (2 tolerance) <= tolerance with the
+///   angle of R_TF = R_WT' R_WF (angle^2 = |log R_TF|^2; ConeRow in rotation_error.h), which
+///   equals the tolerance with unit slope where the angle does and is smooth at angle 0
+///   ("<name>.cone");
 /// - tolerance = 0: three rows, the rotation vector log(R_TF) = 0 (T axes, "<name>.log_R_TF[x]"),
 ///   well posed (full rank) at zero error, and not met by a half turn.
 /// Value, Jacobian and Hessian come from one templated row function of the frame axes
@@ -39,6 +41,7 @@ class OrientationConstraint : public PostureConstraint {
   Eigen::Matrix3d R_target_;
   int relative_to_;
   bool exact_;  // tolerance 0: three log rows
+  double tolerance_;
 };
 
 /// The registry entry of `orientation`. Fields: frame, target orientation as rpy_deg

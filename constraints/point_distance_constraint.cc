@@ -1,5 +1,6 @@
 #include "constraints/point_distance_constraint.h"
 
+#include <cmath>
 #include <limits>
 #include <sstream>
 
@@ -8,6 +9,9 @@
 #include "core/kinematics/kinematics.h"
 
 namespace wbp {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
 
 PointDistanceConstraint::PointDistanceConstraint(
     std::string name, std::shared_ptr<const PostureKinematics> kinematics, int frame_a,
@@ -19,7 +23,8 @@ PointDistanceConstraint::PointDistanceConstraint(
       p_AP_(p_AP),
       frame_b_(frame_b),
       p_BQ_(p_BQ),
-      coincident_(upper == 0.0) {
+      coincident_(upper == 0.0),
+      cone_upper_(lower == 0.0 && upper > 0.0 && std::isfinite(upper) ? upper : 0.0) {
   if (!(lower >= 0.0 && lower <= upper)) {
     throw std::invalid_argument(this->name() + ": need 0 <= lower <= upper");
   }
@@ -28,8 +33,9 @@ PointDistanceConstraint::PointDistanceConstraint(
     SetRowNames(
         {this->name() + ".p_PQ_W[x]", this->name() + ".p_PQ_W[y]", this->name() + ".p_PQ_W[z]"});
   } else {
-    SetRowBounds(Eigen::VectorXd::Constant(1, lower), Eigen::VectorXd::Constant(1, upper));
-    SetRowNames({this->name() + ".distance"});
+    SetRowBounds(Eigen::VectorXd::Constant(1, cone_upper_ > 0.0 ? -kInf : lower),
+                 Eigen::VectorXd::Constant(1, upper));
+    SetRowNames({this->name() + (cone_upper_ > 0.0 ? ".ball" : ".distance")});
   }
   SetInputs({KinematicInput::Point(frame_a_, p_AP_), KinematicInput::Point(frame_b_, p_BQ_)});
 }
@@ -37,7 +43,7 @@ PointDistanceConstraint::PointDistanceConstraint(
 namespace {
 
 template <typename T>
-void PointDistanceRows(const Vec3<T>* y, bool coincident, T* out) {
+void PointDistanceRows(const Vec3<T>* y, bool coincident, double cone_upper, T* out) {
   const Vec3<T> d = y[1] - y[0];
   if (coincident) {
     out[0] = d.x;
@@ -46,6 +52,10 @@ void PointDistanceRows(const Vec3<T>* y, bool coincident, T* out) {
     return;
   }
   const T d2 = Dot(d, d);
+  if (cone_upper > 0.0) {
+    out[0] = (d2 + cone_upper * cone_upper) / (2.0 * cone_upper);
+    return;
+  }
   out[0] = ValueOf(d2) > 0.0 ? Sqrt(d2) : T(0.0);
 }
 
@@ -55,7 +65,8 @@ void PointDistanceConstraint::EvaluateTangent(const PostureKinematics& kinematic
                                               Eigen::Ref<Eigen::VectorXd> g,
                                               Eigen::MatrixXd* J_tangent) const {
   EvaluateInputRows<2>(
-      kinematics, [&](const auto* y, auto* out) { PointDistanceRows(y, coincident_, out); }, g,
+      kinematics,
+      [&](const auto* y, auto* out) { PointDistanceRows(y, coincident_, cone_upper_, out); }, g,
       J_tangent);
 }
 
@@ -63,8 +74,9 @@ void PointDistanceConstraint::EvaluateTangentHessian(
     const PostureKinematics& kinematics, const Eigen::Ref<const Eigen::VectorXd>& lambda,
     Eigen::MatrixXd& H_tangent) const {
   AddInputRowsHessian<2>(
-      kinematics, [&](const auto* y, auto* out) { PointDistanceRows(y, coincident_, out); }, lambda,
-      H_tangent);
+      kinematics,
+      [&](const auto* y, auto* out) { PointDistanceRows(y, coincident_, cone_upper_, out); },
+      lambda, H_tangent);
 }
 
 ConstraintType PointDistanceConstraintType() {

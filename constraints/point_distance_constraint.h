@@ -13,8 +13,10 @@ namespace wbp {
 
 /// P fixed on frame A at p_AP and Q fixed on frame B at p_BQ (m): lower <= |p_WQ - p_WP| <=
 /// upper (m, upper may be +inf). Rows in m with unit slope at their bounds:
-/// - upper > 0: one row, the distance |p_WQ - p_WP| in [lower, upper] ("<name>.distance"); it
-///   has a kink at distance 0 (derivatives read 0 there), inside the bounds when lower = 0;
+/// - lower > 0 (or upper infinite): one row, the distance |p_WQ - p_WP| in [lower, upper]
+///   ("<name>.distance"; its kink at distance 0 is outside the bounds);
+/// - lower = 0 < upper < inf: one row (|d|^2 + upper^2) / (2 upper) <= upper ("<name>.ball"),
+///   which equals upper with unit slope where the distance does and is smooth at d = 0;
 /// - upper = 0: three rows p_WQ - p_WP = 0 ("<name>.p_PQ_W[x|y|z]"), smooth.
 class PointDistanceConstraint : public PostureConstraint {
  public:
@@ -35,7 +37,8 @@ class PointDistanceConstraint : public PostureConstraint {
   Eigen::Vector3d p_AP_;
   int frame_b_;
   Eigen::Vector3d p_BQ_;
-  bool coincident_;  // upper = 0: three rows
+  bool coincident_;    // upper = 0: three rows
+  double cone_upper_;  // > 0: the smooth ball row for lower = 0
 };
 
 /// The registry entry of `point_distance`. Fields: frame_a, point_a ([x, y, z] in A, m,

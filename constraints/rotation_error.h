@@ -36,16 +36,6 @@ RotationError<T> RelativeRotation(const Vec3<T> t[3], const Vec3<T> f[3]) {
   return out;
 }
 
-/// The angle of the rotation (rad, in [0, pi]): atan2(|sin_axis|, cos_angle), unit slope
-/// everywhere. At angle 0 (and pi) it has a kink (a cone's vertex); there its derivatives are
-/// returned as 0.
-template <typename T>
-T RotationAngle(const RotationError<T>& e) {
-  const T s2 = Dot(e.sin_axis, e.sin_axis);
-  if (!(ValueOf(s2) > 0.0)) return T(std::atan2(0.0, ValueOf(e.cos_angle)));
-  return Atan2(Sqrt(s2), e.cos_angle);
-}
-
 /// The log map: rotation vector angle * axis (rad, T axes) = k sin_axis with
 /// k = angle / sin(angle). k has a removable singularity at angle 0, evaluated there by its
 /// series in x2 = sin^2 / cos^2 (smooth, so first and second derivatives are exact at and near
@@ -84,6 +74,23 @@ Vec3<T> RotationLog(const RotationError<T>& e) {
   const double sign = n[0] * w[0] + n[1] * w[1] + n[2] * w[2] < 0.0 ? -1.0 : 1.0;
   const double angle = std::atan2(std::sqrt(ValueOf(s2)), c) * sign / norm;
   return {T(angle * n[0]), T(angle * n[1]), T(angle * n[2])};
+}
+
+/// The squared angle of the rotation (rad^2): |log(R_TF)|^2, smooth at angle 0 (no kink).
+template <typename T>
+T RotationAngleSquared(const RotationError<T>& e) {
+  const Vec3<T> log = RotationLog(e);
+  return Dot(log, log);
+}
+
+/// The row of a cone "angle <= tolerance" (tolerance > 0), in rad:
+/// (angle^2 + tolerance^2) / (2 tolerance) <= tolerance. It equals the tolerance exactly where
+/// the angle does, with unit slope there (so a row violation of t is an angle t + t^2 / (2
+/// tolerance) beyond the tolerance: never less than the real excess), and, unlike the angle
+/// itself, it is smooth at angle 0 (the axis of the cone), where solvers often sit.
+template <typename T>
+T ConeRow(const T& angle_squared, double tolerance) {
+  return (angle_squared + tolerance * tolerance) / (2.0 * tolerance);
 }
 
 }  // namespace wbp

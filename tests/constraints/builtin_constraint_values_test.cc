@@ -101,25 +101,31 @@ TEST(BuiltinConstraintValues, PositionInWorldAndRelative) {
   EXPECT_NEAR(g[4], 1.0, kTol);
 }
 
-TEST(BuiltinConstraintValues, OrientationAngleAndLog) {
+// The cone row of an angle (rad) for a tolerance (rad): (angle^2 + tol^2) / (2 tol).
+double Cone(double angle, double tolerance) {
+  return (angle * angle + tolerance * tolerance) / (2 * tolerance);
+}
+const double kOneDeg = M_PI / 180;
+
+TEST(BuiltinConstraintValues, OrientationConeAndLog) {
   std::vector<std::string> names;
   EXPECT_NEAR(Values("{type: orientation, frame: tip, rpy_deg: [0, 0, 90], tolerance_deg: 1}",
                      {kQuarter}, &names)[0],
-              0.0, kTol);
-  EXPECT_EQ(names[0], "orientation.angle");
-  // 90 deg away from identity: the angle row reads pi / 2 (rad).
-  EXPECT_NEAR(Values("{type: orientation, frame: tip, tolerance_deg: 1}", {kQuarter})[0], kQuarter,
-              kTol);
+              Cone(0.0, kOneDeg), kTol);
+  EXPECT_EQ(names[0], "orientation.cone");
+  // 90 deg away from identity.
+  EXPECT_NEAR(Values("{type: orientation, frame: tip, tolerance_deg: 1}", {kQuarter})[0],
+              Cone(kQuarter, kOneDeg), 1e-9);
   // Quaternion of Rz(45 deg): 45 deg away.
   EXPECT_NEAR(Values("{type: orientation, frame: tip, tolerance_deg: 1, quaternion_wxyz: "
                      "[0.9238795325112867, 0, 0, 0.3826834323650898]}",
                      {kQuarter})[0],
-              M_PI / 4, 1e-9);
+              Cone(M_PI / 4, kOneDeg), 1e-7);
   // Relative to the base (identity here): same as world.
   EXPECT_NEAR(Values("{type: orientation, frame: tip, relative_to: base, rpy_deg: [0, 0, 90], "
                      "tolerance_deg: 1}",
                      {kQuarter})[0],
-              0.0, kTol);
+              Cone(0.0, kOneDeg), kTol);
   // Tolerance 0: the rotation vector of R_TF = Rz(90 deg), i.e. (0, 0, pi / 2).
   Eigen::VectorXd g =
       Values("{type: orientation, frame: tip, tolerance_deg: 0}", {kQuarter}, &names);
@@ -135,21 +141,22 @@ TEST(BuiltinConstraintValues, OrientationAngleAndLog) {
 
 TEST(BuiltinConstraintValues, GazeDirectionAndTarget) {
   std::vector<std::string> names;
+  const double ten = 10 * kOneDeg;
   // The tip's x axis points along world y: angle 0 to y, 90 deg to x.
   EXPECT_NEAR(Values("{type: gaze_direction, frame: tip, axis: [1, 0, 0], target_direction: "
                      "[0, 2, 0], half_angle_deg: 10}",
                      {kQuarter}, &names)[0],
-              0.0, kTol);
-  EXPECT_EQ(names[0], "gaze_direction.angle");
+              Cone(0.0, ten), kTol);
+  EXPECT_EQ(names[0], "gaze_direction.cone");
   EXPECT_NEAR(Values("{type: gaze_direction, frame: tip, axis: [1, 0, 0], target_direction: "
                      "[1, 0, 0], half_angle_deg: 10}",
                      {kQuarter})[0],
-              kQuarter, kTol);
+              Cone(kQuarter, ten), 1e-9);
   // From the tip (1, 1, 0) to (2, 2, 0): 45 deg off its x axis (world y).
   EXPECT_NEAR(Values("{type: gaze_target, frame: tip, axis: [1, 0, 0], target: [2, 2, 0], "
                      "half_angle_deg: 10}",
                      {kQuarter})[0],
-              M_PI / 4, kTol);
+              Cone(M_PI / 4, ten), 1e-9);
   // Zero cone: two off-axis angles, 45 deg in total, and a target behind reads pi.
   Eigen::VectorXd g = Values(
       "{type: gaze_target, frame: tip, axis: [1, 0, 0], target: [2, 2, 0], "
@@ -211,9 +218,13 @@ TEST(BuiltinConstraintValues, PostureBoundsIntersectUrdfLimits) {
 }
 
 TEST(BuiltinConstraintValues, PointDistanceInMetres) {
+  // lower 0: the smooth ball row (d^2 + upper^2) / (2 upper); lower > 0: the distance.
   EXPECT_NEAR(
       Values("{type: point_distance, frame_a: base, frame_b: tip, upper: 3}", {kQuarter})[0],
-      std::sqrt(2.0), kTol);
+      (2.0 + 9.0) / 6.0, kTol);
+  EXPECT_NEAR(Values("{type: point_distance, frame_a: base, frame_b: tip, lower: 1, upper: 3}",
+                     {kQuarter})[0],
+              std::sqrt(2.0), kTol);
   // upper = 0: the three coordinates of p_WQ - p_WP.
   const Eigen::VectorXd g =
       Values("{type: point_distance, frame_a: base, frame_b: tip, upper: 0}", {kQuarter});

@@ -1,8 +1,9 @@
 // Conditioning of every built-in constraint type at its boundary, in physical units: at a
 // posture of the bundled humanoid that violates an entry by a known amount t (m or rad) of the
 // quantity the user wrote, for t = 1e-6 and 1e-3 and tolerances 0, 1e-3 rad and 30 deg, the
-// worst row violation the solver sees is t (so a feasibility tolerance of 1e-6 means 1e-6 m or
-// rad), and the independent check (planning/ik_check.h) measures the same t.
+// worst row violation the solver sees is t (cone rows: t + t^2 / (2 tol), never less than t),
+// so a feasibility tolerance of 1e-6 means 1e-6 m or rad, and the independent check
+// (planning/ik_check.h) measures t.
 
 #include <gtest/gtest.h>
 
@@ -107,6 +108,12 @@ class Conditioning : public ::testing::Test {
 };
 
 const double kAmounts[] = {1e-6, 1e-3};
+
+// The row violation of a cone row (angle^2 + tol^2) / (2 tol) <= tol at an angle t beyond the
+// tolerance: t + t^2 / (2 tol) (t itself for the zero-tolerance rows).
+double ConeExcess(double t, double tolerance) {
+  return tolerance > 0.0 ? t + t * t / (2 * tolerance) : t;
+}
 const double kTolerances[] = {0.0, 1e-3, 30 * kDeg};
 
 TEST_F(Conditioning, Orientation) {
@@ -120,12 +127,12 @@ TEST_F(Conditioning, Orientation) {
       const std::string tail = ", tolerance_deg: " + Num(tol / kDeg) + "}";
       ExpectViolation(
           "{type: orientation, frame: l_foot_sole, quaternion_wxyz: " + Quaternion(R_WT) + tail,
-          t * (tol == 0.0 ? n.cwiseAbs().maxCoeff() : 1.0), t);
+          tol == 0.0 ? t * n.cwiseAbs().maxCoeff() : ConeExcess(t, tol), t);
       ExpectViolation(
           "{type: orientation, frame: l_foot_sole, relative_to: head_camera, "
           "quaternion_wxyz: " +
               Quaternion(R_WR.transpose() * R_WT) + tail,
-          t * (tol == 0.0 ? n.cwiseAbs().maxCoeff() : 1.0), t);
+          tol == 0.0 ? t * n.cwiseAbs().maxCoeff() : ConeExcess(t, tol), t);
     }
   }
 }
@@ -153,7 +160,7 @@ TEST_F(Conditioning, FramePose) {
       ExpectViolation("{type: frame_pose, frame: l_foot_sole, position: " +
                           Vec(X_WF.translation()) + ", quaternion_wxyz: " + Quaternion(R_WT) +
                           ", orientation_tolerance_deg: " + Num(tol / kDeg) + "}",
-                      t);
+                      ConeExcess(t, tol), t);
       // Position off by tol + t along y, orientation exact.
       ExpectViolation("{type: frame_pose, frame: l_foot_sole, position: " +
                           Vec(X_WF.translation() - (tol + t) * Eigen::Vector3d::UnitY()) +
@@ -180,10 +187,10 @@ TEST_F(Conditioning, GazeDirectionAndTarget) {
       const std::string cone = ", half_angle_deg: " + Num(tol / kDeg) + "}";
       ExpectViolation("{type: gaze_direction, frame: head_camera, axis: " + Vec(a_F) +
                           ", target_direction: " + Vec(d) + cone,
-                      t);
+                      ConeExcess(t, tol), t);
       ExpectViolation("{type: gaze_target, frame: head_camera, axis: " + Vec(a_F) + ", origin: " +
                           Vec(p_FO) + ", target: " + Vec(X_WF * p_FO + 0.7 * d) + cone,
-                      t);
+                      ConeExcess(t, tol), t);
     }
   }
 }
@@ -207,7 +214,7 @@ TEST_F(Conditioning, PositionComAndPointDistance) {
         "{type: point_distance, frame_a: r_hand_grasp, point_a: [0.01, 0, 0], "
         "frame_b: head_camera, upper: " +
             Num(distance - t) + "}",
-        t);
+        ConeExcess(t, distance - t), t);
     ExpectViolation(
         "{type: point_distance, frame_a: r_hand_grasp, point_a: [0.01, 0, 0], "
         "frame_b: head_camera, lower: " +

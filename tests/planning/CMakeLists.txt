@@ -2,6 +2,7 @@
 wbp_add_test(test_ik_problem SOURCES test_ik_problem.cc LIBS wbp_planning)
 wbp_add_test(test_ik_spec SOURCES test_ik_spec.cc LIBS wbp_planning)
 wbp_add_test(test_ik_examples SOURCES test_ik_examples.cc LIBS wbp_planning fcl)
+wbp_add_test(test_ik_natural_feet SOURCES test_ik_natural_feet.cc LIBS wbp_planning)
 
 # `wbp ik` end to end: exit codes 0 (solved, posture written), 1 (bad input, one error line),
 # 2 (failed solve, report printed).
@@ -22,4 +23,15 @@ add_test(NAME wbp_ik_bad_spec COMMAND ${CMAKE_COMMAND} -DWBP=$<TARGET_FILE:wbp>
   -P ${WBP_IK_SCRIPT})
 add_test(NAME wbp_ik_unreachable COMMAND ${CMAKE_COMMAND} -DWBP=$<TARGET_FILE:wbp>
   "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/specs/unreachable.yaml" -DCODE=2
-  "-DREGEX=FAILED.*tool_far_away .*VIOLATED.*wbp: error: IK failed" -P ${WBP_IK_SCRIPT})
+  "-DREGEX=FAILED.*tool_far_away .*VIOLATED.*independent check: .*FAILED.*tool_far_away \\(position\\) violated by [0-9.e+-]+ .*wbp: error: IK failed"
+  -P ${WBP_IK_SCRIPT})
+# Feet fixed the natural way (position + orientation at 1e-3 rad) and by frame_pose: solved,
+# and reported solved only with the independent check passed at the spec's tolerance.
+foreach(feet natural frame_pose)
+  foreach(backend ceres ipopt)
+    add_test(NAME wbp_ik_feet_${feet}_${backend} COMMAND ${CMAKE_COMMAND} -DWBP=$<TARGET_FILE:wbp>
+      "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/specs/feet_${feet}.yaml;--solver;${backend}" -DCODE=0
+      "-DREGEX=solved by ${backend}.*independent check: worst [0-9.e+-]+ \\(m or rad\\), tolerance 1.000e-06: passed"
+      -P ${WBP_IK_SCRIPT})
+  endforeach()
+endforeach()
