@@ -6,6 +6,7 @@
 #include "constraints/factory_support.h"
 #include "constraints/spec_reader.h"
 #include "core/kinematics/kinematics.h"
+#include "core/kinematics/second_order.h"
 
 namespace wbp {
 namespace {
@@ -26,7 +27,8 @@ QuasiStaticConstraint::QuasiStaticConstraint(std::string name,
       kinematics_(std::move(kinematics)),
       contacts_(std::move(contacts)),
       shrink_(shrink_factor),
-      q_map_(CheckedModel(kinematics_, this->name()), 2, {}, this->name()) {
+      q_map_(CheckedModel(kinematics_, this->name()), 2, {}, this->name()),
+      hessian_map_(kinematics_->model(), q_map_.raw_columns()) {
   const Model& model = kinematics_->model();
   if (contacts_.empty()) throw std::invalid_argument(this->name() + ": no contact points");
   if (!(shrink_ > 0.0 && shrink_ <= 1.0)) {
@@ -40,6 +42,59 @@ QuasiStaticConstraint::QuasiStaticConstraint(std::string name,
   J_C_ = Eigen::Matrix3Xd::Zero(3, model.nv);
   J_tangent_ = Eigen::MatrixXd::Zero(2, model.nv);
   p_C_ = Eigen::Matrix2Xd::Zero(2, num_contacts());
+  H_tangent_ = Eigen::MatrixXd::Zero(model.nv, model.nv);
+  H_point_ = Eigen::MatrixXd::Zero(model.nv, model.nv);
+  gradient_ = Eigen::VectorXd::Zero(model.nv);
+  lambda_J_ = Eigen::MatrixXd::Zero(num_contacts(), model.nv);
+  row_raw_ = Eigen::RowVectorXd::Zero(model.nq);
+  mean_row_ = Eigen::RowVectorXd::Zero(model.nv);
+  row_tangent_ = Eigen::RowVectorXd::Zero(model.nv);
+}
+
+std::vector<HessianBlockPattern> QuasiStaticConstraint::hessian_structure() const {
+  HessianBlockPattern qq;
+  qq.pattern = hessian_map_.Pattern();
+  HessianBlockPattern wq;
+  wq.block_a = 1;
+  wq.block_b = 0;
+  for (int j = 0; j < num_contacts(); ++j) {
+    for (int c : q_map_.raw_columns()) wq.pattern.Add(j, c);
+  }
+  return {qq, wq};
+}
+
+void QuasiStaticConstraint::EvaluateHessian(const BlockValues& x,
+                                            const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                            const BlockOutputs& hessian) const {
+  const Model& model = kinematics_->model();
+  const KinematicsData& data = kinematics_->data();
+  const Eigen::Map<const Eigen::VectorXd> w = x[1];
+  const int n = num_contacts();
+  const double sum_w = w.sum();
+  const Eigen::Vector3d l(lambda[0], lambda[1], 0.0);
+  // q-q: CoM Hessian minus the alpha-weighted contact Hessians; the tangent gradient too.
+  CenterOfMassHessian(model, data, l, H_tangent_);
+  gradient_.noalias() = data.J_com.transpose() * l;
+  for (int i = 0; i < n; ++i) {
+    const double alpha = (1.0 - shrink_ * sum_w) / n + shrink_ * w[i];
+    PointPositionHessian(model, data, contacts_[i].first, contacts_[i].second, l, H_point_);
+    H_tangent_ -= alpha * H_point_;
+    PointJacobian(model, data, contacts_[i].first, contacts_[i].second, J_C_);
+    lambda_J_.row(i).noalias() = l.transpose() * J_C_;
+    gradient_.noalias() -= alpha * lambda_J_.row(i).transpose();
+  }
+  hessian_map_.Convert(H_tangent_, gradient_, kinematics_->q(), kinematics_->tangent_map(),
+                       hessian[0]);
+  // w-q: d2/dw_j dq = (s/N) sum_i lambda . J_i - s lambda . J_j, times G for raw q.
+  auto values = hessian[1];
+  mean_row_ = lambda_J_.colwise().sum() * (shrink_ / n);
+  const std::vector<int>& columns = q_map_.raw_columns();
+  int k = 0;
+  for (int j = 0; j < n; ++j) {
+    row_tangent_ = mean_row_ - shrink_ * lambda_J_.row(j);
+    row_raw_.noalias() = row_tangent_ * kinematics_->tangent_map();
+    for (int c : columns) values[k++] = row_raw_[c];
+  }
 }
 
 std::vector<int> QuasiStaticConstraint::block_sizes() const {

@@ -11,6 +11,7 @@
 
 #include "constraints/constraint_registry.h"
 #include "constraints/posture_kinematics.h"
+#include "constraints/tangent_hessian_map.h"
 #include "constraints/tangent_jacobian_map.h"
 #include "core/nlp/constraint_block.h"
 
@@ -41,6 +42,16 @@ class QuasiStaticConstraint : public ConstraintBlock {
   void Evaluate(const BlockValues& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const override;
 
+  /// Exact Hessian: with alpha_i = (1 - s sum w) / N + s w_i, lambda . g =
+  /// lambda_xy . (com_xy - sum_i alpha_i p_i,xy) + lambda_2 (sum w - 1), so the q-q block is
+  /// the CoM Hessian minus the alpha-weighted contact point Hessians (raw q through
+  /// TangentHessianMap), the w-q block d/dw_j = lambda_xy . (s/N sum_i J_i - s J_j) (times G),
+  /// and the w-w block is zero.
+  bool has_hessian() const override { return true; }
+  std::vector<HessianBlockPattern> hessian_structure() const override;
+  void EvaluateHessian(const BlockValues& x, const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                       const BlockOutputs& hessian) const override;
+
   int num_contacts() const { return static_cast<int>(contacts_.size()); }
   /// The weight block to add alongside: [0, 1]^N, starting at 1/N each.
   VariableBlock MakeWeightBlock(const std::string& block_name) const;
@@ -53,6 +64,14 @@ class QuasiStaticConstraint : public ConstraintBlock {
   mutable Eigen::Matrix3Xd J_C_;
   mutable Eigen::MatrixXd J_tangent_;  // 2 x nv
   mutable Eigen::Matrix2Xd p_C_;       // xy of each contact point
+  TangentHessianMap hessian_map_;
+  mutable Eigen::MatrixXd H_tangent_;       // nv x nv
+  mutable Eigen::MatrixXd H_point_;         // nv x nv
+  mutable Eigen::VectorXd gradient_;        // nv, tangent gradient of lambda . g
+  mutable Eigen::MatrixXd lambda_J_;        // N x nv: lambda_xy . J_i,xy per contact
+  mutable Eigen::RowVectorXd row_raw_;      // nq
+  mutable Eigen::RowVectorXd mean_row_;     // nv
+  mutable Eigen::RowVectorXd row_tangent_;  // nv
 };
 
 /// The registry entry of `quasi_static`. Fields: contacts (list; each a frame name, meaning

@@ -43,9 +43,9 @@ Eigen::VectorXd RandomPoint(const Problem& problem, const Model& model, const Po
 }
 
 // Types whose every constraint block must provide an exact Hessian.
-const std::set<std::string> kTypesWithHessians = {"position",    "orientation", "gaze_direction",
-                                                  "gaze_target", "com",         "point_distance",
-                                                  "frame_pose",  "posture",     "joint_limits"};
+const std::set<std::string> kTypesWithHessians = {
+    "position",       "orientation", "gaze_direction", "gaze_target",  "com",
+    "point_distance", "frame_pose",  "posture",        "joint_limits", "quasi_static"};
 
 // Builds `type` from its example with n postures; returns false (and the message) if the
 // entry rejects that many postures.

@@ -54,14 +54,26 @@ TEST(ConstraintNoMalloc, EvaluationOfEveryTypeDoesNotAllocate) {
       Eigen::VectorXd g(problem.num_constraints());
       Eigen::VectorXd values(problem.jacobian_rows().size());
       Eigen::VectorXd gradient(problem.num_variables());
+      // Hessians of the types that provide one (multipliers 1, cost weight 0).
+      bool hessians = true;
+      for (const auto& binding : problem.constraints()) {
+        hessians = hessians && binding.constraint->has_hessian();
+      }
+      const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(problem.num_constraints());
+      Eigen::VectorXd hessian(problem.hessian_rows().size());
       problem.EvaluateConstraints(problem.x_initial(), g);  // warm up at another point
       problem.EvaluateJacobian(problem.x_initial(), values);
+      if (hessians) problem.EvaluateHessian(problem.x_initial(), 0.0, lambda, hessian);
       int allocations = 0;
       {
         wbp::testing::AllocationFence fence;
         problem.EvaluateConstraints(x, g);
         problem.EvaluateJacobian(x, values);
+        if (hessians) problem.EvaluateHessian(x, 0.0, lambda, hessian);
         allocations = fence.Stop();
+      }
+      if (hessians) {
+        EXPECT_TRUE(hessian.allFinite());
       }
       if (kTypesCallingFcl.count(type)) {
         EXPECT_GT(allocations, 0) << "exemption no longer needed: remove it";
