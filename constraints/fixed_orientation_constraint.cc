@@ -4,6 +4,7 @@
 #include "constraints/rotation_error.h"
 #include "constraints/spec_reader.h"
 #include "core/kinematics/kinematics.h"
+#include "core/kinematics/second_order.h"
 
 namespace wbp {
 
@@ -60,6 +61,54 @@ void FixedOrientationConstraint::EvaluateTangent(const PostureKinematics& a,
   J_a->noalias() = C_a * J_F_.topRows<3>();
   FrameJacobian(b.model(), b.data(), frame_, JacobianFrame::kWorld, J_F_);
   J_b->noalias() = C_b * J_F_.topRows<3>();
+}
+
+void FixedOrientationConstraint::EvaluateTangentHessian(
+    const PostureKinematics& a, const PostureKinematics& b,
+    const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::MatrixXd& H_aa, Eigen::MatrixXd& H_bb,
+    Eigen::MatrixXd& H_ba) const {
+  // lambda . log(R_a' R_b) as a function of y = [columns of R_a (0..8), of R_b (9..17)]:
+  // H = sum_k (d/dy_k) d2 y_k + J_y' (d2 / dy2) J_y, J_y block diagonal by posture.
+  const Eigen::Matrix3d R_a = a.data().X_WF[frame_].linear();
+  const Eigen::Matrix3d R_b = b.data().X_WF[frame_].linear();
+  using T = Jet2<18>;
+  Vec3<T> t[3], f[3];
+  for (int k = 0; k < 3; ++k) {
+    t[k] = {T::Variable(R_a(0, k), 3 * k), T::Variable(R_a(1, k), 3 * k + 1),
+            T::Variable(R_a(2, k), 3 * k + 2)};
+    f[k] = {T::Variable(R_b(0, k), 9 + 3 * k), T::Variable(R_b(1, k), 10 + 3 * k),
+            T::Variable(R_b(2, k), 11 + 3 * k)};
+  }
+  const Vec3<T> log = RotationLog(RelativeRotation(t, f));
+  const T weighted = lambda[0] * log.x + lambda[1] * log.y + lambda[2] * log.z;
+  Eigen::MatrixXd& Y_a = vector_jacobian_a();
+  Eigen::MatrixXd& Y_b = vector_jacobian_b();
+  Eigen::MatrixXd& Y_tmp = vector_jacobian_scratch();
+  const int nv = a.model().nv;
+  FrameJacobian(a.model(), a.data(), frame_, JacobianFrame::kWorld, J_F_);
+  for (int k = 0; k < 3; ++k) {
+    for (int c = 0; c < nv; ++c) {
+      Y_a.block<3, 1>(3 * k, c) = J_F_.block<3, 1>(0, c).cross(R_a.col(k));
+    }
+    FrameVectorHessian(a.model(), a.data(), frame_, Eigen::Vector3d::Unit(k),
+                       weighted.d.segment<3>(3 * k), hessian_scratch());
+    H_aa += hessian_scratch();
+  }
+  FrameJacobian(b.model(), b.data(), frame_, JacobianFrame::kWorld, J_F_);
+  for (int k = 0; k < 3; ++k) {
+    for (int c = 0; c < nv; ++c) {
+      Y_b.block<3, 1>(3 * k, c) = J_F_.block<3, 1>(0, c).cross(R_b.col(k));
+    }
+    FrameVectorHessian(b.model(), b.data(), frame_, Eigen::Vector3d::Unit(k),
+                       weighted.d.segment<3>(9 + 3 * k), hessian_scratch());
+    H_bb += hessian_scratch();
+  }
+  Y_tmp.noalias() = weighted.h.topLeftCorner<9, 9>() * Y_a;
+  H_aa.noalias() += Y_a.transpose() * Y_tmp;
+  Y_tmp.noalias() = weighted.h.bottomRightCorner<9, 9>() * Y_b;
+  H_bb.noalias() += Y_b.transpose() * Y_tmp;
+  Y_tmp.noalias() = weighted.h.bottomLeftCorner<9, 9>() * Y_a;
+  H_ba.noalias() += Y_b.transpose() * Y_tmp;
 }
 
 ConstraintType FixedOrientationConstraintType() {

@@ -3,6 +3,7 @@
 #include "constraints/factory_support.h"
 #include "constraints/spec_reader.h"
 #include "core/kinematics/kinematics.h"
+#include "core/kinematics/second_order.h"
 
 namespace wbp {
 
@@ -28,6 +29,18 @@ void FixedPositionConstraint::EvaluateTangent(const PostureKinematics& a,
   *J_a = -J_P_;
   PointJacobian(b.model(), b.data(), frame_, p_FP_, J_P_);
   *J_b = J_P_;
+}
+
+void FixedPositionConstraint::EvaluateTangentHessian(
+    const PostureKinematics& a, const PostureKinematics& b,
+    const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::MatrixXd& H_aa, Eigen::MatrixXd& H_bb,
+    Eigen::MatrixXd& /*H_ba*/) const {
+  // lambda . (p_b - p_a): no term couples the two postures.
+  const Eigen::Vector3d l = lambda.head<3>();
+  PointPositionHessian(a.model(), a.data(), frame_, p_FP_, l, hessian_scratch());
+  H_aa -= hessian_scratch();
+  PointPositionHessian(b.model(), b.data(), frame_, p_FP_, l, hessian_scratch());
+  H_bb += hessian_scratch();
 }
 
 ConstraintType FixedPositionConstraintType() {

@@ -23,6 +23,11 @@ class FixedPositionConstraint : public TwoPostureConstraint {
   void EvaluateTangent(const PostureKinematics& a, const PostureKinematics& b,
                        Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* J_a,
                        Eigen::MatrixXd* J_b) const override;
+  bool has_tangent_hessian() const override { return true; }
+  void EvaluateTangentHessian(const PostureKinematics& a, const PostureKinematics& b,
+                              const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                              Eigen::MatrixXd& H_aa, Eigen::MatrixXd& H_bb,
+                              Eigen::MatrixXd& H_ba) const override;
 
  private:
   int frame_;

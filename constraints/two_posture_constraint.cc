@@ -28,10 +28,59 @@ TwoPostureConstraint::TwoPostureConstraint(std::string name,
       num_rows_(num_rows),
       map_a_(CheckedModel(kinematics_a_, kinematics_b_, this->name()), num_rows,
              std::move(dependencies_a), this->name()),
-      map_b_(kinematics_b_->model(), num_rows, std::move(dependencies_b), this->name()) {
-  J_a_ = Eigen::MatrixXd::Zero(num_rows_, model().nv);
-  J_b_ = Eigen::MatrixXd::Zero(num_rows_, model().nv);
+      map_b_(kinematics_b_->model(), num_rows, std::move(dependencies_b), this->name()),
+      hessian_map_a_(kinematics_a_->model(), map_a_.raw_columns()),
+      hessian_map_b_(kinematics_b_->model(), map_b_.raw_columns()) {
+  const int nv = model().nv, nq = model().nq;
+  J_a_ = Eigen::MatrixXd::Zero(num_rows_, nv);
+  J_b_ = Eigen::MatrixXd::Zero(num_rows_, nv);
   lower_ = upper_ = Eigen::VectorXd::Zero(num_rows_);
+  H_aa_ = H_bb_ = H_ba_ = H_scratch_ = Eigen::MatrixXd::Zero(nv, nv);
+  H_ba_G_a_ = Eigen::MatrixXd::Zero(nv, nq);
+  H_ba_raw_ = Eigen::MatrixXd::Zero(nq, nq);
+  g_scratch_ = Eigen::VectorXd::Zero(num_rows_);
+  gradient_a_ = gradient_b_ = Eigen::VectorXd::Zero(nv);
+  Y_a_ = Y_b_ = Y_tmp_ = Eigen::MatrixXd::Zero(9, nv);
+}
+
+std::vector<HessianBlockPattern> TwoPostureConstraint::hessian_structure() const {
+  if (!has_tangent_hessian()) return {};
+  HessianBlockPattern aa, bb, ba;
+  aa.pattern = hessian_map_a_.Pattern();
+  bb.block_a = bb.block_b = 1;
+  bb.pattern = hessian_map_b_.Pattern();
+  ba.block_a = 1;
+  ba.block_b = 0;
+  for (int r : map_b_.raw_columns()) {
+    for (int c : map_a_.raw_columns()) ba.pattern.Add(r, c);
+  }
+  return {aa, bb, ba};
+}
+
+void TwoPostureConstraint::EvaluateHessian(const BlockValues& x,
+                                           const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                           const BlockOutputs& hessian) const {
+  if (!has_tangent_hessian()) return;
+  H_aa_.setZero();
+  H_bb_.setZero();
+  H_ba_.setZero();
+  EvaluateTangentHessian(*kinematics_a_, *kinematics_b_, lambda, H_aa_, H_bb_, H_ba_);
+  J_a_.setZero();
+  J_b_.setZero();
+  EvaluateTangent(*kinematics_a_, *kinematics_b_, g_scratch_, &J_a_, &J_b_);
+  gradient_a_.noalias() = J_a_.transpose() * lambda;
+  gradient_b_.noalias() = J_b_.transpose() * lambda;
+  hessian_map_a_.Convert(H_aa_, gradient_a_, kinematics_a_->q(), kinematics_a_->tangent_map(),
+                         hessian[0]);
+  hessian_map_b_.Convert(H_bb_, gradient_b_, kinematics_b_->q(), kinematics_b_->tangent_map(),
+                         hessian[1]);
+  H_ba_G_a_.noalias() = H_ba_ * kinematics_a_->tangent_map();
+  H_ba_raw_.noalias() = kinematics_b_->tangent_map().transpose() * H_ba_G_a_;
+  auto values = hessian[2];
+  int k = 0;
+  for (int r : map_b_.raw_columns()) {
+    for (int c : map_a_.raw_columns()) values[k++] = H_ba_raw_(r, c);
+  }
 }
 
 std::vector<int> TwoPostureConstraint::block_sizes() const { return {model().nq, model().nq}; }

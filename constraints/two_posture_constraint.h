@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "constraints/posture_kinematics.h"
+#include "constraints/tangent_hessian_map.h"
 #include "constraints/tangent_jacobian_map.h"
 #include "core/nlp/constraint_block.h"
 
@@ -35,6 +36,16 @@ class TwoPostureConstraint : public ConstraintBlock {
   Eigen::VectorXd upper_bounds() const override { return upper_; }
   std::string row_name(int row) const override;
 
+  /// True if the subclass provides EvaluateTangentHessian.
+  bool has_hessian() const final { return has_tangent_hessian(); }
+  /// Pairs (0, 0) and (1, 1): lower triangles of each posture's raw columns; (1, 0): raw
+  /// columns of b x raw columns of a.
+  std::vector<HessianBlockPattern> hessian_structure() const final;
+  /// sum_i lambda_i d2 g_i on raw q_a, q_b (quaternions included), exact: each diagonal block
+  /// through TangentHessianMap, the mixed block as G_b' H_ba G_a (no chart curvature there).
+  void EvaluateHessian(const BlockValues& x, const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                       const BlockOutputs& hessian) const final;
+
   const Model& model() const { return kinematics_a_->model(); }
 
  protected:
@@ -48,6 +59,23 @@ class TwoPostureConstraint : public ConstraintBlock {
                                Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* J_a,
                                Eigen::MatrixXd* J_b) const = 0;
 
+  /// True if EvaluateTangentHessian is implemented.
+  virtual bool has_tangent_hessian() const { return false; }
+  /// Adds the tangent Hessian blocks of lambda . g in the charts q_a (+) delta_a, q_b (+) delta_b
+  /// (each nv x nv, zeroed by the caller): H_aa, H_bb (symmetric) and
+  /// H_ba(i, j) = d2 / d delta_b,i d delta_a,j.
+  virtual void EvaluateTangentHessian(const PostureKinematics& a, const PostureKinematics& b,
+                                      const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                      Eigen::MatrixXd& H_aa, Eigen::MatrixXd& H_bb,
+                                      Eigen::MatrixXd& H_ba) const {}
+
+  /// Workspace for the subclasses' Hessians (one place): an nv x nv matrix and three
+  /// 9 x nv matrices (e.g. the Jacobians of up to three frame vectors per posture).
+  Eigen::MatrixXd& hessian_scratch() const { return H_scratch_; }
+  Eigen::MatrixXd& vector_jacobian_a() const { return Y_a_; }
+  Eigen::MatrixXd& vector_jacobian_b() const { return Y_b_; }
+  Eigen::MatrixXd& vector_jacobian_scratch() const { return Y_tmp_; }
+
  private:
   std::shared_ptr<const PostureKinematics> kinematics_a_;
   std::shared_ptr<const PostureKinematics> kinematics_b_;
@@ -59,6 +87,13 @@ class TwoPostureConstraint : public ConstraintBlock {
   std::vector<std::string> row_names_;
   mutable Eigen::MatrixXd J_a_;
   mutable Eigen::MatrixXd J_b_;
+  TangentHessianMap hessian_map_a_;
+  TangentHessianMap hessian_map_b_;
+  mutable Eigen::MatrixXd H_aa_, H_bb_, H_ba_, H_scratch_;  // nv x nv
+  mutable Eigen::MatrixXd H_ba_G_a_;                        // nv x nq
+  mutable Eigen::MatrixXd H_ba_raw_;                        // nq x nq
+  mutable Eigen::VectorXd g_scratch_, gradient_a_, gradient_b_;
+  mutable Eigen::MatrixXd Y_a_, Y_b_, Y_tmp_;  // 9 x nv
 };
 
 }  // namespace wbp

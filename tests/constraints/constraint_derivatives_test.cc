@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <random>
 #include <set>
 
@@ -25,7 +26,11 @@ using testing::AddPostures;
 using testing::Humanoid;
 using testing::TestContext;
 
-// A random point: random configurations for the q blocks, random interior values elsewhere.
+// A random point: a random configuration (base turned by at most 0.8 rad) for the first q block,
+// random perturbations of it (up to 0.5 rad or m per velocity coordinate) for the others, as
+// neighbouring knots of a trajectory are (independent random postures put the relative rotations of
+// types relating postures arbitrarily close to a half turn, where the log map is not
+// differentiable), and random interior values elsewhere.
 Eigen::VectorXd RandomPoint(const Problem& problem, const Model& model, const PostureSet& postures,
                             unsigned seed) {
   std::mt19937 rng(seed);
@@ -35,17 +40,31 @@ Eigen::VectorXd RandomPoint(const Problem& problem, const Model& model, const Po
     const double lo = problem.x_lower()[i], up = problem.x_upper()[i];
     if (std::isfinite(lo) && std::isfinite(up)) x[i] = lo + uniform(rng) * (up - lo);
   }
+  Eigen::VectorXd q0 = RandomConfiguration(model, seed * 101);
+  std::uniform_real_distribution<double> step(-0.5, 0.5);
+  if (model.floating_base) {
+    // Base turned by at most 0.8 rad: frames stay away from a half turn of the examples'
+    // world targets, where their log-map rows are not differentiable.
+    const Eigen::Vector3d w(step(rng), step(rng), step(rng));
+    const Eigen::Quaterniond r(
+        Eigen::AngleAxisd(0.8 * 2.0 * w.norm() / std::sqrt(3.0), w.normalized()));
+    q0.segment<4>(3) << r.w(), r.x(), r.y(), r.z();
+  }
   for (int k = 0; k < postures.size(); ++k) {
-    x.segment(problem.block_offset(postures.q_blocks[k]), model.nq) =
-        RandomConfiguration(model, seed * 101 + static_cast<unsigned>(k));
+    Eigen::VectorXd v(model.nv);
+    for (int i = 0; i < model.nv; ++i) v[i] = k == 0 ? 0.0 : step(rng);
+    Eigen::VectorXd q(model.nq);
+    Integrate(model, q0, v, 1.0, q);
+    x.segment(problem.block_offset(postures.q_blocks[k]), model.nq) = q;
   }
   return x;
 }
 
 // Types whose every constraint block must provide an exact Hessian.
 const std::set<std::string> kTypesWithHessians = {
-    "position",       "orientation", "gaze_direction", "gaze_target",  "com",
-    "point_distance", "frame_pose",  "posture",        "joint_limits", "quasi_static"};
+    "position",     "orientation",    "gaze_direction", "gaze_target",
+    "com",          "point_distance", "frame_pose",     "posture",
+    "joint_limits", "quasi_static",   "fixed_position", "fixed_orientation"};
 
 // Builds `type` from its example with n postures; returns false (and the message) if the
 // entry rejects that many postures.
