@@ -19,7 +19,7 @@ namespace wbp {
 ///   per axis, with p_RP = R_WR' (p_WP - p_WR) (p_WP in world), "<name>.p[x|y|z]" (m);
 /// - orientation tolerance 0: 3 rows log(R_TF) = 0 (rotation vector, T axes,
 ///   "<name>.log_R_TF[x|y|z]", rad), well posed at zero error and not met by a half turn;
-///   tolerance > 0: 1 row, (angle^2 + tol^2) / (2 tol) <= tol with the angle of R_TF
+///   tolerance > 0: 1 row, the cone row of the angle (ConeRow) <= tol with the angle of R_TF
 ///   ("<name>.cone", rad: unit slope at the bound, smooth at angle 0; ConeRow).
 /// Value, Jacobian and Hessian from one templated row function (rotation_error.h).
 class FramePoseConstraint : public PostureConstraint {

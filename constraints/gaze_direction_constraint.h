@@ -13,7 +13,8 @@ namespace wbp {
 
 /// The axis a_F (unit, in frame F) seen in world, a_W = R_WF a_F, is within `half_angle` (rad)
 /// of the unit world direction d_W. Rows in rad with unit slope at their bounds:
-/// - half_angle > 0: one row, (angle^2 + half_angle^2) / (2 half_angle) <= half_angle with the
+/// - half_angle > 0: one row, the cone row of the angle (ConeRow, rotation_error.h) <= half_angle
+/// with the
 ///   angle atan2(|a_W x d_W|, a_W . d_W) (ConeRow: unit slope at the bound, smooth on the
 ///   cone's axis; "<name>.cone");
 /// - half_angle = 0: two rows, the off-axis angles atan2(b_i . d_W, a_W . d_W) = 0 with b_1,

@@ -14,8 +14,8 @@ namespace wbp {
 /// The ray from O (fixed on frame F at p_FO, m) along a_W = R_WF a_F (unit) points at the world
 /// point t_W within `half_angle` (rad). With d = t_W - p_WO, rows in rad with unit slope at
 /// their bounds (as gaze_direction, gaze_rows.h):
-/// - half_angle > 0: one row, the cone row (angle^2 + half_angle^2) / (2 half_angle) <=
-///   half_angle of the angle atan2(|a_W x d|, a_W . d) ("<name>.cone");
+/// - half_angle > 0: one row, the cone row (ConeRow, rotation_error.h) <= half_angle of the angle
+/// atan2(|a_W x d|, a_W . d) ("<name>.cone");
 /// - half_angle = 0: two rows, the off-axis angles atan2(b_i . d, a_W . d) = 0
 ///   ("<name>.off_axis[1|2]").
 /// At d = 0 (the target at the origin O) the angle is undefined and reads pi.

@@ -14,7 +14,8 @@ namespace wbp {
 /// The angle between frame F's orientation and a target T is at most `tolerance` (rad).
 /// T is R_WT = R_target (world) or R_WT = R_WR R_target (relative to frame R). Rows in rad,
 /// with unit slope at their bounds for every tolerance:
-/// - tolerance > 0: one row, (angle^2 + tolerance^2) / (2 tolerance) <= tolerance with the
+/// - tolerance > 0: one row, (sqrt(tol^2 + b^2) sqrt(angle^2 + b^2) - b^2) / tol <= tol, b = 3 tol
+/// with the
 ///   angle of R_TF = R_WT' R_WF (angle^2 = |log R_TF|^2; ConeRow in rotation_error.h), which
 ///   equals the tolerance with unit slope where the angle does and is smooth at angle 0
 ///   ("<name>.cone");

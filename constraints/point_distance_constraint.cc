@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "constraints/factory_support.h"
+#include "constraints/rotation_error.h"
 #include "constraints/spec_reader.h"
 #include "core/kinematics/kinematics.h"
 
@@ -53,7 +54,7 @@ void PointDistanceRows(const Vec3<T>* y, bool coincident, double cone_upper, T* 
   }
   const T d2 = Dot(d, d);
   if (cone_upper > 0.0) {
-    out[0] = (d2 + cone_upper * cone_upper) / (2.0 * cone_upper);
+    out[0] = ConeRow(d2, cone_upper);
     return;
   }
   out[0] = ValueOf(d2) > 0.0 ? Sqrt(d2) : T(0.0);

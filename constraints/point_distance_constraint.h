@@ -15,7 +15,7 @@ namespace wbp {
 /// upper (m, upper may be +inf). Rows in m with unit slope at their bounds:
 /// - lower > 0 (or upper infinite): one row, the distance |p_WQ - p_WP| in [lower, upper]
 ///   ("<name>.distance"; its kink at distance 0 is outside the bounds);
-/// - lower = 0 < upper < inf: one row (|d|^2 + upper^2) / (2 upper) <= upper ("<name>.ball"),
+/// - lower = 0 < upper < inf: one row the cone row of |d| (ConeRow) <= upper ("<name>.ball"),
 ///   which equals upper with unit slope where the distance does and is smooth at d = 0;
 /// - upper = 0: three rows p_WQ - p_WP = 0 ("<name>.p_PQ_W[x|y|z]"), smooth.
 class PointDistanceConstraint : public PostureConstraint {

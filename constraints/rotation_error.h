@@ -83,14 +83,22 @@ T RotationAngleSquared(const RotationError<T>& e) {
   return Dot(log, log);
 }
 
-/// The row of a cone "angle <= tolerance" (tolerance > 0), in rad:
-/// (angle^2 + tolerance^2) / (2 tolerance) <= tolerance. It equals the tolerance exactly where
-/// the angle does, with unit slope there (so a row violation of t is an angle t + t^2 / (2
-/// tolerance) beyond the tolerance: never less than the real excess), and, unlike the angle
-/// itself, it is smooth at angle 0 (the axis of the cone), where solvers often sit.
+/// The shape parameter b / tolerance of ConeRow.
+constexpr double kConeRowShape = 3.0;
+
+/// The row of a cone "angle <= tolerance" (tolerance > 0), in rad, with b = 3 tolerance:
+/// (sqrt(tolerance^2 + b^2) sqrt(angle^2 + b^2) - b^2) / tolerance <= tolerance. It equals the
+/// tolerance exactly where the angle does, with unit slope there (an angle t beyond the
+/// tolerance reads as a row violation between t and sqrt(10) t, ~t for t << tolerance: never
+/// less than the real excess); it is smooth at angle 0 (the axis of the cone, where solvers
+/// often sit, and where the angle itself has a kink); and beyond b it grows nearly linearly,
+/// which Gauss-Newton steps on its violation need. (b -> infinity gives the quadratic
+/// (angle^2 + tolerance^2) / (2 tolerance), which IPOPT prefers and Ceres' Gauss-Newton does not;
+/// b = tolerance the reverse; b = 3 tolerance is measured best overall, docs/benchmarks.md.)
 template <typename T>
 T ConeRow(const T& angle_squared, double tolerance) {
-  return (angle_squared + tolerance * tolerance) / (2.0 * tolerance);
+  const double b2 = kConeRowShape * kConeRowShape * tolerance * tolerance;
+  return (std::sqrt(tolerance * tolerance + b2) * Sqrt(angle_squared + b2) - b2) / tolerance;
 }
 
 }  // namespace wbp

@@ -101,9 +101,11 @@ TEST(BuiltinConstraintValues, PositionInWorldAndRelative) {
   EXPECT_NEAR(g[4], 1.0, kTol);
 }
 
-// The cone row of an angle (rad) for a tolerance (rad): (angle^2 + tol^2) / (2 tol).
+// The cone row of an angle (rad) for a tolerance (rad), b = 3 tol:
+// (sqrt(tol^2 + b^2) sqrt(angle^2 + b^2) - b^2) / tol.
 double Cone(double angle, double tolerance) {
-  return (angle * angle + tolerance * tolerance) / (2 * tolerance);
+  const double b2 = 9 * tolerance * tolerance;
+  return (std::sqrt(tolerance * tolerance + b2) * std::sqrt(angle * angle + b2) - b2) / tolerance;
 }
 const double kOneDeg = M_PI / 180;
 
@@ -218,10 +220,10 @@ TEST(BuiltinConstraintValues, PostureBoundsIntersectUrdfLimits) {
 }
 
 TEST(BuiltinConstraintValues, PointDistanceInMetres) {
-  // lower 0: the smooth ball row (d^2 + upper^2) / (2 upper); lower > 0: the distance.
+  // lower 0: the smooth cone row of the distance; lower > 0: the distance.
   EXPECT_NEAR(
       Values("{type: point_distance, frame_a: base, frame_b: tip, upper: 3}", {kQuarter})[0],
-      (2.0 + 9.0) / 6.0, kTol);
+      Cone(std::sqrt(2.0), 3.0), kTol);
   EXPECT_NEAR(Values("{type: point_distance, frame_a: base, frame_b: tip, lower: 1, upper: 3}",
                      {kQuarter})[0],
               std::sqrt(2.0), kTol);

@@ -1,7 +1,7 @@
 // Conditioning of every built-in constraint type at its boundary, in physical units: at a
 // posture of the bundled humanoid that violates an entry by a known amount t (m or rad) of the
 // quantity the user wrote, for t = 1e-6 and 1e-3 and tolerances 0, 1e-3 rad and 30 deg, the
-// worst row violation the solver sees is t (cone rows: t + t^2 / (2 tol), never less than t),
+// worst row violation the solver sees is t (cone rows: in [t, sqrt(10) t], ~t for t << tol),
 // so a feasibility tolerance of 1e-6 means 1e-6 m or rad, and the independent check
 // (planning/ik_check.h) measures t.
 
@@ -109,10 +109,18 @@ class Conditioning : public ::testing::Test {
 
 const double kAmounts[] = {1e-6, 1e-3};
 
-// The row violation of a cone row (angle^2 + tol^2) / (2 tol) <= tol at an angle t beyond the
-// tolerance: t + t^2 / (2 tol) (t itself for the zero-tolerance rows).
+// The row violation of the cone row (sqrt(tol^2 + b^2) sqrt(angle^2 + b^2) - b^2) / tol <= tol,
+// b = 3 tol, at an angle t beyond the tolerance (t itself for the zero-tolerance rows); it lies
+// in [t, sqrt(10) t] and is ~t for t << tol.
 double ConeExcess(double t, double tolerance) {
-  return tolerance > 0.0 ? t + t * t / (2 * tolerance) : t;
+  if (!(tolerance > 0.0)) return t;
+  const double b2 = 9 * tolerance * tolerance, angle = tolerance + t;
+  const double excess =
+      (std::sqrt(tolerance * tolerance + b2) * std::sqrt(angle * angle + b2) - b2) / tolerance -
+      tolerance;
+  EXPECT_GE(excess, t * (1 - 1e-9));
+  EXPECT_LE(excess, std::sqrt(10.0) * t);
+  return excess;
 }
 const double kTolerances[] = {0.0, 1e-3, 30 * kDeg};
 

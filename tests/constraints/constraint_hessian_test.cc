@@ -237,5 +237,42 @@ TEST(ConstraintHessian, ZeroToleranceRowsAtZeroError) {
   }
 }
 
+// The cone rows of small tolerances are smooth on the cone's axis: exact Hessians at and near
+// angle 0 (where the angle itself has a kink).
+TEST(ConstraintHessian, ConeRowsOnTheAxis) {
+  auto model = Humanoid();
+  if (!model) GTEST_SKIP() << "models/humanoid/humanoid.urdf is missing";
+  const Eigen::VectorXd q = RawPosture(*model, 23);
+  Eigen::VectorXd q_unit = q;
+  q_unit.segment<4>(3).normalize();
+  KinematicsData data(*model);
+  ForwardKinematics(*model, data, q_unit);
+  const Eigen::Isometry3d X_WF = data.X_WF[model->GetFrame("l_foot_sole")];
+  const Eigen::Isometry3d X_WC = data.X_WF[model->GetFrame("head_camera")];
+  for (double offset : {0.0, 1e-9}) {
+    const Eigen::Matrix3d R_WT =
+        X_WF.linear() * Eigen::AngleAxisd(offset, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Vector3d d =
+        Eigen::AngleAxisd(offset, X_WC.linear() * Eigen::Vector3d::UnitY()).toRotationMatrix() *
+        (X_WC.linear() * Eigen::Vector3d::UnitX());
+    for (const std::string& entry :
+         {"{type: orientation, frame: l_foot_sole, tolerance_deg: 0.0573, quaternion_wxyz: " +
+              Quaternion(R_WT) + "}",
+          "{type: frame_pose, frame: l_foot_sole, position: " + Vec(X_WF.translation()) +
+              ", quaternion_wxyz: " + Quaternion(R_WT) + ", orientation_tolerance_deg: 0.0573}",
+          "{type: gaze_direction, frame: head_camera, axis: [1, 0, 0], half_angle_deg: 0.0573, "
+          "target_direction: " +
+              Vec(d) + "}",
+          "{type: gaze_target, frame: head_camera, axis: [1, 0, 0], half_angle_deg: 30, target: " +
+              Vec(X_WC.translation() + 0.8 * d) + "}"}) {
+      SCOPED_TRACE(entry + " offset " + std::to_string(offset));
+      RawEvaluator evaluator(entry);
+      const Eigen::VectorXd lambda = RandomMultipliers(evaluator.constraint().num_rows(), 6);
+      std::string where;
+      EXPECT_LE(WorstHessianError(evaluator, q, lambda, &where), 1.0) << where;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace wbp
