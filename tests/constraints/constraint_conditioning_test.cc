@@ -8,10 +8,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
+#include "constraints/collision/collision_avoidance_constraint.h"
 #include "constraints/constraint_registry.h"
 #include "constraints/gaze_rows.h"
 #include "constraints/posture_kinematics.h"
@@ -281,6 +283,33 @@ TEST_F(Conditioning, FixedPositionAndOrientation) {
       EXPECT_NEAR(RowViolation("{type: fixed_orientation, frame: pelvis}", {q_, turned}), angle,
                   1e-6 * angle + 1e-12);
     }
+  }
+}
+
+TEST_F(Conditioning, CollisionAvoidance) {
+  // The robot against a floor box: min_distance t above the closest pair's distance.
+  const std::string floor =
+      "self_collision: false, formulation: per_pair, environment: [{name: floor, box: [10, 10, "
+      "0.1], xyz: [0, 0, -2.2]}]";
+  Problem problem;
+  PostureSet postures = AddPostures(problem, model_, {q_});
+  ConstraintRegistry registry;
+  RegisterBuiltinConstraints(registry);
+  registry.Build(
+      YAML::Load("{type: collision_avoidance, min_distance: 0, influence_distance: 10, " + floor +
+                 "}"),
+      TestContext(model_), postures, problem);
+  const auto* collision = dynamic_cast<const CollisionAvoidanceConstraint*>(
+      problem.constraints().at(0).constraint.get());
+  ASSERT_NE(collision, nullptr);
+  postures.kinematics[0]->UpdateFromConfiguration(q_);
+  const std::vector<double> distances = collision->PairDistances(postures.kinematics[0]->data());
+  const double closest = *std::min_element(distances.begin(), distances.end());
+  ASSERT_GT(closest, 0.1);
+  for (double t : kAmounts) {
+    ExpectViolation("{type: collision_avoidance, min_distance: " + Num(closest + t) +
+                        ", influence_distance: " + Num(closest + t + 0.05) + ", " + floor + "}",
+                    t);
   }
 }
 
