@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 
+#include "core/kinematics/kinematics.h"
+#include "core/kinematics/second_order.h"
+
 namespace wbp {
 namespace {
 
@@ -18,25 +21,90 @@ PostureConstraint::PostureConstraint(std::string name, std::shared_ptr<const Mod
       model_(std::move(model)),
       num_rows_(num_rows),
       jacobian_map_(CheckedModel(model_, this->name()), num_rows, std::move(tangent_dependencies),
-                    this->name()) {
+                    this->name()),
+      hessian_map_(*model_, jacobian_map_.raw_columns()) {
+  const int nv = model_->nv;
+  input_hessian_ = Eigen::MatrixXd::Zero(nv, nv);
+  J_frame_ = Matrix6Xd::Zero(6, nv);
+  J_point_ = Eigen::Matrix3Xd::Zero(3, nv);
   lower_ = upper_ = Eigen::VectorXd::Zero(num_rows_);
 }
 
-std::vector<SharedInput> PostureConstraint::shared_inputs() const {
-  return {SharedInput::Of<PostureKinematics>({0})};
+void PostureConstraint::SetInputs(std::vector<KinematicInput> inputs) {
+  const Model& m = model();
+  for (const KinematicInput& input : inputs) {
+    if (input.kind != KinematicInput::Kind::kCenterOfMass) {
+      CheckFrameIndex(m, input.frame, false, name());
+    }
+  }
+  inputs_ = std::move(inputs);
+  const int size = 3 * static_cast<int>(inputs_.size());
+  input_values_ = Eigen::VectorXd::Zero(size);
+  input_jacobian_ = Eigen::MatrixXd::Zero(size, m.nv);
+  row_jacobian_ = Eigen::MatrixXd::Zero(num_rows_, size);
+  gamma_jacobian_ = Eigen::MatrixXd::Zero(size, m.nv);
+  input_gradient_ = Eigen::VectorXd::Zero(size);
+  input_curvature_ = Eigen::MatrixXd::Zero(size, size);
 }
 
-std::unique_ptr<TermData> PostureConstraint::CreateData() const {
-  auto data = std::make_unique<Data>();
-  data->J_tangent = Eigen::MatrixXd::Zero(num_rows_, model_->nv);
-  data->workspace = CreateWorkspace();
-  return data;
+void PostureConstraint::ComputeInputs(const PostureKinematics& kinematics, bool jacobian) const {
+  const Model& m = kinematics.model();
+  const KinematicsData& data = kinematics.data();
+  for (size_t k = 0; k < inputs_.size(); ++k) {
+    const KinematicInput& input = inputs_[k];
+    const int row = 3 * static_cast<int>(k);
+    switch (input.kind) {
+      case KinematicInput::Kind::kPoint:
+        input_values_.segment<3>(row) = FramePose(m, data, input.frame) * input.vector_F;
+        if (jacobian) {
+          PointJacobian(m, data, input.frame, input.vector_F, J_point_);
+          input_jacobian_.middleRows<3>(row) = J_point_;
+        }
+        break;
+      case KinematicInput::Kind::kFrameVector: {
+        const Eigen::Vector3d u_W = FramePose(m, data, input.frame).linear() * input.vector_F;
+        input_values_.segment<3>(row) = u_W;
+        if (jacobian) {
+          // du_W = w x u_W = -[u_W]x w.
+          FrameJacobian(m, data, input.frame, JacobianFrame::kWorld, J_frame_);
+          for (int c = 0; c < m.nv; ++c) {
+            input_jacobian_.block<3, 1>(row, c) = J_frame_.block<3, 1>(0, c).cross(u_W);
+          }
+        }
+        break;
+      }
+      case KinematicInput::Kind::kCenterOfMass:
+        input_values_.segment<3>(row) = data.p_WCm;
+        if (jacobian) input_jacobian_.middleRows<3>(row) = data.J_com;
+        break;
+    }
+  }
 }
 
-void PostureConstraint::EvaluateTangent(const PostureKinematics&, Eigen::Ref<Eigen::VectorXd>,
-                                        Eigen::MatrixXd*) const {
-  throw std::logic_error(name() + ": a PostureConstraint must override EvaluateTangent or " +
-                         "EvaluateTangentIn");
+void PostureConstraint::AddInputHessians(const PostureKinematics& kinematics, const double* gamma,
+                                         const double* Gamma, int size, Eigen::MatrixXd& H) const {
+  const Model& m = kinematics.model();
+  const KinematicsData& data = kinematics.data();
+  for (size_t k = 0; k < inputs_.size(); ++k) {
+    const KinematicInput& input = inputs_[k];
+    const Eigen::Vector3d weights(gamma[3 * k], gamma[3 * k + 1], gamma[3 * k + 2]);
+    if (weights.isZero(0.0)) continue;
+    switch (input.kind) {
+      case KinematicInput::Kind::kPoint:
+        PointPositionHessian(m, data, input.frame, input.vector_F, weights, input_hessian_);
+        break;
+      case KinematicInput::Kind::kFrameVector:
+        FrameVectorHessian(m, data, input.frame, input.vector_F, weights, input_hessian_);
+        break;
+      case KinematicInput::Kind::kCenterOfMass:
+        CenterOfMassHessian(m, data, weights, input_hessian_);
+        break;
+    }
+    H += input_hessian_;
+  }
+  const Eigen::Map<const Eigen::MatrixXd> Gamma_map(Gamma, size, size);
+  gamma_jacobian_.noalias() = Gamma_map * input_jacobian_;
+  H.noalias() += input_jacobian_.transpose() * gamma_jacobian_;
 }
 
 void PostureConstraint::SetRowBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
@@ -72,12 +140,63 @@ const Model& PostureConstraint::ModelOf(const std::shared_ptr<const Model>& mode
   return CheckedModel(model, owner);
 }
 
+std::vector<SharedInput> PostureConstraint::shared_inputs() const {
+  return {SharedInput::Of<PostureKinematics>({0})};
+}
+
+std::unique_ptr<TermData> PostureConstraint::CreateData() const {
+  auto data = std::make_unique<Data>();
+  const int nv = model_->nv;
+  data->J_tangent = Eigen::MatrixXd::Zero(num_rows_, nv);
+  data->H_tangent = Eigen::MatrixXd::Zero(nv, nv);
+  data->g_scratch = Eigen::VectorXd::Zero(num_rows_);
+  data->gradient_tangent = Eigen::VectorXd::Zero(nv);
+  data->workspace = CreateWorkspace();
+  return data;
+}
+
+void PostureConstraint::EvaluateTangent(const PostureKinematics&, Eigen::Ref<Eigen::VectorXd>,
+                                        Eigen::MatrixXd*) const {
+  throw std::logic_error(name() + ": a PostureConstraint must override EvaluateTangent or " +
+                         "EvaluateTangentIn");
+}
+
 void PostureConstraint::CheckFrameIndex(const Model& model, int frame, bool allow_world,
                                         const std::string& owner) {
   if ((allow_world && frame == -1) || (frame >= 0 && frame < model.num_frames())) return;
   throw std::invalid_argument(owner + ": frame index " + std::to_string(frame) +
                               " out of range (model '" + model.name + "' has " +
                               std::to_string(model.num_frames()) + " frames)");
+}
+
+std::vector<HessianBlockPattern> PostureConstraint::hessian_structure() const {
+  if (!has_tangent_hessian()) return {};
+  HessianBlockPattern block;
+  block.pattern = hessian_map_.Pattern();
+  return {block};
+}
+
+Eigen::MatrixXd PostureConstraint::TangentHessian(
+    const PostureKinematics& kinematics, const Eigen::Ref<const Eigen::VectorXd>& lambda) const {
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(model_->nv, model_->nv);
+  if (has_tangent_hessian()) EvaluateTangentHessian(kinematics, lambda, H);
+  return H;
+}
+
+void PostureConstraint::EvaluateHessian(const TermContext& x,
+                                        const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                        const BlockOutputs& hessian) const {
+  if (!has_tangent_hessian()) return;
+  const PostureKinematics& kinematics = x.shared<PostureKinematics>(0);
+  Data& data = x.data<Data>();
+  data.H_tangent.setZero();
+  EvaluateTangentHessian(kinematics, lambda, data.H_tangent);
+  // The chart curvature term needs the tangent gradient of lambda . g.
+  data.J_tangent.setZero();
+  EvaluateTangentIn(kinematics, data.workspace.get(), data.g_scratch, &data.J_tangent);
+  data.gradient_tangent.noalias() = data.J_tangent.transpose() * lambda;
+  hessian_map_.Convert(data.H_tangent, data.gradient_tangent, kinematics.q(),
+                       kinematics.tangent_map(), hessian[0]);
 }
 
 std::vector<SparsityPattern> PostureConstraint::jacobian_structure() const {
@@ -92,10 +211,9 @@ void PostureConstraint::Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorX
     EvaluateTangentIn(kinematics, data.workspace.get(), g, nullptr);
     return;
   }
-  Eigen::MatrixXd& J_tangent = data.J_tangent;
-  J_tangent.setZero();
-  EvaluateTangentIn(kinematics, data.workspace.get(), g, &J_tangent);
-  jacobian_map_.Convert(J_tangent, kinematics.tangent_map(), (*jacobian)[0]);
+  data.J_tangent.setZero();
+  EvaluateTangentIn(kinematics, data.workspace.get(), g, &data.J_tangent);
+  jacobian_map_.Convert(data.J_tangent, kinematics.tangent_map(), (*jacobian)[0]);
 }
 
 }  // namespace wbp

@@ -6,6 +6,7 @@
 #include "constraints/factory_support.h"
 #include "constraints/spec_reader.h"
 #include "core/kinematics/kinematics.h"
+#include "core/kinematics/second_order.h"
 
 namespace wbp {
 namespace {
@@ -25,7 +26,8 @@ QuasiStaticConstraint::QuasiStaticConstraint(std::string name,
       model_(std::move(model_ptr)),
       contacts_(std::move(contacts)),
       shrink_(shrink_factor),
-      q_map_(CheckedModel(model_, this->name()), 2, {}, this->name()) {
+      q_map_(CheckedModel(model_, this->name()), 2, {}, this->name()),
+      hessian_map_(*model_, q_map_.raw_columns()) {
   const Model& model = *model_;
   if (contacts_.empty()) throw std::invalid_argument(this->name() + ": no contact points");
   if (!(shrink_ > 0.0 && shrink_ <= 1.0)) {
@@ -36,18 +38,66 @@ QuasiStaticConstraint::QuasiStaticConstraint(std::string name,
       throw std::invalid_argument(this->name() + ": contact frame index out of range");
     }
   }
+  J_C_ = Eigen::Matrix3Xd::Zero(3, model.nv);
+  J_tangent_ = Eigen::MatrixXd::Zero(2, model.nv);
+  p_C_ = Eigen::Matrix2Xd::Zero(2, num_contacts());
+  H_tangent_ = Eigen::MatrixXd::Zero(model.nv, model.nv);
+  H_point_ = Eigen::MatrixXd::Zero(model.nv, model.nv);
+  gradient_ = Eigen::VectorXd::Zero(model.nv);
+  lambda_J_ = Eigen::MatrixXd::Zero(num_contacts(), model.nv);
+  row_raw_ = Eigen::RowVectorXd::Zero(model.nq);
+  mean_row_ = Eigen::RowVectorXd::Zero(model.nv);
+  row_tangent_ = Eigen::RowVectorXd::Zero(model.nv);
+}
+
+std::vector<HessianBlockPattern> QuasiStaticConstraint::hessian_structure() const {
+  HessianBlockPattern qq;
+  qq.pattern = hessian_map_.Pattern();
+  HessianBlockPattern wq;
+  wq.block_a = 1;
+  wq.block_b = 0;
+  for (int j = 0; j < num_contacts(); ++j) {
+    for (int c : q_map_.raw_columns()) wq.pattern.Add(j, c);
+  }
+  return {qq, wq};
 }
 
 std::vector<SharedInput> QuasiStaticConstraint::shared_inputs() const {
   return {SharedInput::Of<PostureKinematics>({0})};
 }
 
-std::unique_ptr<TermData> QuasiStaticConstraint::CreateData() const {
-  auto data = std::make_unique<Data>();
-  data->J_C = Eigen::Matrix3Xd::Zero(3, model_->nv);
-  data->J_tangent = Eigen::MatrixXd::Zero(2, model_->nv);
-  data->p_C = Eigen::Matrix2Xd::Zero(2, num_contacts());
-  return data;
+void QuasiStaticConstraint::EvaluateHessian(const TermContext& x,
+                                            const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                            const BlockOutputs& hessian) const {
+  const PostureKinematics& kinematics = x.shared<PostureKinematics>(0);
+  const Model& model = *model_;
+  const KinematicsData& data = kinematics.data();
+  const Eigen::Map<const Eigen::VectorXd> w = x[1];
+  const int n = num_contacts();
+  const double sum_w = w.sum();
+  const Eigen::Vector3d l(lambda[0], lambda[1], 0.0);
+  // q-q: CoM Hessian minus the alpha-weighted contact Hessians; the tangent gradient too.
+  CenterOfMassHessian(model, data, l, H_tangent_);
+  gradient_.noalias() = data.J_com.transpose() * l;
+  for (int i = 0; i < n; ++i) {
+    const double alpha = (1.0 - shrink_ * sum_w) / n + shrink_ * w[i];
+    PointPositionHessian(model, data, contacts_[i].first, contacts_[i].second, l, H_point_);
+    H_tangent_ -= alpha * H_point_;
+    PointJacobian(model, data, contacts_[i].first, contacts_[i].second, J_C_);
+    lambda_J_.row(i).noalias() = l.transpose() * J_C_;
+    gradient_.noalias() -= alpha * lambda_J_.row(i).transpose();
+  }
+  hessian_map_.Convert(H_tangent_, gradient_, kinematics.q(), kinematics.tangent_map(), hessian[0]);
+  // w-q: d2/dw_j dq = (s/N) sum_i lambda . J_i - s lambda . J_j, times G for raw q.
+  auto values = hessian[1];
+  mean_row_ = lambda_J_.colwise().sum() * (shrink_ / n);
+  const std::vector<int>& columns = q_map_.raw_columns();
+  int k = 0;
+  for (int j = 0; j < n; ++j) {
+    row_tangent_ = mean_row_ - shrink_ * lambda_J_.row(j);
+    row_raw_.noalias() = row_tangent_ * kinematics.tangent_map();
+    for (int c : columns) values[k++] = row_raw_[c];
+  }
 }
 
 std::vector<int> QuasiStaticConstraint::block_sizes() const { return {model_->nq, num_contacts()}; }
@@ -72,32 +122,28 @@ void QuasiStaticConstraint::Evaluate(const TermContext& x, Eigen::Ref<Eigen::Vec
   const PostureKinematics& kinematics = x.shared<PostureKinematics>(0);
   const Model& model = *model_;
   const KinematicsData& data = kinematics.data();
-  Data& work = x.data<Data>();
-  Eigen::Matrix2Xd& p_C = work.p_C;
-  Eigen::MatrixXd& J_tangent = work.J_tangent;
-  Eigen::Matrix3Xd& J_C = work.J_C;
   const Eigen::Map<const Eigen::VectorXd> w = x[1];
   const int n = num_contacts();
   for (int i = 0; i < n; ++i) {
-    p_C.col(i) = (FramePose(model, data, contacts_[i].first) * contacts_[i].second).head<2>();
+    p_C_.col(i) = (FramePose(model, data, contacts_[i].first) * contacts_[i].second).head<2>();
   }
-  const Eigen::Vector2d c = p_C.rowwise().mean();
+  const Eigen::Vector2d c = p_C_.rowwise().mean();
   const double sum_w = w.sum();
   // com_xy - c - s sum_i w_i (p_i - c) = com_xy - (1 - s sum w) c - s P w.
   g.head<2>() = data.p_WCm.head<2>() - (1.0 - shrink_ * sum_w) * c;
-  g.head<2>().noalias() -= shrink_ * p_C * w;
+  g.head<2>().noalias() -= shrink_ * p_C_ * w;
   g[2] = sum_w - 1.0;
   if (!jacobian) return;
-  J_tangent = data.J_com.topRows<2>();
+  J_tangent_ = data.J_com.topRows<2>();
   for (int i = 0; i < n; ++i) {
-    PointJacobian(model, data, contacts_[i].first, contacts_[i].second, J_C);
+    PointJacobian(model, data, contacts_[i].first, contacts_[i].second, J_C_);
     const double factor = (1.0 - shrink_ * sum_w) / n + shrink_ * w[i];
-    J_tangent -= factor * J_C.topRows<2>();
+    J_tangent_ -= factor * J_C_.topRows<2>();
   }
-  q_map_.Convert(J_tangent, kinematics.tangent_map(), (*jacobian)[0]);
+  q_map_.Convert(J_tangent_, kinematics.tangent_map(), (*jacobian)[0]);
   auto J_w = jacobian->Dense(1, 3, n);
   for (int i = 0; i < n; ++i) {
-    J_w.block<2, 1>(0, i) = -shrink_ * (p_C.col(i) - c);
+    J_w.block<2, 1>(0, i) = -shrink_ * (p_C_.col(i) - c);
     J_w(2, i) = 1.0;
   }
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "constraints/posture_kinematics.h"
+#include "constraints/tangent_hessian_map.h"
 #include "constraints/tangent_jacobian_map.h"
 #include "core/nlp/constraint_block.h"
 
@@ -17,7 +18,8 @@ namespace wbp {
 /// A constraint block bound to two q blocks [q_a, q_b] of one model, reading the shared
 /// PostureKinematics of each (its two shared inputs, bound by the problem). Subclasses write g
 /// and its tangent Jacobians (rows x nv for each posture); this base converts both to raw q on
-/// structures restricted to the given dependencies, like PostureConstraint.
+/// structures restricted to the given dependencies, like PostureConstraint. Its derivative
+/// scratch is still `mutable`: one instance per binding (the factories make one per pair).
 class TwoPostureConstraint : public ConstraintBlock {
  public:
   /// @param dependencies_a / dependencies_b velocity coordinates g depends on at each posture
@@ -29,12 +31,21 @@ class TwoPostureConstraint : public ConstraintBlock {
   std::vector<int> block_sizes() const final;
   std::vector<SparsityPattern> jacobian_structure() const final;
   std::vector<SharedInput> shared_inputs() const final;
-  std::unique_ptr<TermData> CreateData() const final;
   void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const final;
   Eigen::VectorXd lower_bounds() const override { return lower_; }
   Eigen::VectorXd upper_bounds() const override { return upper_; }
   std::string row_name(int row) const override;
+
+  /// True if the subclass provides EvaluateTangentHessian.
+  bool has_hessian() const final { return has_tangent_hessian(); }
+  /// Pairs (0, 0) and (1, 1): lower triangles of each posture's raw columns; (1, 0): raw
+  /// columns of b x raw columns of a.
+  std::vector<HessianBlockPattern> hessian_structure() const final;
+  /// sum_i lambda_i d2 g_i on raw q_a, q_b (quaternions included), exact: each diagonal block
+  /// through TangentHessianMap, the mixed block as G_b' H_ba G_a (no chart curvature there).
+  void EvaluateHessian(const TermContext& x, const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                       const BlockOutputs& hessian) const final;
 
   const Model& model() const { return *model_; }
 
@@ -49,12 +60,24 @@ class TwoPostureConstraint : public ConstraintBlock {
                                Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* J_a,
                                Eigen::MatrixXd* J_b) const = 0;
 
- private:
-  /// Per-binding workspace: the tangent Jacobians (num_rows x nv each).
-  struct Data : TermData {
-    Eigen::MatrixXd J_a, J_b;
-  };
+  /// True if EvaluateTangentHessian is implemented.
+  virtual bool has_tangent_hessian() const { return false; }
+  /// Adds the tangent Hessian blocks of lambda . g in the charts q_a (+) delta_a, q_b (+) delta_b
+  /// (each nv x nv, zeroed by the caller): H_aa, H_bb (symmetric) and
+  /// H_ba(i, j) = d2 / d delta_b,i d delta_a,j.
+  virtual void EvaluateTangentHessian(const PostureKinematics& a, const PostureKinematics& b,
+                                      const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                      Eigen::MatrixXd& H_aa, Eigen::MatrixXd& H_bb,
+                                      Eigen::MatrixXd& H_ba) const {}
 
+  /// Workspace for the subclasses' Hessians (one place): an nv x nv matrix and three
+  /// 9 x nv matrices (e.g. the Jacobians of up to three frame vectors per posture).
+  Eigen::MatrixXd& hessian_scratch() const { return H_scratch_; }
+  Eigen::MatrixXd& vector_jacobian_a() const { return Y_a_; }
+  Eigen::MatrixXd& vector_jacobian_b() const { return Y_b_; }
+  Eigen::MatrixXd& vector_jacobian_scratch() const { return Y_tmp_; }
+
+ private:
   std::shared_ptr<const Model> model_;
   int num_rows_;
   TangentJacobianMap map_a_;
@@ -62,6 +85,15 @@ class TwoPostureConstraint : public ConstraintBlock {
   Eigen::VectorXd lower_;
   Eigen::VectorXd upper_;
   std::vector<std::string> row_names_;
+  mutable Eigen::MatrixXd J_a_;
+  mutable Eigen::MatrixXd J_b_;
+  TangentHessianMap hessian_map_a_;
+  TangentHessianMap hessian_map_b_;
+  mutable Eigen::MatrixXd H_aa_, H_bb_, H_ba_, H_scratch_;  // nv x nv
+  mutable Eigen::MatrixXd H_ba_G_a_;                        // nv x nq
+  mutable Eigen::MatrixXd H_ba_raw_;                        // nq x nq
+  mutable Eigen::VectorXd g_scratch_, gradient_a_, gradient_b_;
+  mutable Eigen::MatrixXd Y_a_, Y_b_, Y_tmp_;  // 9 x nv
 };
 
 }  // namespace wbp

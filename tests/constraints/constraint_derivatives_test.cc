@@ -1,11 +1,15 @@
 // Derivative check of every registered constraint type: builds each type from its
 // example_yaml on the bundled humanoid, with 1 and with 3 postures (types relating postures
-// across a span need >= 2), and checks every Jacobian entry (and the structure) against
-// central finite differences on the configuration manifold at seeded random configurations.
+// across a span need >= 2), and checks every Jacobian entry (and the structure) and, for the
+// types that provide one, the Lagrangian Hessian (raw q, quaternion included) against central
+// finite differences on the configuration manifold at seeded random configurations. The
+// kinematic types listed in kTypesWithHessians must provide one.
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <random>
+#include <set>
 
 #include "constraints/constraint_registry.h"
 #include "constraints/posture_constraint.h"
@@ -22,7 +26,11 @@ using testing::AddPostures;
 using testing::Humanoid;
 using testing::TestContext;
 
-// A random point: random configurations for the q blocks, random interior values elsewhere.
+// A random point: a random configuration (base turned by at most 0.8 rad) for the first q block,
+// random perturbations of it (up to 0.5 rad or m per velocity coordinate) for the others, as
+// neighbouring knots of a trajectory are (independent random postures put the relative rotations of
+// types relating postures arbitrarily close to a half turn, where the log map is not
+// differentiable), and random interior values elsewhere.
 Eigen::VectorXd RandomPoint(const Problem& problem, const Model& model,
                             const testing::TestPostures& postures, unsigned seed) {
   std::mt19937 rng(seed);
@@ -32,12 +40,31 @@ Eigen::VectorXd RandomPoint(const Problem& problem, const Model& model,
     const double lo = problem.x_lower()[i], up = problem.x_upper()[i];
     if (std::isfinite(lo) && std::isfinite(up)) x[i] = lo + uniform(rng) * (up - lo);
   }
+  Eigen::VectorXd q0 = RandomConfiguration(model, seed * 101);
+  std::uniform_real_distribution<double> step(-0.5, 0.5);
+  if (model.floating_base) {
+    // Base turned by at most 0.8 rad: frames stay away from a half turn of the examples'
+    // world targets, where their log-map rows are not differentiable.
+    const Eigen::Vector3d w(step(rng), step(rng), step(rng));
+    const Eigen::Quaterniond r(
+        Eigen::AngleAxisd(0.8 * 2.0 * w.norm() / std::sqrt(3.0), w.normalized()));
+    q0.segment<4>(3) << r.w(), r.x(), r.y(), r.z();
+  }
   for (int k = 0; k < postures.size(); ++k) {
-    x.segment(problem.block_offset(postures.q_blocks[k]), model.nq) =
-        RandomConfiguration(model, seed * 101 + static_cast<unsigned>(k));
+    Eigen::VectorXd v(model.nv);
+    for (int i = 0; i < model.nv; ++i) v[i] = k == 0 ? 0.0 : step(rng);
+    Eigen::VectorXd q(model.nq);
+    Integrate(model, q0, v, 1.0, q);
+    x.segment(problem.block_offset(postures.q_blocks[k]), model.nq) = q;
   }
   return x;
 }
+
+// Types whose every constraint block must provide an exact Hessian.
+const std::set<std::string> kTypesWithHessians = {
+    "position",     "orientation",    "gaze_direction", "gaze_target",
+    "com",          "point_distance", "frame_pose",     "posture",
+    "joint_limits", "quasi_static",   "fixed_position", "fixed_orientation"};
 
 // Builds `type` from its example with n postures; returns false (and the message) if the
 // entry rejects that many postures.
@@ -81,11 +108,21 @@ std::vector<std::string> CheckTypeDerivatives(const ConstraintRegistry& registry
     if (problem.num_constraints() == 0) {
       failures.push_back("example adds no rows with " + std::to_string(n) + " postures");
     }
+    bool any_hessian = false;
+    for (const auto& binding : problem.constraints()) {
+      any_hessian = any_hessian || binding.constraint->has_hessian();
+      if (kTypesWithHessians.count(type) && !binding.constraint->has_hessian()) {
+        failures.push_back("'" + binding.constraint->name() + "' provides no Hessian");
+      }
+    }
     for (unsigned seed : {1u, 2u, 3u}) {
       const Eigen::VectorXd x = RandomPoint(problem, *model, postures, seed);
       DerivativeCheckOptions options;
-      options.check_hessian = false;
+      options.check_hessian = true;
       const DerivativeCheckResult result = CheckProblemDerivatives(problem, x, options);
+      if (any_hessian && !result.hessian_checked) {
+        failures.push_back("Hessian not checked with " + std::to_string(n) + " postures");
+      }
       if (!result.passed || result.num_checked == 0) {
         failures.push_back(std::to_string(n) + " postures, seed " + std::to_string(seed) + ":\n" +
                            result.Report());
@@ -181,6 +218,18 @@ TEST(ConstraintDerivatives, FieldVariantsHaveExactJacobians) {
       "point_b: [0, 0.1, 0.2], lower: 0.1}",
       "{type: fixed_position, frame: r_hand_grasp, point: [0.1, 0.2, 0.3]}",
       "{type: fixed_orientation, frame: head_camera}",
+      "{type: orientation, frame: l_hand_grasp, relative_to: head_camera, rpy_deg: [10, 20, 30], "
+      "tolerance_deg: 0}",
+      "{type: orientation, frame: r_foot_sole, rpy_deg: [5, -3, 20], tolerance_deg: 0}",
+      "{type: gaze_direction, frame: l_hand_grasp, axis: [0.3, -1, 0.2], target_direction: [0, "
+      "0, 1], half_angle_deg: 0}",
+      "{type: gaze_target, frame: head_camera, origin: [0.05, 0.02, 0.1], axis: [0.1, 0.2, 1], "
+      "target: [0.5, 0.5, 1], half_angle_deg: 0}",
+      "{type: point_distance, frame_a: l_hand_grasp, frame_b: r_hand_grasp, upper: 0}",
+      "{type: frame_pose, frame: r_hand_grasp, relative_to: head_camera, point: [0.02, 0, 0], "
+      "position: [0.3, -0.2, 0.1], rpy_deg: [40, -20, 100], position_tolerance: [0.01, 0, 0.02], "
+      "orientation_tolerance_deg: 4}",
+      "{type: frame_pose, frame: l_foot_sole, relative_to: r_foot_sole, position: [0, 0.2, 0]}",
   };
   for (const std::string& entry : entries) {
     SCOPED_TRACE(entry);
@@ -191,7 +240,7 @@ TEST(ConstraintDerivatives, FieldVariantsHaveExactJacobians) {
     problem.Finalize();
     for (unsigned seed : {4u, 5u}) {
       DerivativeCheckOptions options;
-      options.check_hessian = false;
+      options.check_hessian = true;
       const DerivativeCheckResult result =
           CheckProblemDerivatives(problem, RandomPoint(problem, *model, postures, seed), options);
       EXPECT_TRUE(result.passed) << "seed " << seed << ":\n" << result.Report();
