@@ -60,7 +60,11 @@ std::optional<std::string> ResolveUri(const std::string& uri,
   const std::string package_scheme = "package://";
   const std::string file_scheme = "file://";
   if (uri.rfind(package_scheme, 0) == 0) {
-    const std::string rest_of_uri = uri.substr(package_scheme.size());
+    // `package:///pkg/rest` (an empty URI authority, written by some exporters) means
+    // `package://pkg/rest`, as ROS and Pinocchio read it.
+    const size_t package_start = uri.find_first_not_of('/', package_scheme.size());
+    if (package_start == std::string::npos) return std::nullopt;
+    const std::string rest_of_uri = uri.substr(package_start);
     const size_t slash = rest_of_uri.find('/');
     if (slash == std::string::npos || slash == 0) return std::nullopt;
     const std::string package = rest_of_uri.substr(0, slash);

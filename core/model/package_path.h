@@ -17,6 +17,7 @@ std::vector<std::string> PackageSearchPath(const std::vector<std::string>& extra
 
 /// The absolute path of an existing file named by `uri`, or nullopt if none is found.
 /// `package://pkg/rest`: the first root R with R/pkg/rest, or with basename(R) == pkg and R/rest.
+/// `package:///pkg/rest` (three slashes, an empty authority) is read as `package://pkg/rest`.
 /// `file://path` and plain paths: relative ones are taken relative to `urdf_directory`.
 std::optional<std::string> ResolveUri(const std::string& uri,
                                       const std::vector<std::string>& search_path,

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "core/model/package_path.h"
+#include "core/model/urdf_loader.h"
 
 namespace wbp {
 namespace {
@@ -76,6 +77,31 @@ TEST_F(PackagePathTest, RelativeAndFileUris) {
   EXPECT_EQ(ResolveUri("file://b.stl", {}, urdf_directory).value_or(""), expected);
   EXPECT_FALSE(ResolveUri("missing.stl", {}, urdf_directory).has_value());
   EXPECT_FALSE(ResolveUri("package://", {urdf_directory}, urdf_directory).has_value());
+}
+
+TEST_F(PackagePathTest, ThreeSlashesMeanAnEmptyAuthority) {
+  const auto path = PackageSearchPath({(root_ / "ws").string()}, "");
+  const std::string expected = (root_ / "ws" / "my_pkg" / "meshes" / "a.stl").string();
+  EXPECT_EQ(ResolveUri("package:///my_pkg/meshes/a.stl", path, "").value_or(""), expected);
+  EXPECT_EQ(ResolveUri("package://my_pkg/meshes/a.stl", path, "").value_or(""), expected);
+  EXPECT_FALSE(ResolveUri("package:///", path, "").has_value());
+  EXPECT_FALSE(ResolveUri("package:///my_pkg", path, "").has_value());
+  EXPECT_FALSE(ResolveUri("package:///other_pkg/meshes/a.stl", path, "").has_value());
+}
+
+TEST_F(PackagePathTest, LoaderResolvesThreeSlashMeshUris) {
+  const std::string xml =
+      "<robot name=\"r\"><link name=\"base\"><collision><geometry>"
+      "<mesh filename=\"package:///my_pkg/meshes/a.stl\"/></geometry></collision></link>"
+      "</robot>";
+  UrdfLoadOptions options;
+  options.package_path = {(root_ / "ws").string()};
+  std::vector<std::string> warnings;
+  const Model model = LoadUrdfModelFromString(xml, "three_slashes.urdf", "", options, &warnings);
+  EXPECT_TRUE(warnings.empty()) << ::testing::PrintToString(warnings);
+  ASSERT_EQ(model.bodies[0].collisions.size(), 1u);
+  EXPECT_EQ(model.bodies[0].collisions[0].mesh_path,
+            (root_ / "ws" / "my_pkg" / "meshes" / "a.stl").string());
 }
 
 }  // namespace
