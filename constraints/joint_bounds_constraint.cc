@@ -13,7 +13,8 @@ namespace wbp {
 namespace {
 
 bool IsOneDof(const Body& body) {
-  return body.joint_type == JointType::kRevolute || body.joint_type == JointType::kPrismatic;
+  return (body.joint_type == JointType::kRevolute || body.joint_type == JointType::kPrismatic) &&
+         !body.is_mimic();  // a mimic joint has no coordinate of its own
 }
 
 std::vector<int> JointDependencies(const std::shared_ptr<const PostureKinematics>& kinematics,

@@ -63,8 +63,10 @@ std::vector<int> TangentJacobianMap::FrameDependencies(const Model& model, int f
     const Body& body = model.bodies[b];
     const int count = body.joint_type == JointType::kFloating ? 6 : (body.idx_v >= 0 ? 1 : 0);
     for (int i = 0; i < count; ++i) dofs.push_back(body.idx_v + i);
+    if (body.is_mimic()) dofs.push_back(model.bodies[body.mimic_source].idx_v);
   }
   std::sort(dofs.begin(), dofs.end());
+  dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
   return dofs;
 }
 
