@@ -37,14 +37,14 @@ Eigen::Vector3d PrincipalMoments(const Eigen::Matrix3d& I) {
   return solver.eigenvalues();
 }
 
-InertiaProblem ClassifyRotationalInertia(const Eigen::Matrix3d& I) {
+InertiaProblem ClassifyRotationalInertia(const Eigen::Matrix3d& I, double round_off) {
   const Eigen::Vector3d moments = PrincipalMoments(I);  // ascending
-  const double scale = std::max(moments.cwiseAbs().maxCoeff(), 1e-300);
+  const double scale = moments.cwiseAbs().maxCoeff();
+  if (!(scale > round_off) || scale == 0.0) return InertiaProblem::kNone;  // zero: massless link
   // Round-off in the eigen solver and in printed URDF values is far below 1e-6 relative.
-  const double negative_tolerance = 1e-6 * scale;
-  const double zero_tolerance = 1e-9 * scale;
+  const double negative_tolerance = std::max(1e-6 * scale, round_off);
+  const double zero_tolerance = std::max(1e-9 * scale, round_off);
   if (moments[0] < -negative_tolerance) return InertiaProblem::kNegativeEigenvalue;
-  if (moments.isZero(0.0)) return InertiaProblem::kNone;  // massless link
   if (moments[0] <= zero_tolerance) return InertiaProblem::kZeroEigenvalue;
   if (moments[0] + moments[1] < moments[2] - zero_tolerance) {
     return InertiaProblem::kTriangleInequality;

@@ -29,8 +29,10 @@ enum class InertiaProblem {
   kTriangleInequality,  ///< Principal moments violate I1 + I2 >= I3: degenerate but common.
 };
 
-/// Classifies I (its symmetric part). Tolerances are relative to the largest principal moment.
-InertiaProblem ClassifyRotationalInertia(const Eigen::Matrix3d& I);
+/// Classifies I (its symmetric part). A principal moment within `round_off` (kg m^2, >= 0) of
+/// zero counts as zero, as does one within 1e-9 (1e-6 for a negative one) of the largest moment;
+/// an inertia whose moments are all zero in that sense is kNone (a massless or point-like link).
+InertiaProblem ClassifyRotationalInertia(const Eigen::Matrix3d& I, double round_off = 0.0);
 
 /// The principal moments of I (ascending), for messages.
 Eigen::Vector3d PrincipalMoments(const Eigen::Matrix3d& I);

@@ -1,6 +1,7 @@
 #include "core/model/model.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -37,9 +38,16 @@ std::optional<int> Model::FindJoint(const std::string& joint_name) const {
   for (int i = 0; i < num_bodies(); ++i) {
     const Body& body = bodies[i];
     if ((body.joint_type == JointType::kRevolute || body.joint_type == JointType::kPrismatic) &&
-        body.joint_name == joint_name) {
+        !body.is_mimic() && body.joint_name == joint_name) {
       return i;
     }
+  }
+  return std::nullopt;
+}
+
+std::optional<int> Model::FindMimicJoint(const std::string& joint_name) const {
+  for (int i : mimic_bodies) {
+    if (bodies[i].joint_name == joint_name) return i;
   }
   return std::nullopt;
 }
@@ -74,6 +82,7 @@ void Model::Finalize() {
   q_names.clear();
   v_names.clear();
   total_mass = 0.0;
+  mimic_bodies.clear();
   floating_base = !bodies.empty() && bodies[0].joint_type == JointType::kFloating;
   for (int i = 0; i < num_bodies(); ++i) {
     Body& body = bodies[i];
@@ -104,6 +113,12 @@ void Model::Finalize() {
         break;
       case JointType::kRevolute:
       case JointType::kPrismatic:
+        if (body.is_mimic()) {
+          body.idx_q = -1;
+          body.idx_v = -1;
+          mimic_bodies.push_back(i);
+          break;
+        }
         body.idx_q = nq++;
         body.idx_v = nv++;
         q_names.push_back(body.joint_name);
@@ -114,8 +129,27 @@ void Model::Finalize() {
         body.idx_v = -1;
         break;
     }
+    if (body.is_mimic() && body.joint_type != JointType::kRevolute &&
+        body.joint_type != JointType::kPrismatic) {
+      throw std::invalid_argument("model '" + name + "': body '" + body.name +
+                                  "' has a mimic joint that is not revolute or prismatic");
+    }
     const bool welded_root = i == 0 && body.joint_type == JointType::kFixed;
     if (!welded_root) total_mass += body.inertia.mass;
+  }
+  for (int i : mimic_bodies) {
+    const Body& body = bodies[i];
+    const int source = body.mimic_source;
+    const bool one_dof =
+        source < num_bodies() && (bodies[source].joint_type == JointType::kRevolute ||
+                                  bodies[source].joint_type == JointType::kPrismatic);
+    if (!one_dof || bodies[source].is_mimic() || !std::isfinite(body.mimic_multiplier) ||
+        !std::isfinite(body.mimic_offset)) {
+      throw std::invalid_argument(
+          "model '" + name + "': mimic joint '" + body.joint_name +
+          "' must follow an independent revolute or prismatic joint with a finite multiplier "
+          "and offset");
+    }
   }
   // Body frames come first, in body order; keep any other frames after them.
   std::vector<Frame> others;

@@ -18,6 +18,8 @@
 ///   it along `axis_B` (the axis is the same in the joint frame before and after the motion).
 /// - Fixed-joint children (URDF) are merged into their parent body: their inertia is combined
 ///   into the parent's, and each merged link is kept as a named frame.
+/// - A mimic joint follows another 1-dof joint (q_j = multiplier q_i + offset) and has no
+///   coordinate in q or v.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -74,9 +76,18 @@ struct Body {
   Eigen::Vector3d axis_B = Eigen::Vector3d::UnitZ();        ///< Unit joint axis, in B.
   int idx_q = -1;                             ///< First coordinate of this joint in q (-1 if none).
   int idx_v = -1;                             ///< First coordinate of this joint in v (-1 if none).
-  JointLimits limits;                         ///< For 1-dof joints.
+  JointLimits limits;                         ///< For 1-dof joints (unused by a mimic joint).
   BodyInertia inertia;                        ///< Includes all merged fixed-joint children.
   std::vector<CollisionGeometry> collisions;  ///< Includes merged children's, moved into B.
+  /// Mimic joint (URDF `<mimic>`): a revolute or prismatic joint whose position follows
+  /// mimic_multiplier * q_source + mimic_offset (rad or m), q_source being the position of the
+  /// 1-dof joint of body `mimic_source`, itself not a mimic joint. A mimic joint has no
+  /// coordinate of its own (idx_q = idx_v = -1). -1: an independent joint.
+  int mimic_source = -1;
+  double mimic_multiplier = 1.0;
+  double mimic_offset = 0.0;
+
+  bool is_mimic() const { return mimic_source >= 0; }
 };
 
 /// A named frame F rigidly attached to body `body`, placed at X_BF in the body frame.
@@ -116,8 +127,22 @@ class Model {
   /// Index of the frame with this name. @throws std::invalid_argument naming the frame and
   /// listing the closest existing names.
   int GetFrame(const std::string& frame_name) const;
-  /// Index of the body whose 1-dof joint has this name, if any.
+  /// Index of the body whose 1-dof joint has this name and its own coordinate, if any (a mimic
+  /// joint is not found: see FindMimicJoint).
   std::optional<int> FindJoint(const std::string& joint_name) const;
+  /// Index of the body whose mimic joint has this name, if any.
+  std::optional<int> FindMimicJoint(const std::string& joint_name) const;
+
+  /// Position (rad or m) of the 1-dof joint of body `body_index` at configuration q: q[idx_q],
+  /// or multiplier * q_source + offset for a mimic joint. @pre the body has a 1-dof joint.
+  double JointPosition(int body_index, const Eigen::Ref<const Eigen::VectorXd>& q) const {
+    const Body& body = bodies[body_index];
+    if (!body.is_mimic()) return q[body.idx_q];
+    return body.mimic_multiplier * q[bodies[body.mimic_source].idx_q] + body.mimic_offset;
+  }
+
+  /// Bodies whose joint is a mimic joint, in body order (set by Finalize).
+  std::vector<int> mimic_bodies;
 
   /// The nominal configuration: base at the origin with identity orientation, joints at 0
   /// clamped into their limits.
@@ -127,8 +152,9 @@ class Model {
   /// is taken or the body index is out of range.
   void AddFrame(const std::string& frame_name, int body_index, const Eigen::Isometry3d& X_BF);
 
-  /// Recomputes nq, nv, idx_q/idx_v, q/v names, total mass and body frames from `bodies`
-  /// (used by builders). @throws std::invalid_argument if a parent does not precede a child.
+  /// Recomputes nq, nv, idx_q/idx_v, q/v names, mimic_bodies, total mass and body frames from
+  /// `bodies` (used by builders). @throws std::invalid_argument if a parent does not precede a
+  /// child, or a mimic joint is not a 1-dof joint following an independent 1-dof joint.
   void Finalize();
 };
 

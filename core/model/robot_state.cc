@@ -147,6 +147,7 @@ RobotState ParseRobotStateJson(const Model& model, const std::string& json_text,
     const json& joints = reader.Object(document, "joints", "joints");
     for (const auto& item : joints.items()) {
       const std::string field = "joints." + item.key();
+      if (model.FindMimicJoint(item.key())) continue;  // follows its source joint
       const auto body = model.FindJoint(item.key());
       if (!body) {
         throw reader.Error(field, "model '" + model.name +
@@ -170,7 +171,8 @@ RobotState ParseRobotStateJson(const Model& model, const std::string& json_text,
   for (int i = 0; i < model.num_bodies(); ++i) {
     const Body& body = model.bodies[i];
     const bool moving =
-        body.joint_type == JointType::kRevolute || body.joint_type == JointType::kPrismatic;
+        (body.joint_type == JointType::kRevolute || body.joint_type == JointType::kPrismatic) &&
+        !body.is_mimic();
     if (moving && !seen[i]) {
       throw reader.Error("joints." + body.joint_name, "missing; every moving joint of model '" +
                                                           model.name + "' needs a position");
@@ -203,11 +205,16 @@ std::string RobotStateToJson(const Model& model, const Eigen::VectorXd& q,
     };
   }
   json joints = json::object();
-  for (const Body& body : model.bodies) {
+  for (int b = 0; b < model.num_bodies(); ++b) {
+    const Body& body = model.bodies[b];
     if (body.joint_type != JointType::kRevolute && body.joint_type != JointType::kPrismatic) {
       continue;
     }
-    joints[body.joint_name] = {{"position", q[body.idx_q]}, {"velocity", v[body.idx_v]}};
+    // A mimic joint is written with the position and rate it follows (readers ignore it).
+    const double velocity = body.is_mimic()
+                                ? body.mimic_multiplier * v[model.bodies[body.mimic_source].idx_v]
+                                : v[body.idx_v];
+    joints[body.joint_name] = {{"position", model.JointPosition(b, q)}, {"velocity", velocity}};
   }
   document["joints"] = joints;
   document["fixed_base"] = !model.floating_base;

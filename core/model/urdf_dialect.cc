@@ -64,10 +64,17 @@ UrdfDialectRecord NormalizeUrdfDialect(XMLElement& robot, const UrdfXmlReader& r
   }
   for (XMLElement* joint = robot.FirstChildElement("joint"); joint != nullptr;
        joint = joint->NextSiblingElement("joint")) {
+    const std::string type = joint->Attribute("type");
+    if (const XMLElement* mimic = joint->FirstChildElement("mimic"); mimic && type != "fixed") {
+      UrdfMimicElement element;
+      element.source_joint = reader.RequiredString(*mimic, "joint");
+      element.multiplier = reader.OptionalDouble(*mimic, "multiplier").value_or(1.0);
+      element.offset = reader.OptionalDouble(*mimic, "offset").value_or(0.0);
+      record.mimics[joint->Attribute("name")] = element;
+    }
     for (const char* unused : {"mimic", "dynamics", "calibration", "safety_controller"}) {
       DeleteChildren(*joint, unused);
     }
-    const std::string type = joint->Attribute("type");
     record.joint_limits[joint->Attribute("name")] = ReadLimits(*joint, reader);
     if (type == "fixed") continue;
     XMLElement* limit = joint->FirstChildElement("limit");

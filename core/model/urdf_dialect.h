@@ -25,6 +25,13 @@ struct UrdfFrameElement {
   Eigen::Isometry3d X_LF = Eigen::Isometry3d::Identity();  ///< Frame F in link frame L.
 };
 
+/// A joint's `<mimic joint multiplier offset>` element (multiplier 1 and offset 0 if absent).
+struct UrdfMimicElement {
+  std::string source_joint;
+  double multiplier = 1.0;
+  double offset = 0.0;  ///< rad or m
+};
+
 /// What urdfdom does not read and the loader takes from here instead.
 struct UrdfDialectRecord {
   std::vector<UrdfFrameElement> frames;
@@ -32,6 +39,8 @@ struct UrdfDialectRecord {
   std::map<std::pair<std::string, int>, std::pair<double, double>> capsules;
   /// Limits of each joint as written, absent values infinite (urdfdom defaults them to 0).
   std::map<std::string, JointLimits> joint_limits;
+  /// `<mimic>` of each 1-dof joint that has one, by joint name.
+  std::map<std::string, UrdfMimicElement> mimics;
 };
 
 /// Rewrites `robot` (validated by ValidateUrdfDocument) in place for urdfdom: removes the

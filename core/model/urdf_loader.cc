@@ -4,6 +4,7 @@
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -42,6 +43,7 @@ class ModelBuilder {
         base_directory_(base_directory),
         search_path_(PackageSearchPath(options.package_path, base_directory)),
         floating_base_(options.floating_base),
+        independent_mimic_joints_(options.independent_mimic_joints),
         warnings_(warnings) {}
 
   Model Build() {
@@ -52,12 +54,14 @@ class ModelBuilder {
     body.name = root->name;
     body.joint_type = floating_base_ ? JointType::kFloating : JointType::kFixed;
     model_.bodies.push_back(body);
-    AddLink(*root, 0, Eigen::Isometry3d::Identity());
+    AddTree(*root);
+    CheckFiniteInertias();
     for (const UrdfFrameElement& frame : record_.frames) {
       const Placement& placement = placements_.at(frame.link);
       model_.frames.push_back(
           Frame{frame.name, placement.body, placement.X_BL * frame.X_LF, Frame::Kind::kUrdfFrame});
     }
+    if (!independent_mimic_joints_) AddMimics();
     model_.Finalize();
     return model_;
   }
@@ -68,54 +72,139 @@ class ModelBuilder {
     Eigen::Isometry3d X_BL = Eigen::Isometry3d::Identity();
   };
 
-  // Adds link L, rigidly attached to body `body_index` at X_BL, and (recursively) its children.
-  void AddLink(const urdf::Link& link, int body_index, const Eigen::Isometry3d& X_BL) {
+  // A joint still to be added: its parent link sits on body `body` at X_BL.
+  struct PendingJoint {
+    const urdf::Joint* joint = nullptr;
+    int body = -1;
+    Eigen::Isometry3d X_BL = Eigen::Isometry3d::Identity();
+  };
+
+  // Adds the root link (on body 0) and everything below it, depth first with the children of
+  // a link in urdfdom's order, with an explicit stack (a 10,000-link chain would overflow the
+  // call stack if this recursed).
+  void AddTree(const urdf::Link& root) {
+    std::vector<PendingJoint> stack;
+    AddLinkContents(root, 0, Eigen::Isometry3d::Identity(), stack);
+    while (!stack.empty()) {
+      const PendingJoint pending = stack.back();
+      stack.pop_back();
+      const urdf::Joint& joint = *pending.joint;
+      const urdf::LinkConstSharedPtr child = urdf_model_.getLink(joint.child_link_name);
+      if (!child) {
+        throw std::runtime_error(source_name_ + ": joint '" + joint.name + "': child link '" +
+                                 joint.child_link_name + "' does not exist");
+      }
+      const Eigen::Isometry3d X_BJ =
+          pending.X_BL * ToIsometry(joint.parent_to_joint_origin_transform);
+      if (joint.type == urdf::Joint::FIXED) {
+        model_.frames.push_back(Frame{child->name, pending.body, X_BJ, Frame::Kind::kMergedLink});
+        AddLinkContents(*child, pending.body, X_BJ, stack);
+        continue;
+      }
+      model_.bodies.push_back(MakeBody(joint, *child, pending.body, X_BJ));
+      AddLinkContents(*child, model_.num_bodies() - 1, Eigen::Isometry3d::Identity(), stack);
+    }
+  }
+
+  // Adds link L's placement, inertia and collisions to body `body_index` (L at X_BL in it) and
+  // pushes L's child joints so that the first child is taken next.
+  void AddLinkContents(const urdf::Link& link, int body_index, const Eigen::Isometry3d& X_BL,
+                       std::vector<PendingJoint>& stack) {
     placements_[link.name] = Placement{body_index, X_BL};
     if (link.inertial) AddInertia(*link.inertial, body_index, X_BL);
     for (size_t i = 0; i < link.collision_array.size(); ++i) {
       AddCollision(link, static_cast<int>(i), body_index, X_BL);
     }
-    for (const urdf::JointSharedPtr& joint : link.child_joints) {
-      const urdf::LinkConstSharedPtr child = urdf_model_.getLink(joint->child_link_name);
-      if (!child) {
-        throw std::runtime_error(source_name_ + ": joint '" + joint->name + "': child link '" +
-                                 joint->child_link_name + "' does not exist");
+    for (auto it = link.child_joints.rbegin(); it != link.child_joints.rend(); ++it) {
+      stack.push_back(PendingJoint{it->get(), body_index, X_BL});
+    }
+  }
+
+  Body MakeBody(const urdf::Joint& joint, const urdf::Link& child, int parent_body,
+                const Eigen::Isometry3d& X_PB0) {
+    Body body;
+    body.name = child.name;
+    body.parent = parent_body;
+    body.joint_name = joint.name;
+    body.X_PB0 = X_PB0;
+    switch (joint.type) {
+      case urdf::Joint::REVOLUTE:
+      case urdf::Joint::CONTINUOUS:
+        body.joint_type = JointType::kRevolute;
+        break;
+      case urdf::Joint::PRISMATIC:
+        body.joint_type = JointType::kPrismatic;
+        break;
+      default:
+        throw std::runtime_error(source_name_ + ": joint '" + joint.name +
+                                 "': unsupported joint type; expected revolute, continuous, "
+                                 "prismatic or fixed");
+    }
+    const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+    if (!(axis.norm() > 1e-12) || !std::isfinite(axis.squaredNorm())) {
+      throw std::runtime_error(source_name_ + ": joint '" + joint.name +
+                               "': joint axis of zero or overflowing length; expected a "
+                               "non-zero direction");
+    }
+    body.axis_B = axis.normalized();
+    if (auto it = record_.joint_limits.find(joint.name); it != record_.joint_limits.end()) {
+      body.limits = it->second;
+    }
+    return body;
+  }
+
+  // Merging fixed links can overflow (masses near 1e308, or huge offsets in the parallel-axis
+  // term): reject a body whose combined mass properties are not finite, naming it.
+  void CheckFiniteInertias() const {
+    for (const Body& body : model_.bodies) {
+      const BodyInertia& inertia = body.inertia;
+      if (!std::isfinite(inertia.mass) || !inertia.p_BBcm.allFinite() ||
+          !inertia.I_Bcm.allFinite()) {
+        throw std::runtime_error(source_name_ + ": link '" + body.name +
+                                 "' > inertial: the mass, centre of mass or inertia (with the "
+                                 "links merged into it by fixed joints) overflows to infinity; "
+                                 "expected finite kg, m and kg m^2");
       }
-      const Eigen::Isometry3d X_BJ = X_BL * ToIsometry(joint->parent_to_joint_origin_transform);
-      if (joint->type == urdf::Joint::FIXED) {
-        model_.frames.push_back(Frame{child->name, body_index, X_BJ, Frame::Kind::kMergedLink});
-        AddLink(*child, body_index, X_BJ);
-        continue;
+    }
+  }
+
+  // Links each mimic joint to the independent joint at the end of its chain (validated: the
+  // chain exists, has no cycle and ends at a 1-dof joint), composing q_k = m q_j + o along it.
+  void AddMimics() {
+    std::map<std::string, int> body_of_joint;
+    for (int b = 1; b < model_.num_bodies(); ++b) body_of_joint[model_.bodies[b].joint_name] = b;
+    for (const auto& [joint_name, first] : record_.mimics) {
+      const auto mimicking = body_of_joint.find(joint_name);
+      if (mimicking == body_of_joint.end()) continue;  // a fixed joint (merged)
+      double multiplier = 1.0, offset = 0.0;
+      std::string source = joint_name;
+      for (size_t steps = 0; record_.mimics.count(source); ++steps) {
+        if (steps > record_.mimics.size()) {
+          throw std::runtime_error(source_name_ + ": joint '" + joint_name +
+                                   "': mimic joints form a cycle; expected a chain ending at an "
+                                   "independent joint");
+        }
+        const UrdfMimicElement& element = record_.mimics.at(source);
+        offset = multiplier * element.offset + offset;  // q = m (m' q'' + o') + o
+        multiplier *= element.multiplier;
+        source = element.source_joint;
       }
-      Body body;
-      body.name = child->name;
-      body.parent = body_index;
-      body.joint_name = joint->name;
-      body.X_PB0 = X_BJ;
-      switch (joint->type) {
-        case urdf::Joint::REVOLUTE:
-        case urdf::Joint::CONTINUOUS:
-          body.joint_type = JointType::kRevolute;
-          break;
-        case urdf::Joint::PRISMATIC:
-          body.joint_type = JointType::kPrismatic;
-          break;
-        default:
-          throw std::runtime_error(source_name_ + ": joint '" + joint->name +
-                                   "': unsupported joint type; expected revolute, continuous, "
-                                   "prismatic or fixed");
+      const auto source_body = body_of_joint.find(source);
+      if (source_body == body_of_joint.end()) {
+        throw std::runtime_error(source_name_ + ": joint '" + joint_name + "': mimics joint '" +
+                                 source +
+                                 "', which is not a revolute, continuous or prismatic "
+                                 "joint; expected a 1-dof joint to follow");
       }
-      const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
-      if (!(axis.norm() > 1e-12)) {
-        throw std::runtime_error(source_name_ + ": joint '" + joint->name +
-                                 "': zero joint axis; expected a non-zero direction");
+      if (!std::isfinite(multiplier) || !std::isfinite(offset)) {
+        throw std::runtime_error(source_name_ + ": joint '" + joint_name +
+                                 "' > mimic: the composed multiplier or offset overflows; "
+                                 "expected finite values");
       }
-      body.axis_B = axis.normalized();
-      if (auto it = record_.joint_limits.find(joint->name); it != record_.joint_limits.end()) {
-        body.limits = it->second;
-      }
-      model_.bodies.push_back(body);
-      AddLink(*child, model_.num_bodies() - 1, Eigen::Isometry3d::Identity());
+      Body& body = model_.bodies[mimicking->second];
+      body.mimic_source = source_body->second;
+      body.mimic_multiplier = multiplier;
+      body.mimic_offset = offset;
     }
   }
 
@@ -188,6 +277,7 @@ class ModelBuilder {
   const std::string& base_directory_;
   std::vector<std::string> search_path_;
   bool floating_base_;
+  bool independent_mimic_joints_;
   std::vector<std::string>& warnings_;
   Model model_;
   std::map<std::string, Placement> placements_;
@@ -207,7 +297,11 @@ Model BuildModel(const std::string& xml, const std::string& source_name,
     throw std::runtime_error(source_name + ": no root element; expected <robot>");
   }
   const UrdfXmlReader reader(source_name);
-  ValidateUrdfDocument(*robot, reader, warnings);
+  UrdfValidationOptions validation;
+  validation.strict_inertia = options.strict_inertia;
+  validation.inertia_round_off = options.inertia_round_off;
+  validation.independent_mimic_joints = options.independent_mimic_joints;
+  ValidateUrdfDocument(*robot, reader, validation, warnings);
   const UrdfDialectRecord record = NormalizeUrdfDialect(*robot, reader);
   tinyxml2::XMLPrinter printer;
   document.Print(&printer);
@@ -231,9 +325,23 @@ void DeliverWarnings(const std::vector<std::string>& collected, std::vector<std:
 
 }  // namespace
 
+bool UrdfLoadOptions::IsValid(std::string* error) const {
+  if (!(inertia_round_off >= 0.0 && inertia_round_off <= 1e-6)) {
+    if (error != nullptr) {
+      std::ostringstream message;
+      message << "UrdfLoadOptions: inertia_round_off is " << inertia_round_off
+              << "; expected a value in [0, 1e-6] (relative to the model's M L^2)";
+      *error = message.str();
+    }
+    return false;
+  }
+  return true;
+}
+
 Model LoadUrdfModelFromString(const std::string& xml, const std::string& source_name,
                               const std::string& base_directory, const UrdfLoadOptions& options,
                               std::vector<std::string>* warnings) {
+  if (std::string error; !options.IsValid(&error)) throw std::invalid_argument(error);
   std::vector<std::string> collected;
   Model model;
   try {

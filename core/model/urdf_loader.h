@@ -23,12 +23,30 @@ struct UrdfLoadOptions {
   std::string frames_file;
   /// false: never read a frames file (not even the one named in `frames_file`).
   bool load_frames_file = true;
+  /// true: a physically invalid link inertia (a negative principal moment, or the triangle
+  /// inequality I1 + I2 >= I3 violated, beyond round-off) is an error (`--strict-inertia`);
+  /// false: a warning naming the link and its principal moments, and the inertia is kept as
+  /// given (docs/model.md says why).
+  bool strict_inertia = false;
+  /// Round-off floor of the inertia checks, relative to the model's inertia scale M L^2 (M:
+  /// total mass, kg; L: sum of the joint offsets plus the largest CoM offset, m): principal
+  /// moments within inertia_round_off * M L^2 of zero count as zero. In [0, 1e-6].
+  double inertia_round_off = 1e-12;
+
+  /// false: a joint with `<mimic joint="j" multiplier="m" offset="o"/>` follows joint j
+  /// (q = m q_j + o) and has no coordinate of its own; true: `<mimic>` is ignored with a
+  /// warning and every joint is an independent coordinate (as in Pinocchio before 3.x).
+  bool independent_mimic_joints = false;
+
+  /// True if every option is in range; otherwise false with the reason in *error (if given).
+  bool IsValid(std::string* error = nullptr) const;
 };
 
 /// Loads a URDF (urdfdom + our own reading of the Drake dialect). Warnings (degenerate
 /// inertias, ignored elements, unresolved meshes) are appended to *warnings, or printed to
 /// stderr as "wbp: warning: ..." if `warnings` is null.
-/// @throws std::runtime_error with "<file>: <element>: <what is wrong, what was expected>".
+/// @throws std::runtime_error with "<file>: <element>: <what is wrong, what was expected>";
+/// std::invalid_argument if `options` is not valid (UrdfLoadOptions::IsValid).
 Model LoadUrdfModel(const std::string& urdf_path, const UrdfLoadOptions& options = {},
                     std::vector<std::string>* warnings = nullptr);
 

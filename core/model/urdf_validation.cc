@@ -2,8 +2,10 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -30,19 +32,29 @@ void ValidateOriginOf(const XMLElement& element, const UrdfXmlReader& reader) {
   reader.Origin(element);  // throws on bad numbers
 }
 
-void ValidateInertial(const XMLElement& link, const UrdfXmlReader& reader,
-                      std::vector<std::string>& warnings) {
+// The inertial data of one link, read and range-checked, classified once the model's scale is
+// known.
+struct LinkInertial {
+  const XMLElement* inertia_element = nullptr;
+  double mass = 0.0;
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+  double com_offset = 0.0;  ///< |inertial origin| (m), part of the model's size.
+};
+
+std::optional<LinkInertial> ReadInertial(const XMLElement& link, const UrdfXmlReader& reader,
+                                         std::vector<std::string>& warnings) {
   const XMLElement* inertial = link.FirstChildElement("inertial");
-  if (inertial == nullptr) return;
-  ValidateOriginOf(*inertial, reader);
+  if (inertial == nullptr) return std::nullopt;
+  LinkInertial out;
+  out.com_offset = reader.Origin(*inertial).translation().norm();  // throws on bad numbers
   const XMLElement* mass_element = inertial->FirstChildElement("mass");
   if (mass_element == nullptr) {
     throw reader.Error(*inertial, "missing <mass value=\"...\"/>; expected the mass in kg");
   }
-  const double mass = reader.RequiredDouble(*mass_element, "value");
-  if (mass < 0.0) {
+  out.mass = reader.RequiredDouble(*mass_element, "value");
+  if (out.mass < 0.0) {
     throw reader.Error(*mass_element,
-                       "negative mass " + Number(mass) + " kg; expected a mass >= 0");
+                       "negative mass " + Number(out.mass) + " kg; expected a mass >= 0");
   }
   const XMLElement* inertia_element = inertial->FirstChildElement("inertia");
   if (inertia_element == nullptr) {
@@ -50,44 +62,59 @@ void ValidateInertial(const XMLElement& link, const UrdfXmlReader& reader,
                        "missing <inertia ixx ixy ixz iyy iyz izz/>; expected the rotational "
                        "inertia about the centre of mass in kg m^2");
   }
+  out.inertia_element = inertia_element;
   const double ixx = reader.RequiredDouble(*inertia_element, "ixx");
   const double ixy = reader.RequiredDouble(*inertia_element, "ixy");
   const double ixz = reader.RequiredDouble(*inertia_element, "ixz");
   const double iyy = reader.RequiredDouble(*inertia_element, "iyy");
   const double iyz = reader.RequiredDouble(*inertia_element, "iyz");
   const double izz = reader.RequiredDouble(*inertia_element, "izz");
-  Eigen::Matrix3d I;
-  I << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
-  Eigen::Vector3d moments = PrincipalMoments(I);
-  // Show eigen-solver round-off (e.g. -1e-22 next to 3e-6) as the zero it is.
-  const double round_off = 1e-12 * moments.cwiseAbs().maxCoeff();
+  out.I << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
+  if (out.mass > 0.0 && out.mass < 1e-5) {
+    warnings.push_back(reader.Warning(
+        *mass_element, "tiny mass " + Number(out.mass) + " kg (< 1e-5 kg); kept as given"));
+  }
+  return out;
+}
+
+// Classifies one link's rotational inertia; `round_off` (kg m^2) is the model's absolute floor.
+void CheckInertia(const LinkInertial& link, const UrdfXmlReader& reader,
+                  const UrdfValidationOptions& options, double round_off,
+                  std::vector<std::string>& warnings) {
+  Eigen::Vector3d moments = PrincipalMoments(link.I);
+  // Show eigen-solver and exporter round-off (e.g. -1e-22 next to 3e-6) as the zero it is.
+  const double shown_zero = std::max(1e-12 * moments.cwiseAbs().maxCoeff(), round_off);
   for (int i = 0; i < 3; ++i) {
-    if (std::abs(moments[i]) <= round_off) moments[i] = 0.0;
+    if (std::abs(moments[i]) <= shown_zero) moments[i] = 0.0;
   }
   const std::string moments_text = "principal moments " + Number(moments[0]) + ", " +
                                    Number(moments[1]) + ", " + Number(moments[2]) + " kg m^2";
-  switch (ClassifyRotationalInertia(I)) {
+  std::string invalid;
+  switch (ClassifyRotationalInertia(link.I, round_off)) {
     case InertiaProblem::kNegativeEigenvalue:
-      throw reader.Error(*inertia_element, "inertia is not positive semi-definite (" +
-                                               moments_text +
-                                               "); expected non-negative principal moments");
-    case InertiaProblem::kZeroEigenvalue:
-      warnings.push_back(reader.Warning(*inertia_element,
-                                        "singular inertia (" + moments_text + "); kept as given"));
+      invalid = "inertia is not positive semi-definite (" + moments_text + ")";
       break;
     case InertiaProblem::kTriangleInequality:
-      warnings.push_back(reader.Warning(*inertia_element,
-                                        "inertia violates the triangle "
-                                        "inequality I1 + I2 >= I3 (" +
-                                            moments_text + "); kept as given"));
+      invalid = "inertia violates the triangle inequality I1 + I2 >= I3 (" + moments_text + ")";
       break;
+    case InertiaProblem::kZeroEigenvalue:
+      warnings.push_back(reader.Warning(*link.inertia_element,
+                                        "singular inertia (" + moments_text + "); kept as given"));
+      return;
     case InertiaProblem::kNone:
-      break;
+      return;
   }
-  if (mass > 0.0 && mass < 1e-5) {
-    warnings.push_back(reader.Warning(
-        *mass_element, "tiny mass " + Number(mass) + " kg (< 1e-5 kg); kept as given"));
+  if (options.strict_inertia) {
+    throw reader.Error(*link.inertia_element,
+                       invalid +
+                           "; expected a physically valid inertia (non-negative principal "
+                           "moments with I1 + I2 >= I3), or load without --strict-inertia "
+                           "to keep it with a warning");
   }
+  warnings.push_back(reader.Warning(
+      *link.inertia_element,
+      invalid + "; kept as given (kinematics do not use it; the centroidal momentum uses it as "
+                "written); --strict-inertia makes this an error"));
 }
 
 void RequirePositive(const XMLElement& shape, const char* attribute, const UrdfXmlReader& reader,
@@ -140,6 +167,10 @@ struct JointEdge {
   std::string parent;
   std::string child;
   const XMLElement* element = nullptr;
+  double offset = 0.0;  ///< |joint origin| (m), part of the model's size.
+  std::string type;
+  const XMLElement* mimic = nullptr;  ///< The `<mimic>` child, if any.
+  std::string mimic_source;           ///< Its `joint` attribute.
 };
 
 void ValidateJoint(const XMLElement& joint, const UrdfXmlReader& reader,
@@ -154,6 +185,7 @@ void ValidateJoint(const XMLElement& joint, const UrdfXmlReader& reader,
                        "prismatic or fixed");
   }
   const std::string type = type_text;
+  edge.type = type;
   if (type == "floating" || type == "planar") {
     throw reader.Error(joint, "unsupported joint type '" + type +
                                   "' inside the tree; expected revolute, continuous, prismatic "
@@ -175,11 +207,17 @@ void ValidateJoint(const XMLElement& joint, const UrdfXmlReader& reader,
     }
     (std::string(role) == "parent" ? edge.parent : edge.child) = link;
   }
-  ValidateOriginOf(joint, reader);
+  edge.offset = reader.Origin(joint).translation().norm();  // throws on bad numbers
   if (const XMLElement* axis = joint.FirstChildElement("axis")) {
     const Eigen::Vector3d xyz = reader.Vector3(*axis, "xyz", Eigen::Vector3d::UnitX());
     if (type != "fixed" && xyz.norm() < 1e-12) {
       throw reader.Error(*axis, "zero joint axis; expected a non-zero direction \"x y z\"");
+    }
+    if (type != "fixed" && !std::isfinite(xyz.squaredNorm())) {
+      throw reader.Error(*axis, "attribute 'xyz' (" + Number(xyz.x()) + " " + Number(xyz.y()) +
+                                    " " + Number(xyz.z()) +
+                                    ") overflows when normalised; expected a direction with "
+                                    "components below 1e150");
     }
   }
   if (const XMLElement* limit = joint.FirstChildElement("limit")) {
@@ -200,8 +238,65 @@ void ValidateJoint(const XMLElement& joint, const UrdfXmlReader& reader,
     warnings.push_back(reader.Warning(joint, "no <limit>; treated as unbounded"));
   }
   if (const XMLElement* mimic = joint.FirstChildElement("mimic")) {
-    warnings.push_back(reader.Warning(
-        *mimic, "<mimic> is ignored; joint '" + edge.name + "' is an independent coordinate"));
+    edge.mimic = mimic;
+    edge.mimic_source = reader.RequiredString(*mimic, "joint");
+    reader.OptionalDouble(*mimic, "multiplier");  // throws on bad numbers
+    reader.OptionalDouble(*mimic, "offset");
+  }
+}
+
+// Each `<mimic>` follows an existing 1-dof joint; chains of mimics end at an independent joint.
+void ValidateMimics(const std::vector<JointEdge>& joints, const UrdfXmlReader& reader,
+                    const UrdfValidationOptions& options, std::vector<std::string>& warnings) {
+  std::map<std::string, const JointEdge*> by_name;
+  for (const JointEdge& joint : joints) by_name[joint.name] = &joint;
+  const auto is_one_dof = [](const JointEdge& joint) { return joint.type != "fixed"; };
+  for (const JointEdge& joint : joints) {
+    if (joint.mimic == nullptr) continue;
+    if (options.independent_mimic_joints) {
+      warnings.push_back(reader.Warning(*joint.mimic,
+                                        "<mimic> is ignored (independent mimic "
+                                        "joints requested); joint '" +
+                                            joint.name + "' is an independent coordinate"));
+      continue;
+    }
+    if (!is_one_dof(joint)) {
+      warnings.push_back(reader.Warning(
+          *joint.mimic, "<mimic> on fixed joint '" + joint.name + "' has no effect; ignored"));
+      continue;
+    }
+    const auto source = by_name.find(joint.mimic_source);
+    if (source == by_name.end()) {
+      throw reader.Error(*joint.mimic, "joint '" + joint.name + "' mimics joint '" +
+                                           joint.mimic_source +
+                                           "', which does not exist; expected the name of a "
+                                           "revolute, continuous or prismatic joint");
+    }
+    if (source->second == &joint) {
+      throw reader.Error(*joint.mimic,
+                         "joint '" + joint.name + "' mimics itself; expected another joint");
+    }
+    if (!is_one_dof(*source->second)) {
+      throw reader.Error(*joint.mimic, "joint '" + joint.name + "' mimics joint '" +
+                                           joint.mimic_source + "', which is " +
+                                           source->second->type +
+                                           "; expected a revolute, continuous or prismatic "
+                                           "joint to follow");
+    }
+    // Follow the chain of mimics; reaching a joint twice is a cycle.
+    std::string chain = "'" + joint.name + "'";
+    std::set<const JointEdge*> visited = {&joint};
+    for (const JointEdge* at = &joint; at->mimic != nullptr;) {
+      const auto next = by_name.find(at->mimic_source);
+      if (next == by_name.end()) break;  // reported when that joint is checked
+      at = next->second;
+      chain += " -> '" + at->name + "'";
+      if (!visited.insert(at).second) {
+        throw reader.Error(*joint.mimic, "mimic joints form a cycle (" + chain +
+                                             "); expected a chain ending at an independent "
+                                             "joint");
+      }
+    }
   }
 }
 
@@ -233,20 +328,40 @@ void ValidateTree(const std::map<std::string, const XMLElement*>& links,
     throw reader.Error(robot, "several root links (" + list +
                                   "); expected one tree: connect every link by a joint");
   }
-  // Walk up from every link; with at most one parent each, a walk longer than the number of
-  // links (or one without a root) is a loop.
-  for (const auto& [name, element] : links) {
-    std::string link = name;
-    std::set<std::string> seen;
-    std::string path = "'" + link + "'";
-    while (parent_joint.count(link)) {
-      if (!seen.insert(link).second) {
-        throw reader.Error(*parent_joint.at(name)->element,
-                           "kinematic loop through links " + path + "; expected a tree");
-      }
-      link = parent_joint.at(link)->parent;
-      path += " <- '" + link + "'";
+  // With at most one parent per link, every link not reachable from the root lies on a loop or
+  // hangs below one: walk down from the root once (O(n log n)), then up from one unreached link
+  // until a link repeats to name the loop.
+  std::map<std::string, std::vector<std::string>> children;
+  for (const JointEdge& joint : joints) children[joint.parent].push_back(joint.child);
+  std::set<std::string> reached;
+  std::vector<std::string> stack(roots.begin(), roots.end());
+  while (!stack.empty()) {
+    const std::string link = stack.back();
+    stack.pop_back();
+    if (!reached.insert(link).second) continue;
+    if (auto it = children.find(link); it != children.end()) {
+      stack.insert(stack.end(), it->second.begin(), it->second.end());
     }
+  }
+  if (reached.size() != links.size()) {
+    std::string start;
+    for (const auto& [name, element] : links) {
+      if (reached.count(name) == 0) {
+        start = name;
+        break;
+      }
+    }
+    std::set<std::string> seen;
+    std::string link = start;
+    while (seen.insert(link).second) link = parent_joint.at(link)->parent;
+    // `link` is on the loop: list it once around.
+    std::string path = "'" + link + "'";
+    for (std::string at = parent_joint.at(link)->parent;; at = parent_joint.at(at)->parent) {
+      path += " <- '" + at + "'";
+      if (at == link) break;
+    }
+    throw reader.Error(*parent_joint.at(link)->element,
+                       "kinematic loop through links " + path + "; expected a tree");
   }
   if (roots.empty()) throw reader.Error(robot, "no root link; expected a tree");
 }
@@ -254,6 +369,7 @@ void ValidateTree(const std::map<std::string, const XMLElement*>& links,
 }  // namespace
 
 void ValidateUrdfDocument(const XMLElement& robot, const UrdfXmlReader& reader,
+                          const UrdfValidationOptions& options,
                           std::vector<std::string>& warnings) {
   if (std::string(robot.Name()) != "robot") {
     throw reader.Error(robot,
@@ -262,13 +378,14 @@ void ValidateUrdfDocument(const XMLElement& robot, const UrdfXmlReader& reader,
   reader.RequiredString(robot, "name");
   std::map<std::string, const XMLElement*> links;
   std::set<std::string> frame_names;
+  std::vector<LinkInertial> inertials;
   for (const XMLElement* link = robot.FirstChildElement("link"); link != nullptr;
        link = link->NextSiblingElement("link")) {
     const std::string name = reader.RequiredString(*link, "name");
     if (!links.emplace(name, link).second) {
       throw reader.Error(*link, "duplicate link name '" + name + "'; expected unique names");
     }
-    ValidateInertial(*link, reader, warnings);
+    if (auto inertial = ReadInertial(*link, reader, warnings)) inertials.push_back(*inertial);
     for (const XMLElement* collision = link->FirstChildElement("collision"); collision != nullptr;
          collision = collision->NextSiblingElement("collision")) {
       ValidateCollision(*collision, reader);
@@ -291,6 +408,36 @@ void ValidateUrdfDocument(const XMLElement& robot, const UrdfXmlReader& reader,
     joints.push_back(edge);
   }
   ValidateTree(links, joints, robot, reader);
+  ValidateMimics(joints, reader, options, warnings);
+  // Round-off is judged against the model's inertia scale M L^2: M the total mass, L the sum of
+  // the joint offsets plus the largest CoM offset (no point of the robot is farther than L
+  // from the root's origin).
+  double total_mass = 0.0, max_com_offset = 0.0, length = 0.0;
+  for (const LinkInertial& inertial : inertials) {
+    total_mass += inertial.mass;
+    max_com_offset = std::max(max_com_offset, inertial.com_offset);
+  }
+  if (!std::isfinite(total_mass)) {
+    throw reader.Error(robot,
+                       "the total mass (the sum of the links' <mass value>) overflows to "
+                       "infinity; expected masses whose sum is a finite number of kg");
+  }
+  for (const JointEdge& joint : joints) length += joint.offset;
+  length += max_com_offset;
+  if (!std::isfinite(length)) {
+    throw reader.Error(robot,
+                       "the sum of the joint <origin xyz> offsets overflows to infinity; expected "
+                       "a robot of finite size in m");
+  }
+  const double round_off = options.inertia_round_off * total_mass * length * length;
+  if (!std::isfinite(round_off)) {
+    throw reader.Error(robot, "the model's inertia scale (total mass " + Number(total_mass) +
+                                  " kg times its size " + Number(length) +
+                                  " m squared) overflows; expected finite kg m^2");
+  }
+  for (const LinkInertial& inertial : inertials) {
+    CheckInertia(inertial, reader, options, round_off, warnings);
+  }
   for (const XMLElement* frame = robot.FirstChildElement("frame"); frame != nullptr;
        frame = frame->NextSiblingElement("frame")) {
     const std::string name = reader.RequiredString(*frame, "name");

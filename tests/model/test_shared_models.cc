@@ -44,9 +44,10 @@ class SharedModelsTest : public ::testing::Test {
   }
 
   Model Load(const std::string& relative_path, bool floating_base,
-             std::vector<std::string>& warnings) {
+             std::vector<std::string>& warnings, bool independent_mimic_joints = false) {
     UrdfLoadOptions options;
     options.floating_base = floating_base;
+    options.independent_mimic_joints = independent_mimic_joints;
     options.package_path = {package_root_.string()};
     return LoadUrdfModel((kShared / "models" / relative_path).string(), options, &warnings);
   }
@@ -122,7 +123,8 @@ TEST_F(SharedModelsTest, HyqWarnsAboutPlaceholderBodies) {
 
 TEST_F(SharedModelsTest, PandaFixedBase) {
   std::vector<std::string> warnings;
-  const Model model = Load("panda/urdf/panda.urdf", false, warnings);
+  // The reference (Pinocchio 4.1 with every joint independent) has both fingers as coordinates.
+  const Model model = Load("panda/urdf/panda.urdf", false, warnings, true);
   EXPECT_FALSE(model.floating_base);
   EXPECT_EQ(model.bodies[0].name, "panda_link0");
   CheckAgainstReference(model, "panda");
@@ -135,6 +137,15 @@ TEST_F(SharedModelsTest, PandaFixedBase) {
   const Body& finger = model.bodies[*model.FindJoint("panda_finger_joint1")];
   EXPECT_EQ(finger.joint_type, JointType::kPrismatic);
   EXPECT_EQ(finger.limits.upper, 0.04);
+  // By default the second finger mimics the first and has no coordinate.
+  warnings.clear();
+  const Model mimic = Load("panda/urdf/panda.urdf", false, warnings);
+  EXPECT_EQ(mimic.nq, model.nq - 1);
+  ASSERT_TRUE(mimic.FindMimicJoint("panda_finger_joint2").has_value());
+  const Body& finger2 = mimic.bodies[*mimic.FindMimicJoint("panda_finger_joint2")];
+  EXPECT_EQ(mimic.bodies[finger2.mimic_source].joint_name, "panda_finger_joint1");
+  EXPECT_EQ(finger2.mimic_multiplier, 1.0);
+  EXPECT_EQ(finger2.mimic_offset, 0.0);
 }
 
 }  // namespace

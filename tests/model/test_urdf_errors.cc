@@ -132,10 +132,23 @@ TEST(UrdfErrors, NegativeMass) {
               {"link 'leg' > inertial > mass", "negative mass"});
 }
 
-TEST(UrdfErrors, IndefiniteInertia) {
-  ExpectError(Robot(Inertial("1", "ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"-0.5\""),
-                    kJoint),
-              {"link 'leg' > inertial > inertia", "not positive semi-definite"});
+TEST(UrdfErrors, IndefiniteInertiaIsAnErrorWhenStrict) {
+  const std::string xml = Robot(
+      Inertial("1", "ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"-0.5\""), kJoint);
+  UrdfLoadOptions strict;
+  strict.strict_inertia = true;
+  std::vector<std::string> warnings;
+  try {
+    LoadUrdfModelFromString(xml, "test.urdf", ".", strict, &warnings);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("test.urdf: link 'leg' > inertial > inertia", 0), 0u) << message;
+    EXPECT_NE(message.find("not positive semi-definite"), std::string::npos) << message;
+  }
+  // Without strict_inertia the same file loads, with a warning (tests/model/
+  // test_urdf_inertia_checks.cc has the exporter cases).
+  EXPECT_EQ(LoadError(xml), "");
 }
 
 TEST(UrdfErrors, NonFiniteNumbers) {
@@ -232,14 +245,26 @@ TEST(UrdfWarnings, DegenerateInertiasKeptAsGiven) {
   EXPECT_EQ(model.bodies[1].inertia.mass, 1e-6);
 }
 
-TEST(UrdfWarnings, MimicAndUnknownElementsAreIgnoredWithAWarning) {
+TEST(UrdfWarnings, UnknownElementsAreIgnoredWithAWarning) {
   std::vector<std::string> warnings;
+  EXPECT_EQ(LoadError(Robot("", kJoint, "<sensor name=\"camera\"/>"), &warnings), "");
+  EXPECT_TRUE(HasWarning(warnings, {"sensor 'camera'", "ignored"}))
+      << ::testing::PrintToString(warnings);
+}
+
+TEST(UrdfErrors, MimicOfAMissingJoint) {
   std::string joint = kJoint;
   joint.replace(joint.find("</joint>"), 0, "<mimic joint=\"other\" multiplier=\"2\"/>");
-  EXPECT_EQ(LoadError(Robot("", joint, "<sensor name=\"camera\"/>"), &warnings), "");
+  ExpectError(Robot("", joint), {"joint 'hip' > mimic", "'other', which does not exist"});
+  // With independent mimic joints the element is ignored, with a warning.
+  UrdfLoadOptions options;
+  options.independent_mimic_joints = true;
+  std::vector<std::string> warnings;
+  const Model model =
+      LoadUrdfModelFromString(Robot("", joint), "test.urdf", ".", options, &warnings);
+  EXPECT_EQ(model.nv, 7);
   EXPECT_TRUE(HasWarning(warnings, {"joint 'hip' > mimic", "ignored"}))
       << ::testing::PrintToString(warnings);
-  EXPECT_TRUE(HasWarning(warnings, {"sensor 'camera'", "ignored"}));
 }
 
 TEST(UrdfWarnings, RevoluteWithoutLimitIsUnbounded) {

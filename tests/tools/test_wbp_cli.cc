@@ -258,6 +258,64 @@ TEST_F(WbpCli, KinematicsErrors) {
   ExpectOneLineError(Run("model-info '" + nan_urdf + "'"), {"nan.urdf", "link 'a'", "mass"});
 }
 
+TEST_F(WbpCli, ModelInfoShowsMimicJoints) {
+  const std::string gripper = kData + "mimic_gripper.urdf";
+  const Result text = Run("model-info '" + gripper + "'");
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("nq = 9, nv = 8"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("right_finger_joint  revolute -> right_finger, mimics "
+                          "left_finger_joint: q = -1 q[8] + 0.1 (no coordinate)"),
+            std::string::npos)
+      << text.out;
+  const Result result = Run("model-info --json '" + gripper + "'");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const json out = json::parse(result.out);
+  bool found = false;
+  for (const json& joint : out["joints"]) {
+    if (joint["name"] == "right_finger_joint") {
+      found = true;
+      EXPECT_EQ(joint["idx_q"], -1);
+      EXPECT_EQ(joint["mimic"]["joint"], "left_finger_joint");
+      EXPECT_EQ(joint["mimic"]["multiplier"], -1.0);
+      EXPECT_EQ(joint["mimic"]["offset"], 0.1);
+    } else {
+      EXPECT_TRUE(joint["mimic"].is_null()) << joint;
+    }
+  }
+  EXPECT_TRUE(found);
+  const Result independent = Run("model-info --independent-mimic-joints '" + gripper + "'");
+  ASSERT_EQ(independent.exit_code, 0) << independent.err;
+  EXPECT_NE(independent.out.find("nq = 10, nv = 9"), std::string::npos) << independent.out;
+}
+
+TEST_F(WbpCli, StrictInertiaMakesAnInvalidInertiaAnError) {
+  const std::string torso = kData + "inertia_negative_torso.urdf";
+  const Result relaxed = Run("model-info '" + torso + "'");
+  ASSERT_EQ(relaxed.exit_code, 0) << relaxed.err;
+  EXPECT_NE(relaxed.out.find("link 'torso' > inertial > inertia"), std::string::npos)
+      << relaxed.out;
+  ExpectOneLineError(
+      Run("model-info --strict-inertia '" + torso + "'"),
+      {"inertia_negative_torso.urdf", "link 'torso'", "not positive semi-definite", "-0.02"});
+  const std::string state = WriteFile("state.json", R"({"base": {"position": [0, 0, 0],
+      "quaternion_wxyz": [1, 0, 0, 0]}, "joints": {"hip": {"position": 0.1}}})");
+  ASSERT_EQ(Run("kinematics '" + torso + "' '" + state + "'").exit_code, 0);
+  ExpectOneLineError(Run("kinematics --strict-inertia '" + torso + "' '" + state + "'"),
+                     {"link 'torso'", "not positive semi-definite"});
+  const std::string spec = WriteFile("spec.yaml", "model: " + torso +
+                                                      "\nconstraints:\n"
+                                                      "  - {type: position, name: p, frame: thigh, "
+                                                      "lower: [-9, -9, -9], upper: [9, 9, 9]}\n");
+  // The spec loads its model first (printing the inertia warning), then the strict check stops.
+  const Result ik = Run("ik --strict-inertia '" + spec + "'");
+  EXPECT_EQ(ik.exit_code, 1) << ik.err;
+  const size_t last_line = ik.err.rfind("wbp: error: ");
+  ASSERT_NE(last_line, std::string::npos) << ik.err;
+  EXPECT_NE(ik.err.find("link 'torso' > inertial > inertia", last_line), std::string::npos)
+      << ik.err;
+  EXPECT_EQ(ik.err.find('\n', last_line), ik.err.size() - 1) << ik.err;
+}
+
 // End to end against the Pinocchio reference: state JSON from the reference q, v; CoM, frames
 // and centroidal momentum to 1e-9.
 TEST_F(WbpCli, SharedModelsMatchReference) {
@@ -297,8 +355,9 @@ TEST_F(WbpCli, SharedModelsMatchReference) {
                                                         {"velocity", v[joint_v + i]}};
       }
       const std::string path = WriteFile("state.json", state.dump(1));
-      const Result result =
-          Run("kinematics '" + (shared / "models" / urdf).string() + "' '" + path + "'");
+      // The reference has every joint independent (Panda's second finger too).
+      const Result result = Run("kinematics --independent-mimic-joints '" +
+                                (shared / "models" / urdf).string() + "' '" + path + "'");
       ASSERT_EQ(result.exit_code, 0) << result.err;
       const json out = json::parse(result.out);
       EXPECT_NEAR(out["mass"].get<double>(), reference["total_mass"].get<double>(), 1e-9);

@@ -19,6 +19,7 @@
 #include "planning/ik_spec.h"
 #include "solvers/solver.h"
 #include "tools/wbp/commands.h"
+#include "tools/wbp/model_arguments.h"
 
 namespace wbp::cli {
 namespace {
@@ -29,6 +30,7 @@ struct IkArguments {
   std::string solver;
   std::vector<std::string> plugins;
   bool progress = false;
+  bool strict_inertia = false;
 };
 
 // Prints one line per solver iteration on stderr (iteration, cost, worst violation, time).
@@ -84,6 +86,16 @@ void WriteOutput(const IkSpec& spec, const std::vector<IkSolution>& solutions,
 
 void Run(const IkArguments& arguments) {
   IkSpec spec = LoadIkSpec(arguments.spec_path);
+  if (arguments.strict_inertia) {
+    // The spec loads its model with the default (warning) inertia checks; load it once more
+    // strictly so that an invalid inertia stops here with the loader's message.
+    UrdfLoadOptions strict;
+    strict.floating_base = spec.model->floating_base;
+    strict.load_frames_file = false;
+    strict.strict_inertia = true;
+    std::vector<std::string> repeated_warnings;
+    LoadUrdfModel(spec.model_path, strict, &repeated_warnings);
+  }
   if (!arguments.solver.empty()) {
     MakeSolver(arguments.solver);  // throws for an unknown name, listing the known ones
     spec.solver_name = arguments.solver;
@@ -148,6 +160,7 @@ void AddIkCommand(CLI::App& app) {
   command->add_flag(
       "--progress", arguments->progress,
       "print each solver iteration (iteration, cost, worst violation, time) on stderr");
+  AddStrictInertiaFlag(*command, arguments->strict_inertia);
   command->callback([arguments]() { Run(*arguments); });
 }
 

@@ -59,6 +59,14 @@ std::string LimitText(double value) {
   return out.str();
 }
 
+// A mimic joint as JSON ({joint, multiplier, offset}), null for an independent joint.
+nlohmann::ordered_json Mimic(const Model& model, const Body& body) {
+  if (!body.is_mimic()) return nullptr;
+  return {{"joint", model.bodies[body.mimic_source].joint_name},
+          {"multiplier", body.mimic_multiplier},
+          {"offset", body.mimic_offset}};
+}
+
 void PrintJson(const Model& model, const std::vector<std::string>& warnings) {
   nlohmann::ordered_json out;
   out["name"] = model.name;
@@ -82,6 +90,7 @@ void PrintJson(const Model& model, const std::vector<std::string>& warnings) {
                              {"idx_q", body.idx_q},
                              {"idx_v", body.idx_v},
                              {"axis", {body.axis_B.x(), body.axis_B.y(), body.axis_B.z()}},
+                             {"mimic", Mimic(model, body)},
                              {"lower", Limit(body.limits.lower)},
                              {"upper", Limit(body.limits.upper)},
                              {"velocity", Limit(body.limits.velocity)},
@@ -107,9 +116,17 @@ void PrintText(const Model& model, const std::vector<std::string>& warnings) {
               << (body.parent >= 0 ? model.bodies[body.parent].name : "world") << ", mass "
               << body.inertia.mass << " kg, " << body.collisions.size() << " collision shapes\n";
   }
-  std::cout << "\njoints (" << (model.floating_base ? model.nv - 6 : model.nv) << "):\n";
+  std::cout << "\njoints (" << (model.floating_base ? model.nv - 6 : model.nv)
+            << " with a coordinate, " << model.mimic_bodies.size() << " mimic):\n";
   for (const Body& body : model.bodies) {
     if (body.joint_type != JointType::kRevolute && body.joint_type != JointType::kPrismatic) {
+      continue;
+    }
+    if (body.is_mimic()) {
+      const Body& source = model.bodies[body.mimic_source];
+      std::cout << "  " << body.joint_name << "  " << JointTypeName(body) << " -> " << body.name
+                << ", mimics " << source.joint_name << ": q = " << body.mimic_multiplier << " q["
+                << source.idx_q << "] + " << body.mimic_offset << " (no coordinate)\n";
       continue;
     }
     std::cout << "  " << body.joint_name << "  " << JointTypeName(body) << " -> " << body.name
