@@ -90,6 +90,7 @@ void Integrate(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q,
   CheckSize("Integrate", "v", v.size(), model.nv);
   CheckSize("Integrate", "q_out", q_out.size(), model.nq);
   for (const Body& body : model.bodies) {
+    if (body.idx_q < 0) continue;  // fixed, or a mimic joint without a coordinate
     switch (body.joint_type) {
       case JointType::kFloating: {
         const Eigen::Quaterniond quat = BaseQuaternion(q, body.idx_q);
@@ -117,6 +118,7 @@ void Difference(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q0,
   CheckSize("Difference", "q1", q1.size(), model.nq);
   CheckSize("Difference", "v_out", v_out.size(), model.nv);
   for (const Body& body : model.bodies) {
+    if (body.idx_q < 0) continue;  // fixed, or a mimic joint without a coordinate
     switch (body.joint_type) {
       case JointType::kFloating: {
         const Eigen::Quaterniond quat0 = BaseQuaternion(q0, body.idx_q);
@@ -146,6 +148,7 @@ void IntegrateJacobians(const Model& model, const Eigen::Ref<const Eigen::Vector
   J_q.setZero();
   J_v.setZero();
   for (const Body& body : model.bodies) {
+    if (body.idx_q < 0) continue;  // fixed, or a mimic joint without a coordinate
     const int i = body.idx_v;
     switch (body.joint_type) {
       case JointType::kFloating: {
@@ -181,6 +184,7 @@ void DifferenceJacobians(const Model& model, const Eigen::Ref<const Eigen::Vecto
   J_q0.setZero();
   J_q1.setZero();
   for (const Body& body : model.bodies) {
+    if (body.idx_q < 0) continue;  // fixed, or a mimic joint without a coordinate
     const int i = body.idx_v;
     switch (body.joint_type) {
       case JointType::kFloating: {
@@ -218,6 +222,7 @@ void ConfigurationTangentMap(const Model& model, const Eigen::Ref<const Eigen::V
   }
   G.setZero();
   for (const Body& body : model.bodies) {
+    if (body.idx_q < 0) continue;  // fixed, or a mimic joint without a coordinate
     const int iq = body.idx_q;
     const int iv = body.idx_v;
     switch (body.joint_type) {
@@ -248,6 +253,7 @@ Eigen::VectorXd RandomConfiguration(const Model& model, unsigned seed) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Eigen::VectorXd q = model.NeutralConfiguration();
   for (const Body& body : model.bodies) {
+    if (body.idx_q < 0) continue;  // fixed, or a mimic joint without a coordinate
     switch (body.joint_type) {
       case JointType::kFloating: {
         for (int k = 0; k < 3; ++k) q[body.idx_q + k] = 2.0 * unit(rng) - 1.0;

@@ -12,7 +12,8 @@ namespace {
 // Size checks are cheap next to the algorithms; they turn a caller's mistake into a message.
 void CheckData(const Model& model, const KinematicsData& data, const char* algorithm) {
   if (static_cast<int>(data.X_WB.size()) != model.num_bodies() ||
-      static_cast<int>(data.X_WF.size()) != model.num_frames() || data.S_W.cols() != model.nv) {
+      static_cast<int>(data.X_WF.size()) != model.num_frames() ||
+      data.S_W.cols() != model.nv + static_cast<int>(model.mimic_bodies.size())) {
     throw std::invalid_argument(std::string(algorithm) +
                                 ": KinematicsData was not built for model '" + model.name +
                                 "' (sizes differ)");
@@ -116,17 +117,17 @@ void ForwardKinematics(const Model& model, KinematicsData& data,
         break;
       }
       case JointType::kRevolute: {
-        RotateAboutAxis(X_WJ.linear(), body.axis_B, q[body.idx_q], X_WB.linear());
+        RotateAboutAxis(X_WJ.linear(), body.axis_B, model.JointPosition(b, q), X_WB.linear());
         X_WB.translation() = X_WJ.translation();
         const Eigen::Vector3d axis = X_WJ.linear() * body.axis_B;
-        data.S_W.col(body.idx_v) << axis, X_WB.translation().cross(axis);
+        data.S_W.col(data.body_dof_begin[b]) << axis, X_WB.translation().cross(axis);
         break;
       }
       case JointType::kPrismatic: {
         const Eigen::Vector3d axis = X_WJ.linear() * body.axis_B;
         X_WB.linear() = X_WJ.linear();
-        X_WB.translation() = X_WJ.translation() + axis * q[body.idx_q];
-        data.S_W.col(body.idx_v) << Eigen::Vector3d::Zero(), axis;
+        X_WB.translation() = X_WJ.translation() + axis * model.JointPosition(b, q);
+        data.S_W.col(data.body_dof_begin[b]) << Eigen::Vector3d::Zero(), axis;
         break;
       }
       case JointType::kFixed:
@@ -152,14 +153,18 @@ void FrameJacobian(const Model& model, const KinematicsData& data, int frame_ind
   const Eigen::Isometry3d& X_WF = data.X_WF[frame_index];
   const Eigen::Vector3d& p_WF = X_WF.translation();
   const Eigen::Matrix3d R_FW = X_WF.linear().transpose();
+  // A mimic dof adds its motion, times its multiplier, to its source coordinate's column.
   for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
-    const Body& body = model.bodies[b];
-    for (int k = body.idx_v; k < body.idx_v + NumJointDofs(body); ++k) {
-      const auto S = data.S_W.col(k);
+    for (int i = data.body_dof_begin[b]; i < data.body_dof_end[b]; ++i) {
+      const auto S = data.S_W.col(i);
+      auto column = J.col(data.dof_coordinate[i]);
+      const double scale = data.dof_scale[i];
       if (frame == JacobianFrame::kWorld) {
-        J.col(k) << S.head<3>(), PointVelocity(S, p_WF);
+        column.head<3>() += scale * S.head<3>();
+        column.tail<3>() += scale * PointVelocity(S, p_WF);
       } else {
-        J.col(k) << R_FW * S.head<3>(), R_FW * PointVelocity(S, p_WF);
+        column.head<3>() += scale * (R_FW * S.head<3>());
+        column.tail<3>() += scale * (R_FW * PointVelocity(S, p_WF));
       }
     }
   }
@@ -172,9 +177,8 @@ void PointJacobian(const Model& model, const KinematicsData& data, int frame_ind
   J.setZero();
   const Eigen::Vector3d p_WP = data.X_WF[frame_index] * p_FP;
   for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
-    const Body& body = model.bodies[b];
-    for (int k = body.idx_v; k < body.idx_v + NumJointDofs(body); ++k) {
-      J.col(k) = PointVelocity(data.S_W.col(k), p_WP);
+    for (int i = data.body_dof_begin[b]; i < data.body_dof_end[b]; ++i) {
+      J.col(data.dof_coordinate[i]) += data.dof_scale[i] * PointVelocity(data.S_W.col(i), p_WP);
     }
   }
 }
@@ -184,11 +188,14 @@ void CenterOfMass(const Model& model, KinematicsData& data) {
   ComputeSubtreeMasses(model, data);
   // Column k: the mean velocity of the mass moved by dof k, m_sub (v + w x c_sub) / M.
   const double inverse_mass = InverseOrZero(data.subtree_mass.size() ? data.subtree_mass[0] : 0);
-  for (int k = 0; k < model.nv; ++k) {
-    const int d = data.dof_body[k];
-    const auto S = data.S_W.col(k);
-    data.J_com.col(k) = inverse_mass * (data.subtree_mass[d] * S.tail<3>() +
-                                        S.head<3>().cross(data.subtree_first_moment_W.col(d)));
+  data.J_com.setZero();
+  for (int i = 0; i < data.num_dofs; ++i) {
+    const int d = data.dof_body[i];
+    const auto S = data.S_W.col(i);
+    data.J_com.col(data.dof_coordinate[i]) +=
+        (data.dof_scale[i] * inverse_mass) *
+        (data.subtree_mass[d] * S.tail<3>() +
+         S.head<3>().cross(data.subtree_first_moment_W.col(d)));
   }
 }
 
@@ -220,13 +227,17 @@ void CentroidalMomentumMatrix(const Model& model, KinematicsData& data) {
   }
   const double inverse_mass = InverseOrZero(n > 0 ? data.subtree_mass[0] : 0.0);
   const Eigen::Vector3d& c = data.p_WCm;
-  for (int k = 0; k < model.nv; ++k) {
-    // Momentum of the subtree moved by dof k: [angular about O; linear] = I_sub S_k.
-    const Vector6d momentum = data.subtree_inertia_W[data.dof_body[k]].Momentum(data.S_W.col(k));
+  data.A.setZero();
+  for (int i = 0; i < data.num_dofs; ++i) {
+    // Momentum of the subtree moved by dof i: [angular about O; linear] = I_sub S_i.
+    const Vector6d momentum =
+        data.dof_scale[i] * data.subtree_inertia_W[data.dof_body[i]].Momentum(data.S_W.col(i));
     const Eigen::Vector3d linear = momentum.tail<3>();
-    data.A.col(k) << linear, momentum.head<3>() - c.cross(linear);
-    data.J_com.col(k) = inverse_mass * linear;
+    auto column = data.A.col(data.dof_coordinate[i]);
+    column.head<3>() += linear;
+    column.tail<3>() += momentum.head<3>() - c.cross(linear);
   }
+  data.J_com = inverse_mass * data.A.topRows<3>();
 }
 
 void CentroidalMomentumDerivatives(const Model& model, KinematicsData& data,
@@ -247,7 +258,9 @@ void CentroidalMomentumDerivatives(const Model& model, KinematicsData& data,
     } else {
       V.setZero();
     }
-    for (int k = body.idx_v; k < body.idx_v + NumJointDofs(body); ++k) V += data.S_W.col(k) * v[k];
+    for (int i = data.body_dof_begin[b]; i < data.body_dof_end[b]; ++i) {
+      V += data.S_W.col(i) * (data.dof_scale[i] * v[data.dof_coordinate[i]]);
+    }
     data.subtree_momentum_W.col(b) = data.body_inertia_W[b].Momentum(V);
   }
   for (int b = n - 1; b > 0; --b) {
@@ -258,17 +271,23 @@ void CentroidalMomentumDerivatives(const Model& model, KinematicsData& data,
   const Eigen::Vector3d& c = data.p_WCm;
   // Moving dof k moves its subtree rigidly with twist S_k: the subtree's inertia and every axis
   // below dof k rotate with it (dS_j = S_k x S_j), so d(sum I V)/dq_k =
-  // S_k x* H_sub - I_sub (S_k x V_parent); see docs/kinematics.md.
-  for (int k = 0; k < model.nv; ++k) {
-    const int d = data.dof_body[k];
+  // S_k x* H_sub - I_sub (S_k x V_parent); see docs/kinematics.md. A coordinate's dH is the
+  // sum over the dofs it drives (itself and its mimic joints), each times its factor.
+  data.dh_dq.setZero();
+  for (int i = 0; i < data.num_dofs; ++i) {
+    const int d = data.dof_body[i];
     const int parent = model.bodies[d].parent;
-    const auto S = data.S_W.col(k);
+    const auto S = data.S_W.col(i);
     Vector6d dH = ForceCross(S, data.subtree_momentum_W.col(d));
     if (parent >= 0) {
       dH -= data.subtree_inertia_W[d].Momentum(MotionCross(S, data.V_W.col(parent)));
     }
+    data.dmomentum_origin_dq.col(i) = dH;
+    data.dh_dq.col(data.dof_coordinate[i]) += data.dof_scale[i] * dH;
+  }
+  for (int k = 0; k < model.nv; ++k) {
+    const Vector6d dH = data.dh_dq.col(k);
     const Eigen::Vector3d dP = dH.tail<3>();
-    data.dmomentum_origin_dq.col(k) = dH;
     data.dh_dq.col(k) << dP, dH.head<3>() - data.J_com.col(k).cross(P) - c.cross(dP);
   }
 }

@@ -16,11 +16,33 @@ KinematicsData::KinematicsData(const Model& model) {
   const int nv = model.nv;
   X_WB.assign(n, Eigen::Isometry3d::Identity());
   X_WF.assign(model.num_frames(), Eigen::Isometry3d::Identity());
-  S_W = Matrix6Xd::Zero(6, nv);
-  dof_body.assign(nv, -1);
+  num_dofs = nv + static_cast<int>(model.mimic_bodies.size());
+  S_W = Matrix6Xd::Zero(6, num_dofs);
+  dof_body.assign(num_dofs, -1);
+  dof_coordinate.assign(num_dofs, -1);
+  dof_scale.assign(num_dofs, 1.0);
+  body_dof_begin.assign(n, 0);
+  body_dof_end.assign(n, 0);
   for (int b = 0; b < n; ++b) {
     const Body& body = model.bodies[b];
-    for (int k = 0; k < NumJointDofs(body); ++k) dof_body[body.idx_v + k] = b;
+    for (int k = 0; k < NumJointDofs(body); ++k) {
+      dof_body[body.idx_v + k] = b;
+      dof_coordinate[body.idx_v + k] = body.idx_v + k;
+    }
+    if (NumJointDofs(body) > 0) {
+      body_dof_begin[b] = body.idx_v;
+      body_dof_end[b] = body.idx_v + NumJointDofs(body);
+    }
+  }
+  for (size_t m = 0; m < model.mimic_bodies.size(); ++m) {
+    const int b = model.mimic_bodies[m];
+    const int dof = nv + static_cast<int>(m);
+    const Body& body = model.bodies[b];
+    dof_body[dof] = b;
+    dof_coordinate[dof] = model.bodies[body.mimic_source].idx_v;
+    dof_scale[dof] = body.mimic_multiplier;
+    body_dof_begin[b] = dof;
+    body_dof_end[b] = dof + 1;
   }
   is_ancestor_or_self.assign(n, std::vector<bool>(n, false));
   for (int b = 0; b < n; ++b) {
@@ -29,14 +51,14 @@ KinematicsData::KinematicsData(const Model& model) {
   J_com = Eigen::Matrix3Xd::Zero(3, nv);
   A = Matrix6Xd::Zero(6, nv);
   dh_dq = Matrix6Xd::Zero(6, nv);
-  dmomentum_origin_dq = Matrix6Xd::Zero(6, nv);
+  dmomentum_origin_dq = Matrix6Xd::Zero(6, num_dofs);
   V_W = Matrix6Xd::Zero(6, n);
   p_WBcm = Eigen::Matrix3Xd::Zero(3, n);
   subtree_mass = Eigen::VectorXd::Zero(n);
   subtree_first_moment_W = Eigen::Matrix3Xd::Zero(3, n);
   subtree_momentum_W = Matrix6Xd::Zero(6, n);
   scratch6 = Matrix6Xd::Zero(6, nv);
-  second_order_workspace = Eigen::MatrixXd::Zero(30, nv);
+  second_order_workspace = Eigen::MatrixXd::Zero(30, num_dofs);
   body_inertia_W.assign(n, WorldInertia());
   subtree_inertia_W.assign(n, WorldInertia());
 }

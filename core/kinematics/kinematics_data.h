@@ -16,14 +16,15 @@ namespace wbp {
 using Matrix6Xd = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
-/// Number of velocity coordinates of a body's joint: 6 floating, 1 revolute or prismatic, 0 fixed.
+/// Number of velocity coordinates of a body's joint: 6 floating, 1 revolute or prismatic, 0 fixed
+/// or mimic (a mimic joint has no coordinate; its motion is a dof column of S_W all the same).
 inline int NumJointDofs(const Body& body) {
   switch (body.joint_type) {
     case JointType::kFloating:
       return 6;
     case JointType::kRevolute:
     case JointType::kPrismatic:
-      return 1;
+      return body.is_mimic() ? 0 : 1;
     case JointType::kFixed:
       return 0;
   }
@@ -68,12 +69,23 @@ struct KinematicsData {
   std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> X_WB;
   /// Pose of each frame F in world W, indexed like Model::frames (after ForwardKinematics).
   std::vector<Eigen::Isometry3d, Eigen::aligned_allocator<Eigen::Isometry3d>> X_WF;
-  /// Column i: the spatial axis of velocity coordinate i in world coordinates, Plücker
-  /// [angular; linear] about the world origin, so the twist of body b is the sum of the columns
-  /// of its ancestors' dofs times v (after ForwardKinematics).
+  /// Column i (a "dof"): the spatial axis of one joint motion in world coordinates, Plücker
+  /// [angular; linear] about the world origin (after ForwardKinematics). Columns 0..nv-1 are the
+  /// velocity coordinates; columns nv.. (num_dofs - nv of them) are the mimic joints, in the
+  /// order of Model::mimic_bodies. The twist of body b is the sum over the dofs of b and its
+  /// ancestors of S_W.col(i) * dof_scale[i] * v[dof_coordinate[i]].
   Matrix6Xd S_W;
-  /// For each velocity coordinate: the index of the body whose joint owns it.
+  /// Number of dofs (columns of S_W): nv plus the number of mimic joints.
+  int num_dofs = 0;
+  /// For each dof: the index of the body whose joint owns it.
   std::vector<int> dof_body;
+  /// For each dof: the velocity coordinate that drives it (itself, or a mimic joint's source),
+  /// and the factor (1, or the mimic multiplier): d(dof position) = dof_scale d(q coordinate).
+  std::vector<int> dof_coordinate;
+  std::vector<double> dof_scale;
+  /// For each body: its joint's dofs are [body_dof_begin[b], body_dof_end[b]) (empty if fixed).
+  std::vector<int> body_dof_begin;
+  std::vector<int> body_dof_end;
   /// For each body: true for body j if j is b or one of its ancestors (row b, column j),
   /// derived from the model at construction.
   std::vector<std::vector<bool>> is_ancestor_or_self;
@@ -91,9 +103,10 @@ struct KinematicsData {
   /// d h / d q along the configuration tangent (6 x nv): column i is the derivative of
   /// A(q (+) e_i t) v at t = 0, v held fixed (after CentroidalMomentumDerivatives).
   Matrix6Xd dh_dq;
-  /// d H_O / d q along the tangent (6 x nv): the derivative of the total spatial momentum about
-  /// the world origin, [angular; linear], world axes (after CentroidalMomentumDerivatives; used
-  /// by the second-order terms).
+  /// d H_O / d dof (6 x num_dofs): column i is the derivative of the total spatial momentum
+  /// about the world origin, [angular; linear], world axes, when dof i alone moves (v fixed);
+  /// for i < nv without mimic joints this is the tangent derivative along coordinate i (after
+  /// CentroidalMomentumDerivatives; used by the second-order terms).
   Matrix6Xd dmomentum_origin_dq;
 
   /// Spatial velocity of each body, world axes, Plücker [angular; linear] about the world origin
@@ -111,7 +124,7 @@ struct KinematicsData {
 
   /// Scratch space for the algorithms (sized at construction).
   Matrix6Xd scratch6;
-  /// Per-dof vectors of the second-order algorithms (30 x nv; see second_order.cc).
+  /// Per-dof vectors of the second-order algorithms (30 x num_dofs; see second_order.cc).
   Eigen::MatrixXd second_order_workspace;
   /// Spatial inertia of each body about the world origin, world axes (after
   /// CentroidalMomentumMatrix; a welded root is massless).

@@ -24,7 +24,9 @@ void CheckHessianSize(const Model& model, const char* function, Eigen::Index row
 // for the upper dof u and the lower dof l of the pair, by the identity dS_l/dq_u = S_u x S_l
 // and the Jacobi identity. Between the base's own rotation dofs the chart's curvature adds
 // -1/2 J(e_a x e_b), which symmetrises the block to 1/2 (w_a x J_b + w_b x J_a); pairs with a
-// base translation vanish.
+// base translation vanish. i and j are dofs (columns of S_W); a pair's value is added to the
+// coordinates that drive them, times both factors (the Hessian in coordinates is E^T H E for
+// the linear map E from coordinates to dofs), so H must be zeroed first.
 template <typename Column>
 void FillUpwardPairs(const Model& model, const KinematicsData& data, int i,
                      const Eigen::Vector3d& weights_W, const Column& J,
@@ -34,8 +36,7 @@ void FillUpwardPairs(const Model& model, const KinematicsData& data, int i,
   const Eigen::Vector3d J_i = J(i);
   const Eigen::Vector3d w_i = data.S_W.col(i).head<3>();
   for (int b_j = b_i; b_j >= 0; b_j = model.bodies[b_j].parent) {
-    const Body& body_j = model.bodies[b_j];
-    for (int j = body_j.idx_v; j < body_j.idx_v + NumJointDofs(body_j); ++j) {
+    for (int j = data.body_dof_begin[b_j]; j < data.body_dof_end[b_j]; ++j) {
       if (b_j == b_i && j > i) continue;  // each same-body pair once
       const Eigen::Vector3d w_j = data.S_W.col(j).head<3>();
       double value = 0.0;
@@ -46,10 +47,24 @@ void FillUpwardPairs(const Model& model, const KinematicsData& data, int i,
       } else {
         value = weights_W.dot(w_j.cross(J_i));
       }
-      H(i, j) = value;
-      H(j, i) = value;
+      const int k_i = data.dof_coordinate[i], k_j = data.dof_coordinate[j];
+      const double scaled = data.dof_scale[i] * data.dof_scale[j] * value;
+      H(k_i, k_j) += scaled;
+      if (i != j) H(k_j, k_i) += scaled;
     }
   }
+}
+
+// The CoM Jacobian column of dof i alone (3, m per unit dof rate): the mean velocity of the
+// mass of dof i's subtree moving with S_i, (m_sub v + w x c_sub) / M.
+Eigen::Vector3d DofComColumn(const KinematicsData& data, int i) {
+  const double total = data.subtree_mass.size() ? data.subtree_mass[0] : 0.0;
+  if (!(total > 0.0)) return Eigen::Vector3d::Zero();
+  const int d = data.dof_body[i];
+  const auto S = data.S_W.col(i);
+  return (data.subtree_mass[d] * S.tail<3>() +
+          S.head<3>().cross(data.subtree_first_moment_W.col(d))) /
+         total;
 }
 
 }  // namespace
@@ -66,8 +81,7 @@ void PointPositionHessian(const Model& model, const KinematicsData& data, int fr
   const Eigen::Vector3d p_WP = data.X_WF[frame_index] * p_FP;
   const auto point_velocity = [&](int k) { return PointVelocity(data.S_W.col(k), p_WP); };
   for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
-    const Body& body = model.bodies[b];
-    for (int i = body.idx_v; i < body.idx_v + NumJointDofs(body); ++i) {
+    for (int i = data.body_dof_begin[b]; i < data.body_dof_end[b]; ++i) {
       FillUpwardPairs(model, data, i, weights_W, point_velocity, H);
     }
   }
@@ -89,8 +103,7 @@ void FrameVectorHessian(const Model& model, const KinematicsData& data, int fram
     return Eigen::Vector3d(data.S_W.col(k).head<3>().cross(u_W));
   };
   for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
-    const Body& body = model.bodies[b];
-    for (int i = body.idx_v; i < body.idx_v + NumJointDofs(body); ++i) {
+    for (int i = data.body_dof_begin[b]; i < data.body_dof_end[b]; ++i) {
       FillUpwardPairs(model, data, i, weights_W, turning_rate, H);
     }
   }
@@ -102,8 +115,10 @@ void CenterOfMassHessian(const Model& model, const KinematicsData& data,
   H.setZero();
   // The CoM Jacobian column of dof l is the mean velocity of l's subtree mass, which moves like
   // a point under every dof above l; pairs on different branches do not interact.
-  const auto com_column = [&](int k) { return Eigen::Vector3d(data.J_com.col(k)); };
-  for (int i = 0; i < model.nv; ++i) FillUpwardPairs(model, data, i, weights_W, com_column, H);
+  const auto com_column = [&](int i) { return DofComColumn(data, i); };
+  for (int i = 0; i < data.num_dofs; ++i) {
+    FillUpwardPairs(model, data, i, weights_W, com_column, H);
+  }
 }
 
 void CentroidalMomentumHessians(const Model& model, KinematicsData& data, const Vector6d& weights,
@@ -130,7 +145,9 @@ void CentroidalMomentumHessians(const Model& model, KinematicsData& data, const 
   auto F = work.middleRows<6>(18);
   auto n = work.middleRows<3>(24);
   auto t = work.middleRows<3>(27);
-  for (int m = 0; m < model.nv; ++m) {
+  // All per-dof vectors are of one dof alone (a mimic joint's own motion); pair values are added
+  // to the driving coordinates times both factors, as in FillUpwardPairs.
+  for (int m = 0; m < data.num_dofs; ++m) {
     const int d = data.dof_body[m];
     const int parent = model.bodies[d].parent;
     const auto S = data.S_W.col(m);
@@ -144,12 +161,16 @@ void CentroidalMomentumHessians(const Model& model, KinematicsData& data, const 
       u.col(m).setZero();
     }
     F.col(m) = I.Momentum(S);
-    const Eigen::Vector3d J = data.J_com.col(m);
+    const Eigen::Vector3d J = DofComColumn(data, m);
     n.col(m) = lambda_L.cross(J);
     t.col(m) = J.cross(r);
   }
   const int base = model.floating_base ? model.bodies[0].idx_v : -1;
-  for (int k = 0; k < model.nv; ++k) {
+  H_qq.setZero();
+  H_qv.setZero();
+  for (int k = 0; k < data.num_dofs; ++k) {
+    const int k_k = data.dof_coordinate[k];
+    const double scale_k = data.dof_scale[k];
     const int d_k = data.dof_body[k];
     const auto dH_k = data.dmomentum_origin_dq.col(k);
     const auto dP_k = dH_k.tail<3>();
@@ -178,19 +199,21 @@ void CentroidalMomentumHessians(const Model& model, KinematicsData& data, const 
           value -= (k_rotation ? 0.5 : 1.0) * sign * weights.dot(data.dh_dq.col(offset + axis_c));
         }
       }
-      H_qq(k, j) = value;
-      H_qq(j, k) = value;
+      const int k_j = data.dof_coordinate[j];
+      const double scaled = scale_k * data.dof_scale[j] * value;
+      H_qq(k_k, k_j) += scaled;
+      if (j != k) H_qq(k_j, k_k) += scaled;
     }
-    // Mixed block: d/d delta_k of lambda . A_i.
-    for (int i = 0; i < model.nv; ++i) {
+    // Mixed block: d/d delta_k of lambda . A_i (A_i's linear part is that of F_i = I_i S_i).
+    for (int i = 0; i < data.num_dofs; ++i) {
       const int d_i = data.dof_body[i];
-      double value = -n.col(k).dot(data.A.col(i).head<3>());
+      double value = -n.col(k).dot(F.col(i).tail<3>());
       if (data.is_ancestor_or_self[d_i][d_k]) {  // k at or above i
         value -= a.col(k).dot(F.col(i));
       } else if (data.is_ancestor_or_self[d_k][d_i]) {  // i strictly above k
         value -= g.col(k).dot(data.S_W.col(i));
       }
-      H_qv(k, i) = value;
+      H_qv(k_k, data.dof_coordinate[i]) += scale_k * data.dof_scale[i] * value;
     }
   }
 }

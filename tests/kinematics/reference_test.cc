@@ -63,6 +63,8 @@ bool LoadReference(const std::string& robot, const std::string& urdf, bool float
   in >> ref->json;
   UrdfLoadOptions options;
   options.floating_base = floating;
+  // The reference files were made with every joint independent (Panda's second finger too).
+  options.independent_mimic_joints = true;
   std::vector<std::string> warnings;  // unresolved package:// meshes are fine here
   ref->model = LoadUrdfModel(shared + "/models/" + urdf, options, &warnings);
   const Model& model = ref->model;
