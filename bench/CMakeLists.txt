@@ -7,7 +7,7 @@ function(wbp_add_bench name)
     WBP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WBP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 endfunction()
 
-foreach(area kinematics solvers ik)
+foreach(area kinematics solvers ik model)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
