@@ -63,6 +63,12 @@ void ComputeSubtreeMasses(const Model& model, KinematicsData& data) {
 
 double InverseOrZero(double x) { return x > 0.0 ? 1.0 / x : 0.0; }
 
+// True if the model has mimic joints: their dofs (columns nv.. of S_W) then add, times their
+// multiplier, to the columns of their source coordinates after the coordinates' own writes.
+bool HasMimicDofs(const Model& model, const KinematicsData& data) {
+  return data.num_dofs > model.nv;
+}
+
 // R_out = R * Rot(axis, angle) for a unit axis, with a cheap path for the coordinate axes that
 // most URDF joints use (Rodrigues' formula otherwise).
 void RotateAboutAxis(const Eigen::Matrix3d& R, const Eigen::Vector3d& axis, double angle,
@@ -94,6 +100,9 @@ void ForwardKinematics(const Model& model, KinematicsData& data,
                                 ", expected nq = " + std::to_string(model.nq) + " for model '" +
                                 model.name + "'");
   }
+  // A 1-dof joint's position coordinate is its velocity coordinate shifted by the quaternion's
+  // extra entry.
+  const int q_shift = model.floating_base ? 1 : 0;
   for (int b = 0; b < model.num_bodies(); ++b) {
     const Body& body = model.bodies[b];
     Eigen::Isometry3d& X_WB = data.X_WB[b];
@@ -117,17 +126,25 @@ void ForwardKinematics(const Model& model, KinematicsData& data,
         break;
       }
       case JointType::kRevolute: {
-        RotateAboutAxis(X_WJ.linear(), body.axis_B, model.JointPosition(b, q), X_WB.linear());
+        // A mimic joint sits at multiplier q_source + offset (1 and 0 for other joints, see
+        // Model::Finalize); its axis is its own dof column.
+        const int dof = data.body_dof_begin[b];
+        const double position =
+            body.mimic_multiplier * q[data.dof_coordinate[dof] + q_shift] + body.mimic_offset;
+        RotateAboutAxis(X_WJ.linear(), body.axis_B, position, X_WB.linear());
         X_WB.translation() = X_WJ.translation();
         const Eigen::Vector3d axis = X_WJ.linear() * body.axis_B;
-        data.S_W.col(data.body_dof_begin[b]) << axis, X_WB.translation().cross(axis);
+        data.S_W.col(dof) << axis, X_WB.translation().cross(axis);
         break;
       }
       case JointType::kPrismatic: {
+        const int dof = data.body_dof_begin[b];
+        const double position =
+            body.mimic_multiplier * q[data.dof_coordinate[dof] + q_shift] + body.mimic_offset;
         const Eigen::Vector3d axis = X_WJ.linear() * body.axis_B;
         X_WB.linear() = X_WJ.linear();
-        X_WB.translation() = X_WJ.translation() + axis * model.JointPosition(b, q);
-        data.S_W.col(data.body_dof_begin[b]) << Eigen::Vector3d::Zero(), axis;
+        X_WB.translation() = X_WJ.translation() + axis * position;
+        data.S_W.col(dof) << Eigen::Vector3d::Zero(), axis;
         break;
       }
       case JointType::kFixed:
@@ -153,19 +170,30 @@ void FrameJacobian(const Model& model, const KinematicsData& data, int frame_ind
   const Eigen::Isometry3d& X_WF = data.X_WF[frame_index];
   const Eigen::Vector3d& p_WF = X_WF.translation();
   const Eigen::Matrix3d R_FW = X_WF.linear().transpose();
-  // A mimic dof adds its motion, times its multiplier, to its source coordinate's column.
   for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
-    for (int i = data.body_dof_begin[b]; i < data.body_dof_end[b]; ++i) {
-      const auto S = data.S_W.col(i);
-      auto column = J.col(data.dof_coordinate[i]);
-      const double scale = data.dof_scale[i];
+    const Body& body = model.bodies[b];
+    for (int k = body.idx_v; k < body.idx_v + NumJointDofs(body); ++k) {
+      const auto S = data.S_W.col(k);
       if (frame == JacobianFrame::kWorld) {
-        column.head<3>() += scale * S.head<3>();
-        column.tail<3>() += scale * PointVelocity(S, p_WF);
+        J.col(k) << S.head<3>(), PointVelocity(S, p_WF);
       } else {
-        column.head<3>() += scale * (R_FW * S.head<3>());
-        column.tail<3>() += scale * (R_FW * PointVelocity(S, p_WF));
+        J.col(k) << R_FW * S.head<3>(), R_FW * PointVelocity(S, p_WF);
       }
+    }
+  }
+  if (!HasMimicDofs(model, data)) return;
+  for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
+    if (!model.bodies[b].is_mimic()) continue;
+    const int i = data.body_dof_begin[b];
+    const auto S = data.S_W.col(i);
+    auto column = J.col(data.dof_coordinate[i]);
+    const double scale = data.dof_scale[i];
+    if (frame == JacobianFrame::kWorld) {
+      column.head<3>() += scale * S.head<3>();
+      column.tail<3>() += scale * PointVelocity(S, p_WF);
+    } else {
+      column.head<3>() += scale * (R_FW * S.head<3>());
+      column.tail<3>() += scale * (R_FW * PointVelocity(S, p_WF));
     }
   }
 }
@@ -177,9 +205,16 @@ void PointJacobian(const Model& model, const KinematicsData& data, int frame_ind
   J.setZero();
   const Eigen::Vector3d p_WP = data.X_WF[frame_index] * p_FP;
   for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
-    for (int i = data.body_dof_begin[b]; i < data.body_dof_end[b]; ++i) {
-      J.col(data.dof_coordinate[i]) += data.dof_scale[i] * PointVelocity(data.S_W.col(i), p_WP);
+    const Body& body = model.bodies[b];
+    for (int k = body.idx_v; k < body.idx_v + NumJointDofs(body); ++k) {
+      J.col(k) = PointVelocity(data.S_W.col(k), p_WP);
     }
+  }
+  if (!HasMimicDofs(model, data)) return;
+  for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
+    if (!model.bodies[b].is_mimic()) continue;
+    const int i = data.body_dof_begin[b];
+    J.col(data.dof_coordinate[i]) += data.dof_scale[i] * PointVelocity(data.S_W.col(i), p_WP);
   }
 }
 
@@ -188,8 +223,13 @@ void CenterOfMass(const Model& model, KinematicsData& data) {
   ComputeSubtreeMasses(model, data);
   // Column k: the mean velocity of the mass moved by dof k, m_sub (v + w x c_sub) / M.
   const double inverse_mass = InverseOrZero(data.subtree_mass.size() ? data.subtree_mass[0] : 0);
-  data.J_com.setZero();
-  for (int i = 0; i < data.num_dofs; ++i) {
+  for (int k = 0; k < model.nv; ++k) {
+    const int d = data.dof_body[k];
+    const auto S = data.S_W.col(k);
+    data.J_com.col(k) = inverse_mass * (data.subtree_mass[d] * S.tail<3>() +
+                                        S.head<3>().cross(data.subtree_first_moment_W.col(d)));
+  }
+  for (int i = model.nv; i < data.num_dofs; ++i) {  // mimic dofs
     const int d = data.dof_body[i];
     const auto S = data.S_W.col(i);
     data.J_com.col(data.dof_coordinate[i]) +=
@@ -227,17 +267,22 @@ void CentroidalMomentumMatrix(const Model& model, KinematicsData& data) {
   }
   const double inverse_mass = InverseOrZero(n > 0 ? data.subtree_mass[0] : 0.0);
   const Eigen::Vector3d& c = data.p_WCm;
-  data.A.setZero();
-  for (int i = 0; i < data.num_dofs; ++i) {
-    // Momentum of the subtree moved by dof i: [angular about O; linear] = I_sub S_i.
+  for (int k = 0; k < model.nv; ++k) {
+    // Momentum of the subtree moved by dof k: [angular about O; linear] = I_sub S_k.
+    const Vector6d momentum = data.subtree_inertia_W[data.dof_body[k]].Momentum(data.S_W.col(k));
+    const Eigen::Vector3d linear = momentum.tail<3>();
+    data.A.col(k) << linear, momentum.head<3>() - c.cross(linear);
+    data.J_com.col(k) = inverse_mass * linear;
+  }
+  for (int i = model.nv; i < data.num_dofs; ++i) {  // mimic dofs
     const Vector6d momentum =
         data.dof_scale[i] * data.subtree_inertia_W[data.dof_body[i]].Momentum(data.S_W.col(i));
     const Eigen::Vector3d linear = momentum.tail<3>();
-    auto column = data.A.col(data.dof_coordinate[i]);
-    column.head<3>() += linear;
-    column.tail<3>() += momentum.head<3>() - c.cross(linear);
+    const int k = data.dof_coordinate[i];
+    data.A.col(k).head<3>() += linear;
+    data.A.col(k).tail<3>() += momentum.head<3>() - c.cross(linear);
+    data.J_com.col(k) += inverse_mass * linear;
   }
-  data.J_com = inverse_mass * data.A.topRows<3>();
 }
 
 void CentroidalMomentumDerivatives(const Model& model, KinematicsData& data,
@@ -258,7 +303,9 @@ void CentroidalMomentumDerivatives(const Model& model, KinematicsData& data,
     } else {
       V.setZero();
     }
-    for (int i = data.body_dof_begin[b]; i < data.body_dof_end[b]; ++i) {
+    for (int k = body.idx_v; k < body.idx_v + NumJointDofs(body); ++k) V += data.S_W.col(k) * v[k];
+    if (body.is_mimic()) {
+      const int i = data.body_dof_begin[b];
       V += data.S_W.col(i) * (data.dof_scale[i] * v[data.dof_coordinate[i]]);
     }
     data.subtree_momentum_W.col(b) = data.body_inertia_W[b].Momentum(V);
@@ -271,24 +318,33 @@ void CentroidalMomentumDerivatives(const Model& model, KinematicsData& data,
   const Eigen::Vector3d& c = data.p_WCm;
   // Moving dof k moves its subtree rigidly with twist S_k: the subtree's inertia and every axis
   // below dof k rotate with it (dS_j = S_k x S_j), so d(sum I V)/dq_k =
-  // S_k x* H_sub - I_sub (S_k x V_parent); see docs/kinematics.md. A coordinate's dH is the
-  // sum over the dofs it drives (itself and its mimic joints), each times its factor.
-  data.dh_dq.setZero();
-  for (int i = 0; i < data.num_dofs; ++i) {
-    const int d = data.dof_body[i];
+  // S_k x* H_sub - I_sub (S_k x V_parent); see docs/kinematics.md.
+  for (int k = 0; k < model.nv; ++k) {
+    const int d = data.dof_body[k];
     const int parent = model.bodies[d].parent;
-    const auto S = data.S_W.col(i);
+    const auto S = data.S_W.col(k);
     Vector6d dH = ForceCross(S, data.subtree_momentum_W.col(d));
     if (parent >= 0) {
       dH -= data.subtree_inertia_W[d].Momentum(MotionCross(S, data.V_W.col(parent)));
     }
-    data.dmomentum_origin_dq.col(i) = dH;
-    data.dh_dq.col(data.dof_coordinate[i]) += data.dof_scale[i] * dH;
-  }
-  for (int k = 0; k < model.nv; ++k) {
-    const Vector6d dH = data.dh_dq.col(k);
     const Eigen::Vector3d dP = dH.tail<3>();
+    data.dmomentum_origin_dq.col(k) = dH;
     data.dh_dq.col(k) << dP, dH.head<3>() - data.J_com.col(k).cross(P) - c.cross(dP);
+  }
+  if (!HasMimicDofs(model, data)) return;
+  // A mimic dof's dH (same formula, its own axis) adds, times its multiplier, to its source
+  // coordinate; the map from dH to dh is linear, so add the mapped value.
+  for (int i = model.nv; i < data.num_dofs; ++i) {
+    const int d = data.dof_body[i];
+    const auto S = data.S_W.col(i);
+    Vector6d dH = ForceCross(S, data.subtree_momentum_W.col(d));
+    dH -= data.subtree_inertia_W[d].Momentum(MotionCross(S, data.V_W.col(model.bodies[d].parent)));
+    data.dmomentum_origin_dq.col(i) = dH;
+    const Eigen::Vector3d dP = data.dof_scale[i] * dH.tail<3>();
+    const Eigen::Vector3d dL = data.dof_scale[i] * dH.head<3>();
+    auto column = data.dh_dq.col(data.dof_coordinate[i]);
+    column.head<3>() += dP;
+    column.tail<3>() += dL - c.cross(dP);
   }
 }
 

@@ -24,9 +24,9 @@ void CheckHessianSize(const Model& model, const char* function, Eigen::Index row
 // for the upper dof u and the lower dof l of the pair, by the identity dS_l/dq_u = S_u x S_l
 // and the Jacobi identity. Between the base's own rotation dofs the chart's curvature adds
 // -1/2 J(e_a x e_b), which symmetrises the block to 1/2 (w_a x J_b + w_b x J_a); pairs with a
-// base translation vanish. i and j are dofs (columns of S_W); a pair's value is added to the
-// coordinates that drive them, times both factors (the Hessian in coordinates is E^T H E for
-// the linear map E from coordinates to dofs), so H must be zeroed first.
+// base translation vanish. i and j are dofs (columns of S_W). With mimic joints a pair's value
+// is added to the coordinates that drive the two dofs, times both factors (the Hessian in
+// coordinates is E^T H E for the linear map E from coordinates to dofs), so H must be zero.
 template <typename Column>
 void FillUpwardPairs(const Model& model, const KinematicsData& data, int i,
                      const Eigen::Vector3d& weights_W, const Column& J,
@@ -35,6 +35,7 @@ void FillUpwardPairs(const Model& model, const KinematicsData& data, int i,
   const Body& body_i = model.bodies[b_i];
   const Eigen::Vector3d J_i = J(i);
   const Eigen::Vector3d w_i = data.S_W.col(i).head<3>();
+  const bool mimic = data.num_dofs > model.nv;
   for (int b_j = b_i; b_j >= 0; b_j = model.bodies[b_j].parent) {
     for (int j = data.body_dof_begin[b_j]; j < data.body_dof_end[b_j]; ++j) {
       if (b_j == b_i && j > i) continue;  // each same-body pair once
@@ -47,6 +48,11 @@ void FillUpwardPairs(const Model& model, const KinematicsData& data, int i,
       } else {
         value = weights_W.dot(w_j.cross(J_i));
       }
+      if (!mimic) {
+        H(i, j) = value;
+        H(j, i) = value;
+        continue;
+      }
       const int k_i = data.dof_coordinate[i], k_j = data.dof_coordinate[j];
       const double scaled = data.dof_scale[i] * data.dof_scale[j] * value;
       H(k_i, k_j) += scaled;
@@ -56,7 +62,8 @@ void FillUpwardPairs(const Model& model, const KinematicsData& data, int i,
 }
 
 // The CoM Jacobian column of dof i alone (3, m per unit dof rate): the mean velocity of the
-// mass of dof i's subtree moving with S_i, (m_sub v + w x c_sub) / M.
+// mass of dof i's subtree moving with S_i, (m_sub v + w x c_sub) / M. Equal to J_com.col(i)
+// for a coordinate that no mimic joint follows.
 Eigen::Vector3d DofComColumn(const KinematicsData& data, int i) {
   const double total = data.subtree_mass.size() ? data.subtree_mass[0] : 0.0;
   if (!(total > 0.0)) return Eigen::Vector3d::Zero();
@@ -115,7 +122,11 @@ void CenterOfMassHessian(const Model& model, const KinematicsData& data,
   H.setZero();
   // The CoM Jacobian column of dof l is the mean velocity of l's subtree mass, which moves like
   // a point under every dof above l; pairs on different branches do not interact.
-  const auto com_column = [&](int i) { return DofComColumn(data, i); };
+  // With mimic joints J_com's columns are sums over dofs: use each dof's own column.
+  const bool mimic = data.num_dofs > model.nv;
+  const auto com_column = [&](int k) {
+    return mimic ? DofComColumn(data, k) : Eigen::Vector3d(data.J_com.col(k));
+  };
   for (int i = 0; i < data.num_dofs; ++i) {
     FillUpwardPairs(model, data, i, weights_W, com_column, H);
   }
@@ -145,8 +156,9 @@ void CentroidalMomentumHessians(const Model& model, KinematicsData& data, const 
   auto F = work.middleRows<6>(18);
   auto n = work.middleRows<3>(24);
   auto t = work.middleRows<3>(27);
-  // All per-dof vectors are of one dof alone (a mimic joint's own motion); pair values are added
-  // to the driving coordinates times both factors, as in FillUpwardPairs.
+  // Per-dof vectors are of one dof alone (a mimic joint's own motion); with mimic joints the
+  // pair values are added to the driving coordinates times both factors, as in FillUpwardPairs.
+  const bool mimic = data.num_dofs > model.nv;
   for (int m = 0; m < data.num_dofs; ++m) {
     const int d = data.dof_body[m];
     const int parent = model.bodies[d].parent;
@@ -161,16 +173,16 @@ void CentroidalMomentumHessians(const Model& model, KinematicsData& data, const 
       u.col(m).setZero();
     }
     F.col(m) = I.Momentum(S);
-    const Eigen::Vector3d J = DofComColumn(data, m);
+    const Eigen::Vector3d J = mimic ? DofComColumn(data, m) : Eigen::Vector3d(data.J_com.col(m));
     n.col(m) = lambda_L.cross(J);
     t.col(m) = J.cross(r);
   }
   const int base = model.floating_base ? model.bodies[0].idx_v : -1;
-  H_qq.setZero();
-  H_qv.setZero();
+  if (mimic) {
+    H_qq.setZero();
+    H_qv.setZero();
+  }
   for (int k = 0; k < data.num_dofs; ++k) {
-    const int k_k = data.dof_coordinate[k];
-    const double scale_k = data.dof_scale[k];
     const int d_k = data.dof_body[k];
     const auto dH_k = data.dmomentum_origin_dq.col(k);
     const auto dP_k = dH_k.tail<3>();
@@ -199,12 +211,16 @@ void CentroidalMomentumHessians(const Model& model, KinematicsData& data, const 
           value -= (k_rotation ? 0.5 : 1.0) * sign * weights.dot(data.dh_dq.col(offset + axis_c));
         }
       }
-      const int k_j = data.dof_coordinate[j];
-      const double scaled = scale_k * data.dof_scale[j] * value;
-      H_qq(k_k, k_j) += scaled;
-      if (j != k) H_qq(k_j, k_k) += scaled;
+      if (!mimic) {
+        H_qq(k, j) = value;
+        H_qq(j, k) = value;
+      } else {
+        const double scaled = data.dof_scale[k] * data.dof_scale[j] * value;
+        H_qq(data.dof_coordinate[k], data.dof_coordinate[j]) += scaled;
+        if (j != k) H_qq(data.dof_coordinate[j], data.dof_coordinate[k]) += scaled;
+      }
     }
-    // Mixed block: d/d delta_k of lambda . A_i (A_i's linear part is that of F_i = I_i S_i).
+    // Mixed block: d/d delta_k of lambda . A_i (A_i's linear part is F_i's: I_i S_i).
     for (int i = 0; i < data.num_dofs; ++i) {
       const int d_i = data.dof_body[i];
       double value = -n.col(k).dot(F.col(i).tail<3>());
@@ -213,7 +229,12 @@ void CentroidalMomentumHessians(const Model& model, KinematicsData& data, const 
       } else if (data.is_ancestor_or_self[d_k][d_i]) {  // i strictly above k
         value -= g.col(k).dot(data.S_W.col(i));
       }
-      H_qv(k_k, data.dof_coordinate[i]) += scale_k * data.dof_scale[i] * value;
+      if (!mimic) {
+        H_qv(k, i) = value;
+      } else {
+        H_qv(data.dof_coordinate[k], data.dof_coordinate[i]) +=
+            data.dof_scale[k] * data.dof_scale[i] * value;
+      }
     }
   }
 }

@@ -119,6 +119,10 @@ void Model::Finalize() {
           mimic_bodies.push_back(i);
           break;
         }
+        // Unused by an independent joint; set so that every joint's position is
+        // multiplier * q_source + offset with itself as the source.
+        body.mimic_multiplier = 1.0;
+        body.mimic_offset = 0.0;
         body.idx_q = nq++;
         body.idx_v = nv++;
         q_names.push_back(body.joint_name);

@@ -82,7 +82,8 @@ struct Body {
   /// Mimic joint (URDF `<mimic>`): a revolute or prismatic joint whose position follows
   /// mimic_multiplier * q_source + mimic_offset (rad or m), q_source being the position of the
   /// 1-dof joint of body `mimic_source`, itself not a mimic joint. A mimic joint has no
-  /// coordinate of its own (idx_q = idx_v = -1). -1: an independent joint.
+  /// coordinate of its own (idx_q = idx_v = -1). -1: an independent joint, for which Finalize
+  /// sets the multiplier to 1 and the offset to 0 (its position is then 1 * q_self + 0).
   int mimic_source = -1;
   double mimic_multiplier = 1.0;
   double mimic_offset = 0.0;
