@@ -7,6 +7,7 @@
 #include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
 #include "core/kinematics/second_order.h"
+#include "core/model/urdf_loader.h"
 #include "tests/kinematics/test_models.h"
 #include "tests/nlp/allocation_counter.h"
 
@@ -74,6 +75,20 @@ void RunAll(const Model& model) {
 
 TEST(NoMalloc, FloatingTree) { RunAll(testing::MakeFloatingTree()); }
 TEST(NoMalloc, FixedChain) { RunAll(testing::MakeFixedChain()); }
+
+TEST(NoMalloc, MimicJoints) {
+  for (const char* file : {"mimic_gripper.urdf", "mimic_chain.urdf"}) {
+    for (bool floating_base : {true, false}) {
+      UrdfLoadOptions options;
+      options.floating_base = floating_base;
+      std::vector<std::string> warnings;
+      const Model model = LoadUrdfModel(std::string(WBP_SOURCE_DIR) + "/tests/model/data/" + file,
+                                        options, &warnings);
+      ASSERT_FALSE(model.mimic_bodies.empty()) << file;
+      RunAll(model);
+    }
+  }
+}
 
 #ifdef EIGEN_RUNTIME_NO_MALLOC
 TEST(NoMalloc, FenceIsActive) {
