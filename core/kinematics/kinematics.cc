@@ -11,7 +11,8 @@ namespace {
 
 // Size checks are cheap next to the algorithms; they turn a caller's mistake into a message.
 void CheckData(const Model& model, const KinematicsData& data, const char* algorithm) {
-  if (static_cast<int>(data.X_WB.size()) != model.num_bodies() || data.S_W.cols() != model.nv) {
+  if (static_cast<int>(data.X_WB.size()) != model.num_bodies() ||
+      data.S_W.cols() != model.nv + static_cast<int>(model.mimic_bodies.size())) {
     throw std::invalid_argument(std::string(algorithm) +
                                 ": KinematicsData was not built for model '" + model.name +
                                 "' (sizes differ)");
@@ -61,6 +62,12 @@ void ComputeSubtreeMasses(const Model& model, KinematicsData& data) {
 
 double InverseOrZero(double x) { return x > 0.0 ? 1.0 / x : 0.0; }
 
+// True if the model has mimic joints: their dofs (columns nv.. of S_W) then add, times their
+// multiplier, to the columns of their source coordinates after the coordinates' own writes.
+bool HasMimicDofs(const Model& model, const KinematicsData& data) {
+  return data.num_dofs > model.nv;
+}
+
 // Index k of the coordinate axis +-e_k that `axis` is, with its sign in `sign`; -1 (and sign 1)
 // for any other axis. Most URDF joints turn about a coordinate axis.
 int CoordinateAxis(const Eigen::Vector3d& axis, double* sign) {
@@ -109,6 +116,9 @@ void ForwardKinematics(const Model& model, KinematicsData& data,
                                 model.name + "'");
   }
   const int n = model.num_bodies();
+  // A 1-dof joint's position coordinate is its velocity coordinate shifted by the quaternion's
+  // extra entry.
+  const int q_shift = model.floating_base ? 1 : 0;
   for (int b = 0; b < n; ++b) {
     const Body& body = model.bodies[b];
     // Only the linear and translation blocks are written: the last row stays [0 0 0 1].
@@ -145,19 +155,27 @@ void ForwardKinematics(const Model& model, KinematicsData& data,
     }
     switch (body.joint_type) {
       case JointType::kRevolute: {
+        // A mimic joint sits at multiplier q_source + offset (1 and 0 for other joints, see
+        // Model::Finalize); its axis is its own dof column.
+        const int dof = data.body_dof_begin[b];
+        const double position =
+            body.mimic_multiplier * q[data.dof_coordinate[dof] + q_shift] + body.mimic_offset;
         Eigen::Vector3d axis_W;
-        RotateAboutAxis(R_WJ, body.axis_B, q[body.idx_q], R_WB, axis_W);
+        RotateAboutAxis(R_WJ, body.axis_B, position, R_WB, axis_W);
         p_WB = p_WJ;
-        auto S = data.S_W.col(body.idx_v);
+        auto S = data.S_W.col(dof);
         S.head<3>() = axis_W;
         S.tail<3>() = p_WJ.cross(axis_W);
         break;
       }
       case JointType::kPrismatic: {
+        const int dof = data.body_dof_begin[b];
+        const double position =
+            body.mimic_multiplier * q[data.dof_coordinate[dof] + q_shift] + body.mimic_offset;
         const Eigen::Vector3d axis_W = R_WJ * body.axis_B;
         R_WB = R_WJ;
-        p_WB = p_WJ + axis_W * q[body.idx_q];
-        auto S = data.S_W.col(body.idx_v);
+        p_WB = p_WJ + axis_W * position;
+        auto S = data.S_W.col(dof);
         S.head<3>().setZero();
         S.tail<3>() = axis_W;
         break;
@@ -188,7 +206,7 @@ void FrameJacobian(const Model& model, const KinematicsData& data, int frame_ind
   Eigen::Vector3d p_WF = X_WB.translation();
   p_WF.noalias() += X_WB.linear() * f.X_BF.translation();
   const bool world = frame == JacobianFrame::kWorld;
-  Eigen::Matrix3d R_FW;
+  Eigen::Matrix3d R_FW = Eigen::Matrix3d::Identity();
   if (!world) R_FW.noalias() = f.X_BF.linear().transpose() * X_WB.linear().transpose();
   for (int b = f.body; b >= 0; b = model.bodies[b].parent) {
     const Body& body = model.bodies[b];
@@ -204,6 +222,21 @@ void FrameJacobian(const Model& model, const KinematicsData& data, int frame_ind
         column.head<3>().noalias() = R_FW * w;
         column.tail<3>().noalias() = R_FW * v;
       }
+    }
+  }
+  if (!HasMimicDofs(model, data)) return;
+  for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
+    if (!model.bodies[b].is_mimic()) continue;
+    const int i = data.body_dof_begin[b];
+    const auto S = data.S_W.col(i);
+    auto column = J.col(data.dof_coordinate[i]);
+    const double scale = data.dof_scale[i];
+    if (frame == JacobianFrame::kWorld) {
+      column.head<3>() += scale * S.head<3>();
+      column.tail<3>() += scale * PointVelocity(S, p_WF);
+    } else {
+      column.head<3>() += scale * (R_FW * S.head<3>());
+      column.tail<3>() += scale * (R_FW * PointVelocity(S, p_WF));
     }
   }
 }
@@ -225,6 +258,12 @@ void PointJacobian(const Model& model, const KinematicsData& data, int frame_ind
       J.col(k) = PointVelocity(data.S_W.col(k), p_WP);
     }
   }
+  if (!HasMimicDofs(model, data)) return;
+  for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
+    if (!model.bodies[b].is_mimic()) continue;
+    const int i = data.body_dof_begin[b];
+    J.col(data.dof_coordinate[i]) += data.dof_scale[i] * PointVelocity(data.S_W.col(i), p_WP);
+  }
 }
 
 void CenterOfMass(const Model& model, KinematicsData& data) {
@@ -237,6 +276,14 @@ void CenterOfMass(const Model& model, KinematicsData& data) {
     const auto S = data.S_W.col(k);
     data.J_com.col(k) = inverse_mass * (data.subtree_mass[d] * S.tail<3>() +
                                         S.head<3>().cross(data.subtree_first_moment_W.col(d)));
+  }
+  for (int i = model.nv; i < data.num_dofs; ++i) {  // mimic dofs
+    const int d = data.dof_body[i];
+    const auto S = data.S_W.col(i);
+    data.J_com.col(data.dof_coordinate[i]) +=
+        (data.dof_scale[i] * inverse_mass) *
+        (data.subtree_mass[d] * S.tail<3>() +
+         S.head<3>().cross(data.subtree_first_moment_W.col(d)));
   }
 }
 
@@ -296,6 +343,15 @@ void CentroidalMomentumMatrix(const Model& model, KinematicsData& data) {
     A.tail<3>() = angular;
     data.J_com.col(k) = inverse_mass * linear;
   }
+  for (int i = model.nv; i < data.num_dofs; ++i) {  // mimic dofs
+    const Vector6d momentum =
+        data.dof_scale[i] * data.subtree_inertia_W[data.dof_body[i]].Momentum(data.S_W.col(i));
+    const Eigen::Vector3d linear = momentum.tail<3>();
+    const int k = data.dof_coordinate[i];
+    data.A.col(k).head<3>() += linear;
+    data.A.col(k).tail<3>() += momentum.head<3>() - c.cross(linear);
+    data.J_com.col(k) += inverse_mass * linear;
+  }
 }
 
 void CentroidalMomentumDerivatives(const Model& model, KinematicsData& data,
@@ -317,6 +373,10 @@ void CentroidalMomentumDerivatives(const Model& model, KinematicsData& data,
       V.setZero();
     }
     for (int k = body.idx_v; k < body.idx_v + NumJointDofs(body); ++k) V += data.S_W.col(k) * v[k];
+    if (body.is_mimic()) {
+      const int i = data.body_dof_begin[b];
+      V += data.S_W.col(i) * (data.dof_scale[i] * v[data.dof_coordinate[i]]);
+    }
     data.subtree_momentum_W.col(b) = data.body_inertia_W[b].Momentum(V);
   }
   for (int b = n - 1; b > 0; --b) {
@@ -339,6 +399,21 @@ void CentroidalMomentumDerivatives(const Model& model, KinematicsData& data,
     const Eigen::Vector3d dP = dH.tail<3>();
     data.dmomentum_origin_dq.col(k) = dH;
     data.dh_dq.col(k) << dP, dH.head<3>() - data.J_com.col(k).cross(P) - c.cross(dP);
+  }
+  if (!HasMimicDofs(model, data)) return;
+  // A mimic dof's dH (same formula, its own axis) adds, times its multiplier, to its source
+  // coordinate; the map from dH to dh is linear, so add the mapped value.
+  for (int i = model.nv; i < data.num_dofs; ++i) {
+    const int d = data.dof_body[i];
+    const auto S = data.S_W.col(i);
+    Vector6d dH = ForceCross(S, data.subtree_momentum_W.col(d));
+    dH -= data.subtree_inertia_W[d].Momentum(MotionCross(S, data.V_W.col(model.bodies[d].parent)));
+    data.dmomentum_origin_dq.col(i) = dH;
+    const Eigen::Vector3d dP = data.dof_scale[i] * dH.tail<3>();
+    const Eigen::Vector3d dL = data.dof_scale[i] * dH.head<3>();
+    auto column = data.dh_dq.col(data.dof_coordinate[i]);
+    column.head<3>() += dP;
+    column.tail<3>() += dL - c.cross(dP);
   }
 }
 

@@ -30,11 +30,11 @@ std::vector<Eigen::Isometry3d> IndependentBodyPoses(const Model& model, const Ei
                                   q[body.idx_q + 6])
                    .normalized();
         break;
-      case JointType::kRevolute:
-        X_PB.rotate(Eigen::AngleAxisd(q[body.idx_q], body.axis_B));
+      case JointType::kRevolute:  // JointPosition: a mimic joint follows its source
+        X_PB.rotate(Eigen::AngleAxisd(model.JointPosition(b, q), body.axis_B));
         break;
       case JointType::kPrismatic:
-        X_PB.translate(body.axis_B * q[body.idx_q]);
+        X_PB.translate(body.axis_B * model.JointPosition(b, q));
         break;
       case JointType::kFixed:
         break;
