@@ -1,6 +1,7 @@
 // RegisterBuiltinConstraints: the one explicit list of built-in constraint types (no static
 // self-registration, which linkers drop from static libraries).
 
+#include "constraints/collision/collision_avoidance_type.h"
 #include "constraints/com_constraint.h"
 #include "constraints/constraint_registry.h"
 #include "constraints/fixed_orientation_constraint.h"
@@ -13,8 +14,6 @@
 #include "constraints/point_distance_constraint.h"
 #include "constraints/position_constraint.h"
 #include "constraints/quasi_static_constraint.h"
-// ---- Collision avoidance (helper "ik", constraints/collision/): add its #include here. ----
-#include "constraints/collision/collision_avoidance_type.h"
 
 namespace wbp {
 
@@ -31,7 +30,6 @@ void RegisterBuiltinConstraints(ConstraintRegistry& registry) {
   registry.Register(FixedPositionConstraintType());
   registry.Register(FixedOrientationConstraintType());
   registry.Register(FramePoseConstraintType());
-  // ---- Collision avoidance (helper "ik"): register its type on the next line. ----
   registry.Register(CollisionAvoidanceConstraintType());
 }
 

@@ -1,9 +1,9 @@
 #include "constraints/position_constraint.h"
 
 #include "constraints/factory_support.h"
-#include "constraints/rotation_math.h"
 #include "constraints/spec_reader.h"
 #include "core/kinematics/kinematics.h"
+#include "core/kinematics/spatial_algebra.h"
 
 namespace wbp {
 PositionConstraint::PositionConstraint(std::string name, std::shared_ptr<const Model> model_ptr,
@@ -109,7 +109,7 @@ void PositionConstraint::EvaluateTangent(const PostureKinematics& kinematics,
     if (J_tangent) {
       PointJacobian(m, data, frame_, p_FP_[i], J_P_);
       J_work_ = J_P_ - J_R_.bottomRows<3>();
-      J_work_.noalias() += CrossMatrix(p_RP_W) * J_R_.topRows<3>();
+      J_work_.noalias() += Skew(p_RP_W) * J_R_.topRows<3>();
       J_tangent->middleRows<3>(row).noalias() = X_WR.linear().transpose() * J_work_;
     }
   }

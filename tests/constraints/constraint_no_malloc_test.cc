@@ -22,7 +22,9 @@ using testing::TestContext;
 
 // Types whose evaluation calls FCL's distance queries: FCL 0.7 allocates its GJK/EPA support
 // shapes on the heap on every query (e.g. `new ccd_box_t`), which wbp cannot prevent. wbp's own
-// part of these types preallocates everything; the exemption is checked to be still needed.
+// part of these types preallocates everything: what the test asserts for them is that repeated
+// evaluations at one point allocate the same number of times (nothing of ours grows or
+// accumulates), not what FCL does inside.
 const std::set<std::string> kTypesCallingFcl = {"collision_avoidance"};
 
 TEST(ConstraintNoMalloc, EvaluationOfEveryTypeDoesNotAllocate) {
@@ -64,7 +66,7 @@ TEST(ConstraintNoMalloc, EvaluationOfEveryTypeDoesNotAllocate) {
       problem.EvaluateConstraints(problem.x_initial(), g);  // warm up at another point
       problem.EvaluateJacobian(problem.x_initial(), values);
       if (hessians) problem.EvaluateHessian(problem.x_initial(), 0.0, lambda, hessian);
-      int allocations = 0;
+      int allocations = 0, allocations_again = 0;
       {
         wbp::testing::AllocationFence fence;
         problem.EvaluateConstraints(x, g);
@@ -72,13 +74,21 @@ TEST(ConstraintNoMalloc, EvaluationOfEveryTypeDoesNotAllocate) {
         if (hessians) problem.EvaluateHessian(x, 0.0, lambda, hessian);
         allocations = fence.Stop();
       }
+      {
+        wbp::testing::AllocationFence fence;
+        problem.EvaluateConstraints(x, g);
+        problem.EvaluateJacobian(x, values);
+        if (hessians) problem.EvaluateHessian(x, 0.0, lambda, hessian);
+        allocations_again = fence.Stop();
+      }
       if (hessians) {
         EXPECT_TRUE(hessian.allFinite());
       }
       if (kTypesCallingFcl.count(type)) {
-        EXPECT_GT(allocations, 0) << "exemption no longer needed: remove it";
+        EXPECT_EQ(allocations, allocations_again) << n << " postures";
       } else {
         EXPECT_EQ(allocations, 0) << n << " postures";
+        EXPECT_EQ(allocations_again, 0) << n << " postures";
       }
       EXPECT_TRUE(g.allFinite());
       EXPECT_TRUE(values.allFinite());
