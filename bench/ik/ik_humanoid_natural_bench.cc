@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/ik/reach_postures.h"
 #include "constraints/constraint_registry.h"
 #include "core/kinematics/kinematics.h"
 #include "core/model/robot_state.h"
@@ -150,41 +151,14 @@ int Main(int argc, char** argv) {
 
   // Targets: random back, neck and right-arm joints on the nominal posture (the neck pitch
   // then aimed at the target), kept if the posture itself meets every constraint.
-  std::mt19937 rng(2014);
   std::vector<Eigen::Vector3d> targets;
-  std::vector<int> joints;
-  for (const Body& body : model->bodies) {
-    if (body.joint_type != JointType::kRevolute) continue;
-    if (body.joint_name.rfind("r_arm_", 0) == 0 || body.joint_name.rfind("back_", 0) == 0 ||
-        body.joint_name.rfind("neck_", 0) == 0) {
-      joints.push_back(body.idx_q);
-    }
-  }
+  ReachPostureSampler sampler(*model, q_nominal, "head", 0, 2014);
   int tried = 0;
-  KinematicsData data(*model);
   while (static_cast<int>(targets.size()) < num_targets && tried < 100 * num_targets) {
     ++tried;
-    Eigen::VectorXd q = q_nominal;
-    for (int idx : joints) {
-      const Body& body = model->bodies[*model->FindJoint(model->q_names[idx])];
-      double lo = body.limits.lower, up = body.limits.upper;
-      if (body.joint_name.rfind("back_", 0) == 0) lo *= 0.5, up *= 0.5;
-      q[idx] = std::uniform_real_distribution<double>(lo, up)(rng);
-    }
-    ForwardKinematics(*model, data, q);
-    const Eigen::Vector3d t =
-        FramePose(*model, data, model->GetFrame("r_hand_grasp")).translation();
-    const Body& neck = model->bodies[*model->FindJoint("neck_ry")];
-    double best_angle = 1e9, best_pitch = q[neck.idx_q];
-    for (int k = 0; k <= 100; ++k) {
-      q[neck.idx_q] = neck.limits.lower + k * (neck.limits.upper - neck.limits.lower) / 100.0;
-      ForwardKinematics(*model, data, q);
-      const Eigen::Isometry3d X_WH = FramePose(*model, data, model->GetFrame("head"));
-      const Eigen::Vector3d to_target = (t - X_WH.translation()).normalized();
-      const double angle = std::acos(std::clamp(X_WH.linear().col(0).dot(to_target), -1.0, 1.0));
-      if (angle < best_angle) best_angle = angle, best_pitch = q[neck.idx_q];
-    }
-    q[neck.idx_q] = best_pitch;
+    Eigen::Vector3d t;
+    double best_angle = 0.0;
+    const Eigen::VectorXd q = sampler.Next(&t, &best_angle);
     IkSpec spec;
     spec.file = "<bench>";
     spec.model = model;
