@@ -12,6 +12,7 @@
 
 #include "planning/plan_io.h"
 #include "planning/plan_model.h"
+#include "tests/common/cli_test.h"
 #include "tests/planning/synthetic_plans.h"
 
 namespace wbp {
@@ -19,41 +20,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using Result = testing::CliResult;
 
-class PlanCli : public ::testing::Test {
+class PlanCli : public testing::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("wbp_plan_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  static std::string ReadAll(const fs::path& path) {
-    std::ifstream file(path);
-    std::stringstream text;
-    text << file.rdbuf();
-    return text.str();
-  }
-
-  Result Run(const std::string& arguments) {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string command = std::string("'") + WBP_EXE + "' " + arguments + " > '" +
-                                out.string() + "' 2> '" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    Result result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = ReadAll(out);
-    result.err = ReadAll(err);
-    return result;
-  }
-
   std::string Write(const Plan& plan, const std::string& name) {
     const std::string path = (dir_ / name).string();
     WritePlanFile(plan, path);
@@ -66,8 +36,6 @@ class PlanCli : public ::testing::Test {
     EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line: " << r.err;
     EXPECT_NE(r.err.find(part), std::string::npos) << "'" << part << "' not in " << r.err;
   }
-
-  fs::path dir_;
 };
 
 TEST_F(PlanCli, ValidPlanPasses) {

@@ -2,6 +2,7 @@
 wbp_add_test(test_wbp_cli SOURCES test_wbp_cli.cc LIBS nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_definitions(test_wbp_cli PRIVATE WBP_EXE="$<TARGET_FILE:wbp>")
 add_dependencies(test_wbp_cli wbp)
+target_include_directories(test_wbp_cli PRIVATE ${PROJECT_SOURCE_DIR})
 
 # `wbp ik --progress` prints one line per solver iteration (iteration, cost, worst violation).
 add_test(NAME wbp_ik_progress

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "tests/common/cli_test.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -20,42 +22,10 @@ using nlohmann::json;
 const std::string kData = std::string(WBP_SOURCE_DIR) + "/tests/model/data/";
 const std::string kUrdf = kData + "merged_links.urdf";
 
-struct Result {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using Result = wbp::testing::CliResult;
 
-class WbpCli : public ::testing::Test {
+class WbpCli : public wbp::testing::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("wbp_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  static std::string ReadAll(const fs::path& path) {
-    std::ifstream file(path);
-    std::stringstream text;
-    text << file.rdbuf();
-    return text.str();
-  }
-
-  // Runs `wbp <arguments>` (already shell-quoted where needed).
-  Result Run(const std::string& arguments) {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string command = std::string("'") + WBP_EXE + "' " + arguments + " > '" +
-                                out.string() + "' 2> '" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    Result result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.out = ReadAll(out);
-    result.err = ReadAll(err);
-    return result;
-  }
-
   std::string WriteFile(const std::string& name, const std::string& text) {
     const fs::path path = dir_ / name;
     std::ofstream(path) << text;
@@ -73,8 +43,6 @@ class WbpCli : public ::testing::Test {
           << "'" << part << "' not in " << result.err;
     }
   }
-
-  fs::path dir_;
 };
 
 Eigen::Vector3d Vec(const json& value) {
