@@ -31,6 +31,7 @@ target_sources(wbp_constraints PRIVATE
   fixed_orientation_constraint.cc)
 
 add_subdirectory(collision)
+add_subdirectory(trajectory)
 
 install(TARGETS wbp_constraints EXPORT wbpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
