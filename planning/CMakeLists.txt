@@ -24,7 +24,11 @@ target_sources(wbp_planning PRIVATE
   collision_distance.cc
   plan_check.cc
   plan_playback.cc
-  plan_csv.cc)
+  plan_csv.cc
+  trajectory_spec.cc
+  trajectory_cost.cc
+  trajectory_problem.cc
+  trajectory_planner.cc)
 
 install(TARGETS wbp_planning EXPORT wbpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

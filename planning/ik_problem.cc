@@ -14,22 +14,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Bounds of a posture block: joint limits (if on), free base position, quaternion in [-1, 1].
-void PostureBounds(const Model& model, bool joint_limits, Eigen::VectorXd& lower,
-                   Eigen::VectorXd& upper) {
-  lower = Eigen::VectorXd::Constant(model.nq, -kInf);
-  upper = Eigen::VectorXd::Constant(model.nq, kInf);
-  for (const Body& body : model.bodies) {
-    if (body.joint_type == JointType::kFloating) {
-      lower.segment<4>(body.idx_q + 3).setConstant(-1.0);
-      upper.segment<4>(body.idx_q + 3).setConstant(1.0);
-    } else if (body.idx_q >= 0 && joint_limits) {
-      lower[body.idx_q] = body.limits.lower;
-      upper[body.idx_q] = body.limits.upper;
-    }
-  }
-}
-
 // False only when the entry has a well-formed span (`knots: [a, b]` or `time: [t0, t1]`) that
 // excludes the free posture: its terms would involve fixed postures only. A malformed span goes
 // to the registry, which reports it.
@@ -58,6 +42,21 @@ void CheckSize(const Eigen::VectorXd& v, int size, const std::string& what) {
 }
 
 }  // namespace
+
+void PostureBounds(const Model& model, bool joint_limits, Eigen::VectorXd& lower,
+                   Eigen::VectorXd& upper) {
+  lower = Eigen::VectorXd::Constant(model.nq, -kInf);
+  upper = Eigen::VectorXd::Constant(model.nq, kInf);
+  for (const Body& body : model.bodies) {
+    if (body.joint_type == JointType::kFloating) {
+      lower.segment<4>(body.idx_q + 3).setConstant(-1.0);
+      upper.segment<4>(body.idx_q + 3).setConstant(1.0);
+    } else if (body.idx_q >= 0 && joint_limits) {
+      lower[body.idx_q] = body.limits.lower;
+      upper[body.idx_q] = body.limits.upper;
+    }
+  }
+}
 
 Eigen::VectorXd IkCost::UniformWeights(const Model& model, double base_position,
                                        double base_orientation, double joint) {

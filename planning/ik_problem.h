@@ -32,6 +32,11 @@ struct IkCost {
                                         double base_orientation, double joint);
 };
 
+/// Bounds of a q block: the model's joint limits (if `joint_limits`), [-1, 1] on each
+/// quaternion coefficient, +-infinity elsewhere.
+void PostureBounds(const Model& model, bool joint_limits, Eigen::VectorXd& lower,
+                   Eigen::VectorXd& upper);
+
 /// A posture already solved (kept fixed: lower == upper == q).
 struct FixedPosture {
   Eigen::VectorXd q;

@@ -49,3 +49,8 @@ wbp_add_test(test_plan_cli SOURCES test_plan_cli.cc
   LIBS wbp_synthetic_plans nlohmann_json::nlohmann_json)
 target_compile_definitions(test_plan_cli PRIVATE WBP_EXE="$<TARGET_FILE:wbp>")
 add_dependencies(test_plan_cli wbp)
+
+# Trajectory planning: the spec reader, the running cost, the planner and `wbp plan`.
+wbp_add_test(test_trajectory_spec SOURCES test_trajectory_spec.cc LIBS wbp_planning)
+target_compile_definitions(test_trajectory_spec PRIVATE WBP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+wbp_add_test(test_trajectory_cost SOURCES test_trajectory_cost.cc LIBS wbp_planning)

@@ -23,5 +23,7 @@ void AddCheckCommand(CLI::App& app);
 
 /// `wbp export PLAN.json --csv DIR`: one CSV file per quantity of a plan.
 void AddExportCommand(CLI::App& app);
+/// `wbp plan SPEC -o PLAN.json`: plans a trajectory (tools/wbp/plan_command.cc).
+void AddPlanCommand(CLI::App& app);
 
 }  // namespace wbp::cli

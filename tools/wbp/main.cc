@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   wbp::cli::AddIkCommand(app);
   wbp::cli::AddCheckCommand(app);
   wbp::cli::AddExportCommand(app);
+  wbp::cli::AddPlanCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,155 @@
+#pragma once
+/// @file
+/// Checked accessors of spec-file fields (IK and trajectory specs): every error is a SpecError
+/// naming the file, the line and the field, and saying what was expected.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "constraints/spec_error.h"
+#include "core/model/model.h"
+#include "core/model/robot_state.h"
+
+namespace wbp {
+
+/// Reads fields of one spec file (`file`, relative paths anchored at `directory`).
+class SpecFields {
+ public:
+  SpecFields(const std::string& file, const std::string& directory)
+      : file_(file), directory_(directory) {}
+
+  int Line(const YAML::Node& node) const {
+    return node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+  }
+  SpecError Error(const YAML::Node& node, const std::string& field,
+                  const std::string& message) const {
+    return SpecError(file_, Line(node), field, message);
+  }
+  void CheckKeys(const YAML::Node& map, const std::set<std::string>& allowed,
+                 const std::string& where) const {
+    for (const auto& item : map) {
+      const std::string key = item.first.Scalar();
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        throw Error(item.first, where.empty() ? key : where + "." + key,
+                    "unknown field; expected one of: " + list);
+      }
+    }
+  }
+  double Double(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) throw Error(node, field, "expected a number");
+    double value = 0.0;
+    try {
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+      throw Error(node, field, "expected a number, got '" + node.Scalar() + "'");
+    }
+    if (!std::isfinite(value)) throw Error(node, field, "expected a finite number");
+    return value;
+  }
+  double NonNegative(const YAML::Node& node, const std::string& field) const {
+    const double value = Double(node, field);
+    if (value < 0.0) throw Error(node, field, "must be >= 0");
+    return value;
+  }
+  bool Bool(const YAML::Node& node, const std::string& field) const {
+    try {
+      return node.as<bool>();
+    } catch (const YAML::Exception&) {
+      throw Error(node, field, "expected true or false");
+    }
+  }
+  std::string String(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar() || node.Scalar().empty()) throw Error(node, field, "expected a string");
+    return node.Scalar();
+  }
+  int PositiveInt(const YAML::Node& node, const std::string& field) const {
+    const double value = Double(node, field);
+    if (value != std::floor(value) || value < 1 || value > 1e9) {
+      throw Error(node, field, "expected a positive integer");
+    }
+    return static_cast<int>(value);
+  }
+  std::string Path(const YAML::Node& node, const std::string& field) const {
+    std::filesystem::path path = String(node, field);
+    if (path.is_relative()) path = std::filesystem::path(directory_) / path;
+    if (!std::filesystem::exists(path)) {
+      throw Error(node, field, "file '" + path.string() + "' does not exist");
+    }
+    return path.lexically_normal().string();
+  }
+  template <int N>
+  Eigen::Matrix<double, N, 1> Vector(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsSequence() || node.size() != N) {
+      throw Error(node, field, "expected a list of " + std::to_string(N) + " numbers");
+    }
+    Eigen::Matrix<double, N, 1> v;
+    for (int i = 0; i < N; ++i) v[i] = Double(node[i], field + "[" + std::to_string(i) + "]");
+    return v;
+  }
+
+  // A posture: "nominal" (if allowed), a state JSON file, or an inline map.
+  Eigen::VectorXd Posture(const YAML::Node& node, const std::string& field, const Model& model,
+                          const Eigen::VectorXd* nominal) const {
+    if (node.IsScalar()) {
+      if (nominal && node.Scalar() == "nominal") return *nominal;
+      const std::string path = Path(node, field);
+      std::ifstream in(path);
+      std::stringstream text;
+      text << in.rdbuf();
+      try {
+        return ParseRobotStateJson(model, text.str(), path).q;
+      } catch (const std::exception& e) {
+        throw Error(node, field, e.what());
+      }
+    }
+    if (!node.IsMap()) {
+      throw Error(node, field,
+                  std::string("expected a state JSON path") + (nominal ? ", 'nominal'" : "") +
+                      " or {base: {...}, joints: {...}}");
+    }
+    CheckKeys(node, {"base", "joints"}, field);
+    Eigen::VectorXd q = model.NeutralConfiguration();
+    if (const YAML::Node base = node["base"]) {
+      if (!model.floating_base) throw Error(base, field + ".base", "the model has a fixed base");
+      CheckKeys(base, {"position", "quaternion_wxyz"}, field + ".base");
+      if (base["position"]) q.head<3>() = Vector<3>(base["position"], field + ".base.position");
+      if (base["quaternion_wxyz"]) {
+        const Eigen::Vector4d wxyz =
+            Vector<4>(base["quaternion_wxyz"], field + ".base.quaternion_wxyz");
+        if (std::abs(wxyz.norm() - 1.0) > 1e-6) {
+          throw Error(base["quaternion_wxyz"], field + ".base.quaternion_wxyz",
+                      "expected a unit quaternion (norm " + std::to_string(wxyz.norm()) + ")");
+        }
+        q.segment<4>(3) = wxyz;
+      }
+    }
+    if (const YAML::Node joints = node["joints"]) {
+      if (!joints.IsMap()) throw Error(joints, field + ".joints", "expected {joint: value}");
+      for (const auto& item : joints) {
+        const std::string name = item.first.Scalar();
+        const auto body = model.FindJoint(name);
+        if (!body) {
+          throw Error(item.first, field + ".joints." + name,
+                      "model '" + model.name + "' has no joint of that name");
+        }
+        q[model.bodies[*body].idx_q] = Double(item.second, field + ".joints." + name);
+      }
+    }
+    return q;
+  }
+
+ private:
+  std::string file_;
+  std::string directory_;
+};
+
+}  // namespace wbp

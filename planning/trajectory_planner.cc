@@ -1,0 +1,106 @@
+#include "planning/trajectory_planner.h"
+
+#include <chrono>
+#include <sstream>
+
+#include "planning/trajectory_problem.h"
+
+namespace wbp {
+namespace {
+
+bool HasFreeContact(const TrajectorySpec& spec) {
+  for (const ContactModel& c : spec.contacts) {
+    if (c.free_schedule) return true;
+  }
+  return false;
+}
+
+std::string Format(double value) {
+  std::ostringstream out;
+  out.precision(3);
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+PlanResult PlanTrajectory(const TrajectorySpec& spec, const ConstraintRegistry& registry,
+                          const PlannerOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  CommonSolverOptions common = spec.solver_options;
+  if (options.tolerance > 0) common.feasibility_tolerance = options.tolerance;
+  if (options.max_seconds > 0) common.max_seconds = options.max_seconds;
+  std::string error;
+  if (!common.Validate(&error)) throw std::invalid_argument("planner options: " + error);
+  const std::string solver_name = options.solver.empty() ? spec.solver_name : options.solver;
+  const SolveLimits limits = SolveLimits::WithinSeconds(common.max_seconds);
+
+  // Free schedules: one solve per eps of the homotopy, each from the last point.
+  std::vector<double> stages = {0.0};
+  if (HasFreeContact(spec)) stages = spec.complementarity_eps;
+
+  PlanResult result;
+  Eigen::VectorXd x;
+  for (std::size_t s = 0; s < stages.size(); ++s) {
+    TrajectoryProblemOptions build;
+    if (HasFreeContact(spec)) build.complementarity_eps = stages[s];
+    TrajectoryProblem trajectory(spec, registry, build);
+    Problem& problem = trajectory.problem();
+    problem.Finalize();
+    if (x.size() == 0) {
+      x = options.warm_start ? trajectory.GuessFromPlan(*options.warm_start) : problem.x_initial();
+    }
+    const std::string stage =
+        solver_name + (stages.size() > 1 ? ", eps " + Format(stages[s]) + " N m" : "");
+    CommonSolverOptions stage_options = common;
+    if (options.progress) {
+      stage_options.callback = [&options, stage](const IterationInfo& info) {
+        return options.progress(PlanProgress{stage, info});
+      };
+    }
+    std::unique_ptr<Solver> solver = MakeSolver(solver_name, stage_options);
+    WarmStart warm;
+    warm.x = x;
+    result.solve = solver->Solve(problem, warm, limits);
+    result.total_iterations += result.solve.iterations;
+    result.num_variables = problem.num_variables();
+    result.num_constraints = problem.num_constraints();
+    if (result.solve.x.size() == problem.num_variables()) x = result.solve.x;
+    result.plan = trajectory.ToPlan(x);
+    result.violations = MakeViolationReport(problem, x, common.feasibility_tolerance, 3, 10);
+    if (!result.solve.ok()) break;
+  }
+  result.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+
+  const Model& model = *spec.model;
+  result.plan.tolerances.feasibility = common.feasibility_tolerance;
+  result.plan.solver.backend = solver_name;
+  result.plan.solver.status = ToString(result.solve.status);
+  result.plan.solver.iterations = result.total_iterations;
+  result.plan.solver.time_seconds = result.total_seconds;
+  result.plan.solver.worst_violation = result.solve.max_violation;
+  PlanCheckOptions check;
+  check.tolerance = common.feasibility_tolerance;
+  result.check = CheckPlan(result.plan, model, check);
+  result.solved = result.solve.ok() && result.check.ok();
+  result.plan.solver.solved = result.solved;
+  if (!result.solved) {
+    std::ostringstream why;
+    why << result.solve.message;
+    if (!result.violations.feasible()) why << "; worst rows: " << result.violations.Summary(5);
+    if (!result.check.ok()) {
+      why << "; independent check failed:";
+      for (const ResidualCategory& c : result.check.categories) {
+        if (c.violated > 0) {
+          why << " " << c.name << " " << Format(c.worst) << " " << c.unit << " (knot " << c.knot
+              << (c.contact.empty() ? "" : ", " + c.contact) << ")";
+        }
+      }
+    }
+    result.failure = why.str();
+  }
+  return result;
+}
+
+}  // namespace wbp

@@ -1,0 +1,58 @@
+#pragma once
+/// @file
+/// Plans a trajectory from a spec: builds the TrajectoryProblem, solves it (a homotopy of
+/// warm-started solves over complementarity eps when a contact's schedule is free), writes the
+/// result as a Plan, and verifies it with the independent checker (planning/plan_check.h).
+/// A plan counts as solved only if the solver converged and the checker accepts it at the
+/// spec's tolerance.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "constraints/constraint_registry.h"
+#include "core/nlp/violation_report.h"
+#include "planning/plan.h"
+#include "planning/plan_check.h"
+#include "planning/trajectory_spec.h"
+#include "solvers/solver.h"
+
+namespace wbp {
+
+/// What the progress callback sees once per solver iteration.
+struct PlanProgress {
+  std::string stage;  ///< e.g. "ceres+ipopt" or "ceres+ipopt, eps 1e-4"
+  IterationInfo iteration;
+};
+
+/// Options of PlanTrajectory (on top of the spec's).
+struct PlannerOptions {
+  std::string solver;                ///< backend name; "" = the spec's
+  double tolerance = 0.0;            ///< feasibility tolerance (scaled units); 0 = the spec's
+  double max_seconds = 0.0;          ///< wall-clock budget of all solves; 0 = the spec's
+  const Plan* warm_start = nullptr;  ///< seed from an earlier plan (resampled if N differs)
+  /// Called per iteration; return false to stop (the best point is kept, marked unsolved).
+  std::function<bool(const PlanProgress&)> progress;
+};
+
+/// The outcome of PlanTrajectory.
+struct PlanResult {
+  Plan plan;                   ///< the final point (always filled when a problem was built)
+  SolveResult solve;           ///< the last stage's solver result
+  PlanCheckReport check;       ///< the independent check of `plan`
+  ViolationReport violations;  ///< the planner's own rows at the final point (worst first)
+  bool solved = false;         ///< solver converged and the check passed
+  int num_variables = 0;
+  int num_constraints = 0;
+  int total_iterations = 0;
+  double total_seconds = 0.0;
+  /// Why it is not solved ("" if solved): the solver's status and the worst rows.
+  std::string failure;
+};
+
+/// Plans `spec`. Never reports solved without the checker's verdict.
+/// @throws SpecError for a bad spec entry, std::invalid_argument for a bad option.
+PlanResult PlanTrajectory(const TrajectorySpec& spec, const ConstraintRegistry& registry,
+                          const PlannerOptions& options = {});
+
+}  // namespace wbp

@@ -1,0 +1,350 @@
+#include "planning/trajectory_problem.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/kinematics/kinematics.h"
+#include "planning/ik_problem.h"
+#include "planning/plan_model.h"
+#include "planning/trajectory_cost.h"
+
+namespace wbp {
+namespace {
+
+namespace roles = trajectory_roles;
+
+YAML::Node Vec(const Eigen::Vector3d& v) {
+  YAML::Node node(YAML::NodeType::Sequence);
+  node.SetStyle(YAML::EmitterStyle::Flow);
+  for (int i = 0; i < 3; ++i) node.push_back(v[i]);
+  return node;
+}
+
+YAML::Node SurfaceNode(const ContactSurface& surface) {
+  YAML::Node node;
+  if (surface.type == ContactSurface::Type::kPlane) {
+    node["type"] = "plane";
+    node["point"] = Vec(surface.point);
+    node["normal"] = Vec(surface.normal);
+    if (!surface.region.empty()) {
+      for (const Eigen::Vector3d& p : surface.region) node["region"].push_back(Vec(p));
+    }
+  } else {
+    node["type"] = "bar";
+    node["end_a"] = Vec(surface.end_a);
+    node["end_b"] = Vec(surface.end_b);
+    node["radius"] = surface.radius;
+  }
+  return node;
+}
+
+YAML::Node Entry(const std::string& type, const std::string& name) {
+  YAML::Node node;
+  node["type"] = type;
+  node["name"] = name;
+  return node;
+}
+
+double Weight(const Model& model) { return model.total_mass * model.gravity_W.norm(); }
+
+bool HasForce(const ContactModel& contact, int k) {
+  return contact.free_schedule || contact.schedule[k];
+}
+
+}  // namespace
+
+std::vector<YAML::Node> PlannerEntries(const TrajectorySpec& spec,
+                                       const TrajectoryProblemOptions& options) {
+  std::vector<YAML::Node> entries;
+  entries.push_back(Entry("centroidal_dynamics", "dynamics"));
+  entries.push_back(Entry("momentum", "momentum"));
+  entries.push_back(Entry("integration", "integration"));
+  YAML::Node duration = Entry("duration", "duration");
+  duration["min"] = spec.duration_min;
+  duration["max"] = spec.duration_max;
+  entries.push_back(duration);
+  for (const ContactModel& c : spec.contacts) {
+    YAML::Node contact = Entry("contact", "contact_" + c.name);
+    contact["contact"] = c.name;
+    contact["frame"] = c.frame;
+    for (const Eigen::Vector3d& p : c.points_on_frame) contact["points"].push_back(Vec(p));
+    contact["surface"] = SurfaceNode(c.surface);
+    if (c.clearance) contact["clearance"] = *c.clearance;
+    if (c.free_schedule) contact["schedule"] = "free";
+    entries.push_back(contact);
+    if (c.kind == ContactModel::Kind::kGrasp) {
+      YAML::Node grasp = Entry("grasp_limits", "grasp_" + c.name);
+      grasp["contact"] = c.name;
+      grasp["frame"] = c.frame;
+      grasp["force_max"] = c.grasp.force_max;
+      grasp["torque_max"] = Vec(c.grasp.torque_max);
+      entries.push_back(grasp);
+    } else {
+      YAML::Node cone = Entry("friction_cone", "friction_" + c.name);
+      cone["contact"] = c.name;
+      cone["normal"] = Vec(c.surface.normal);
+      cone["mu"] = c.cone.mu;
+      cone["cone"] = c.cone.type == FrictionCone::Type::kExact ? "exact" : "linear";
+      cone["edges"] = c.cone.edges;
+      entries.push_back(cone);
+    }
+    if (c.free_schedule) {
+      YAML::Node comp = Entry("complementarity", "complementarity_" + c.name);
+      comp["contact"] = c.name;
+      comp["surface"] = SurfaceNode(c.surface);
+      comp["eps"] = c.complementarity_eps > 0 ? c.complementarity_eps : options.complementarity_eps;
+      entries.push_back(comp);
+    }
+  }
+  if (spec.periodicity.enabled) {
+    YAML::Node periodic = Entry("periodic", "periodic");
+    periodic["stride"] = Vec(spec.periodicity.stride);
+    if (spec.periodicity.mirror) periodic["mirror"] = spec.periodicity.mirror;
+    entries.push_back(periodic);
+  }
+  return entries;
+}
+
+TrajectoryProblem::TrajectoryProblem(const TrajectorySpec& spec, const ConstraintRegistry& registry,
+                                     const TrajectoryProblemOptions& options)
+    : spec_(std::make_shared<const TrajectorySpec>(spec)) {
+  const int n = spec_->num_knots;
+  const double h0 = spec_->duration / (n - 1);
+  TrajectoryLayout layout;
+  for (int k = 0; k < n; ++k) layout.times.push_back(k * h0);
+  times_ = layout.times;
+  for (const ContactModel& c : spec_->contacts) {
+    TrajectoryContactLayout contact;
+    contact.name = c.name;
+    contact.num_points = static_cast<int>(c.points_on_frame.size());
+    contact.has_torque = c.kind != ContactModel::Kind::kPoint;
+    for (int k = 0; k < n; ++k) contact.has_force.push_back(HasForce(c, k));
+    layout.contacts.push_back(std::move(contact));
+  }
+  blocks_ = AddTrajectoryBlocks(problem_, spec_->model, layout);
+  AddBounds();
+  const SpecContext context = spec_->context();
+  for (const YAML::Node& entry : PlannerEntries(*spec_, options)) {
+    registry.Build(entry, context, blocks_.knots, problem_);
+  }
+  if (spec_->constraints && spec_->constraints.IsSequence()) {
+    for (const YAML::Node& entry : spec_->constraints) {
+      registry.Build(entry, context, blocks_.knots, problem_);
+    }
+  }
+  AddCosts();
+  const Eigen::VectorXd x0 = InitialGuess();
+  for (BlockId id = 0; id < problem_.num_blocks(); ++id) {
+    const VariableBlock& block = problem_.block(id);
+    problem_.SetInitialValues(id, x0.segment(problem_.block_offset(id), block.size())
+                                      .cwiseMax(block.lower)
+                                      .cwiseMin(block.upper));
+  }
+}
+
+void TrajectoryProblem::AddBounds() {
+  const Model& model = *spec_->model;
+  Eigen::VectorXd lower, upper;
+  PostureBounds(model, true, lower, upper);
+  for (const Knot& knot : blocks_.knots.knots) {
+    problem_.SetVariableBounds(knot.q(), lower, upper);
+    if (const auto h = knot.Find(roles::kH)) {
+      problem_.SetVariableBounds(*h, Eigen::VectorXd::Constant(1, spec_->h_min),
+                                 Eigen::VectorXd::Constant(1, spec_->h_max));
+    }
+  }
+}
+
+void TrajectoryProblem::AddCosts() {
+  const Model& model = *spec_->model;
+  const TrajectoryCostWeights& w = spec_->cost;
+  const double weight = Weight(model);
+  for (const Knot& knot : blocks_.knots.knots) {
+    if (knot.index == 0) continue;
+    std::vector<WeightedBlock> weighted;
+    std::vector<BlockId> ids = {knot.Get(roles::kH)};
+    weighted.push_back({spec_->NominalAt(knot.time), w.q_weights});
+    ids.push_back(knot.q());
+    weighted.push_back(
+        {Eigen::VectorXd::Zero(model.nv), Eigen::VectorXd::Constant(model.nv, w.velocity)});
+    ids.push_back(knot.Get(roles::kV));
+    weighted.push_back({Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(w.com_acceleration)});
+    ids.push_back(knot.Get(roles::kComAcceleration));
+    for (const ContactModel& c : spec_->contacts) {
+      if (const auto force = knot.Find(roles::ContactForce(c.name))) {
+        weighted.push_back(
+            {Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(w.force / (weight * weight))});
+        ids.push_back(*force);
+      }
+      if (const auto torque = knot.Find(roles::ContactTorque(c.name))) {
+        weighted.push_back(
+            {Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(w.torque / (weight * weight))});
+        ids.push_back(*torque);
+      }
+    }
+    problem_.AddCost(std::make_shared<const KnotRunningCost>(
+                         "running_cost@" + std::to_string(knot.index), std::move(weighted)),
+                     ids);
+  }
+}
+
+Eigen::VectorXd TrajectoryProblem::InitialGuess() const {
+  const Model& model = *spec_->model;
+  const double weight = Weight(model);
+  int size = 0;
+  for (BlockId id = 0; id < problem_.num_blocks(); ++id) size += problem_.block(id).size();
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(size);
+  auto set = [&](BlockId id, const Eigen::VectorXd& value) {
+    out.segment(problem_.block_offset(id), value.size()) = value;
+  };
+  KinematicsData data(model);
+  const int n = spec_->num_knots;
+  const double h0 = spec_->duration / (n - 1);
+  for (const Knot& knot : blocks_.knots.knots) {
+    const double t = knot.index * h0;
+    const Eigen::VectorXd q = spec_->NominalAt(t);
+    set(knot.q(), q);
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(model.nv);
+    const Eigen::Quaterniond quat(q[3], q[4], q[5], q[6]);
+    // v layout: [w_B; v_B] in base axes (docs/model.md).
+    v.segment<3>(3) = quat.toRotationMatrix().transpose() * spec_->velocity;
+    set(knot.Get(roles::kV), v);
+    if (const auto h = knot.Find(roles::kH)) set(*h, Eigen::VectorXd::Constant(1, h0));
+    ForwardKinematics(model, data, q);
+    CenterOfMass(model, data);
+    set(knot.Get(roles::kCom), data.p_WCm);
+    set(knot.Get(roles::kComVelocity), spec_->velocity);
+    int active = 0;
+    for (const ContactModel& c : spec_->contacts) {
+      if (!c.free_schedule && c.schedule[knot.index]) ++active;
+    }
+    for (const ContactModel& c : spec_->contacts) {
+      const int frame = model.GetFrame(c.frame);
+      const Eigen::Isometry3d X_WF = FramePose(model, data, frame);
+      Eigen::VectorXd points(3 * c.points_on_frame.size());
+      for (std::size_t i = 0; i < c.points_on_frame.size(); ++i) {
+        points.segment<3>(3 * i) = X_WF * c.points_on_frame[i];
+      }
+      set(knot.Get(roles::ContactPoints(c.name)), points);
+      if (const auto force = knot.Find(roles::ContactForce(c.name))) {
+        Eigen::Vector3d normal = c.surface.normal;
+        if (c.surface.type == ContactSurface::Type::kBar) normal = -model.gravity_W.normalized();
+        const double share = active > 0 && !c.free_schedule ? weight / active : 0.0;
+        set(*force, share * normal);
+      }
+    }
+  }
+  return out;
+}
+
+Eigen::VectorXd TrajectoryProblem::GuessFromPlan(const Plan& plan) const {
+  const Model& model = *spec_->model;
+  if (plan.q_names != model.q_names) {
+    throw std::invalid_argument("warm-start plan: its coordinates (q_names) differ from model '" +
+                                model.name + "'");
+  }
+  if (plan.num_knots() < 2) throw std::invalid_argument("warm-start plan: fewer than 2 knots");
+  Eigen::VectorXd out = InitialGuess();
+  auto set = [&](BlockId id, const Eigen::VectorXd& value) {
+    out.segment(problem_.block_offset(id), value.size()) = value;
+  };
+  const int n = spec_->num_knots;
+  const int m = plan.num_knots();
+  for (const Knot& knot : blocks_.knots.knots) {
+    // Position of knot k in the plan's knots (same normalised time).
+    const double s = static_cast<double>(knot.index) * (m - 1) / (n - 1);
+    const int a = std::min(static_cast<int>(std::floor(s)), m - 2);
+    const double u = s - a;
+    const PlanKnot& ka = plan.knots[a];
+    const PlanKnot& kb = plan.knots[a + 1];
+    auto lerp = [u](const auto& x, const auto& y) { return ((1.0 - u) * x + u * y).eval(); };
+    Eigen::VectorXd q = lerp(ka.q, kb.q);
+    q.segment<4>(3).normalize();
+    set(knot.q(), q);
+    set(knot.Get(roles::kV), lerp(ka.v, kb.v));
+    if (const auto h = knot.Find(roles::kH)) {
+      set(*h, Eigen::VectorXd::Constant(1, plan.duration() / (n - 1)));
+    }
+    set(knot.Get(roles::kCom), lerp(ka.com, kb.com));
+    set(knot.Get(roles::kComVelocity), lerp(ka.com_velocity, kb.com_velocity));
+    set(knot.Get(roles::kComAcceleration), lerp(ka.com_acceleration, kb.com_acceleration));
+    set(knot.Get(roles::kAngularMomentum), lerp(ka.angular_momentum, kb.angular_momentum));
+    set(knot.Get(roles::kAngularMomentumRate),
+        lerp(ka.angular_momentum_rate, kb.angular_momentum_rate));
+    for (std::size_t j = 0; j < spec_->contacts.size(); ++j) {
+      const ContactModel& c = spec_->contacts[j];
+      int pj = -1;
+      for (std::size_t i = 0; i < plan.contacts.size(); ++i) {
+        if (plan.contacts[i].name == c.name) pj = static_cast<int>(i);
+      }
+      if (pj < 0 || plan.contacts[pj].points_on_frame.size() != c.points_on_frame.size()) continue;
+      Eigen::VectorXd points(3 * c.points_on_frame.size());
+      for (std::size_t i = 0; i < c.points_on_frame.size(); ++i) {
+        points.segment<3>(3 * i) = lerp(ka.contacts[pj].points_W[i], kb.contacts[pj].points_W[i]);
+      }
+      set(knot.Get(roles::ContactPoints(c.name)), points);
+      if (const auto force = knot.Find(roles::ContactForce(c.name))) {
+        set(*force, lerp(ka.contacts[pj].force_W, kb.contacts[pj].force_W));
+      }
+      if (const auto torque = knot.Find(roles::ContactTorque(c.name))) {
+        set(*torque, lerp(ka.contacts[pj].torque_W, kb.contacts[pj].torque_W));
+      }
+    }
+  }
+  return out;
+}
+
+Plan TrajectoryProblem::ToPlan(const Eigen::VectorXd& x) const {
+  const Model& model = *spec_->model;
+  const double weight = Weight(model);
+  Plan plan;
+  plan.model = DescribeModelFiles(spec_->model_path, spec_->frames_path);
+  plan.spec_yaml = spec_->yaml_text;
+  plan.q_names = model.q_names;
+  plan.v_names = model.v_names;
+  plan.time_bounds.h_min = spec_->h_min;
+  plan.time_bounds.h_max = spec_->h_max;
+  plan.time_bounds.duration_min = spec_->duration_min;
+  plan.time_bounds.duration_max = spec_->duration_max;
+  plan.tolerances.feasibility = spec_->solver_options.feasibility_tolerance;
+  plan.contacts = spec_->contacts;
+  auto get = [&](BlockId id) {
+    return x.segment(problem_.block_offset(id), problem_.block(id).size());
+  };
+  double t = 0.0;
+  for (const Knot& knot : blocks_.knots.knots) {
+    PlanKnot pk;
+    if (const auto h = knot.Find(roles::kH)) {
+      pk.h = get(*h)[0];
+      t += pk.h;
+    }
+    pk.t = t;
+    pk.q = get(knot.q());
+    pk.v = get(knot.Get(roles::kV));
+    pk.com = get(knot.Get(roles::kCom));
+    pk.com_velocity = get(knot.Get(roles::kComVelocity));
+    pk.com_acceleration = get(knot.Get(roles::kComAcceleration));
+    pk.angular_momentum = get(knot.Get(roles::kAngularMomentum));
+    pk.angular_momentum_rate = get(knot.Get(roles::kAngularMomentumRate));
+    for (const ContactModel& c : spec_->contacts) {
+      PlanContactState state;
+      const Eigen::VectorXd points = get(knot.Get(roles::ContactPoints(c.name)));
+      for (std::size_t i = 0; i < c.points_on_frame.size(); ++i) {
+        state.points_W.push_back(points.segment<3>(3 * i));
+      }
+      if (const auto force = knot.Find(roles::ContactForce(c.name))) state.force_W = get(*force);
+      if (const auto torque = knot.Find(roles::ContactTorque(c.name)))
+        state.torque_W = get(*torque);
+      // A free schedule is "active" where the solver loaded it (above a millionth of the weight).
+      state.active = c.free_schedule ? state.force_W.dot(c.surface.normal) > 1e-6 * weight
+                                     : static_cast<bool>(c.schedule[knot.index]);
+      pk.contacts.push_back(std::move(state));
+    }
+    plan.knots.push_back(std::move(pk));
+  }
+  return plan;
+}
+
+}  // namespace wbp

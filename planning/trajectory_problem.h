@@ -1,0 +1,72 @@
+#pragma once
+/// @file
+/// The trajectory NLP of a spec (docs/trajectory.md): the per-knot blocks
+/// (constraints/trajectory/trajectory_knots.h), the built-in trajectory constraint types
+/// composed from the spec's sections through the registry (as a user's spec entry would be),
+/// the user's own entries, the running cost, variable bounds, and the initial guess.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "constraints/constraint_registry.h"
+#include "constraints/trajectory/trajectory_knots.h"
+#include "core/nlp/problem.h"
+#include "planning/plan.h"
+#include "planning/trajectory_spec.h"
+
+namespace wbp {
+
+/// Options of one build.
+struct TrajectoryProblemOptions {
+  /// eps (N m) of the complementarity rows of free-schedule contacts (a homotopy stage).
+  double complementarity_eps = 1e-2;
+};
+
+/// The registry entries the planner composes from a spec (one YAML map each, in build order):
+/// centroidal_dynamics, momentum, integration, duration, and per contact: contact,
+/// friction_cone or grasp_limits, complementarity (free schedules); periodic if the spec has
+/// it. `wbp plan --print-entries` prints them: a user can copy them into their own problems.
+std::vector<YAML::Node> PlannerEntries(const TrajectorySpec& spec,
+                                       const TrajectoryProblemOptions& options);
+
+/// One trajectory problem, built and ready for a solver.
+class TrajectoryProblem {
+ public:
+  /// @throws SpecError for a bad user entry (naming file, line, field), std::invalid_argument
+  /// for an inconsistent spec.
+  TrajectoryProblem(const TrajectorySpec& spec, const ConstraintRegistry& registry,
+                    const TrajectoryProblemOptions& options = {});
+
+  Problem& problem() { return problem_; }
+  const Problem& problem() const { return problem_; }
+  const TrajectoryBlocks& blocks() const { return blocks_; }
+  const TrajectorySpec& spec() const { return *spec_; }
+
+  /// The initial guess (docs/plan_spec.md "Initial guess"): the nominal posture moved along
+  /// the commanded path, v from the commanded velocity, h = T / (N - 1), r = com(q),
+  /// r' = velocity, contact points at their frames, each knot's weight split over its active
+  /// contacts along their normals.
+  Eigen::VectorXd InitialGuess() const;
+  /// x from an earlier plan (resampled in time by linear interpolation of every knot quantity,
+  /// the base orientation by normalised interpolation, if its knot count differs).
+  /// @throws std::invalid_argument if its coordinates do not match the model.
+  Eigen::VectorXd GuessFromPlan(const Plan& plan) const;
+
+  /// The plan of point x (knot times from the h blocks, t[0] = 0).
+  Plan ToPlan(const Eigen::VectorXd& x) const;
+
+ private:
+  void AddBounds();
+  void AddCosts();
+
+  std::shared_ptr<const TrajectorySpec> spec_;
+  Problem problem_;
+  TrajectoryBlocks blocks_;
+  std::vector<double> times_;
+};
+
+}  // namespace wbp
