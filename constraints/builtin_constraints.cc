@@ -14,6 +14,10 @@
 #include "constraints/point_distance_constraint.h"
 #include "constraints/position_constraint.h"
 #include "constraints/quasi_static_constraint.h"
+#include "constraints/trajectory/centroidal_dynamics_constraint.h"
+#include "constraints/trajectory/duration_constraint.h"
+#include "constraints/trajectory/integration_type.h"
+#include "constraints/trajectory/momentum_constraint.h"
 
 namespace wbp {
 
@@ -31,6 +35,11 @@ void RegisterBuiltinConstraints(ConstraintRegistry& registry) {
   registry.Register(FixedOrientationConstraintType());
   registry.Register(FramePoseConstraintType());
   registry.Register(CollisionAvoidanceConstraintType());
+  // Trajectory types (need the blocks of constraints/trajectory/trajectory_knots.h).
+  registry.Register(CentroidalDynamicsConstraintType());
+  registry.Register(MomentumConstraintType());
+  registry.Register(IntegrationConstraintType());
+  registry.Register(DurationConstraintType());
 }
 
 }  // namespace wbp
