@@ -60,6 +60,7 @@ parts: [configuration, angular_momentum, com]
     reader.CheckNoUnknownFields();
     namespace roles = trajectory_roles;
     const double weight = TrajectoryWeight(reader.model(), reader.entry_name());
+    for (const Knot& knot : knots.knots) TrajectoryBlock(reader, knot, roles::kV);
     int pairs = 0;
     for (int i = 1; i < knots.size(); ++i) {
       const Knot& a = knots[i - 1];

@@ -1,9 +1,11 @@
 // Derivative check of every registered constraint type: builds each type from its
 // example_yaml on the bundled humanoid, with 1 and with 3 postures (types relating postures
-// across a span need >= 2), and checks every Jacobian entry (and the structure) and, for the
-// types that provide one, the Lagrangian Hessian (raw q, quaternion included) against central
-// finite differences on the configuration manifold at seeded random configurations. The
-// kinematic types listed in kTypesWithHessians must provide one.
+// across a span need >= 2; trajectory types refuse posture-only knots), and on the trajectory
+// test set (AddTrajectoryTestKnots: 3 knots, a 4-point foot with torque, a hand with force at
+// knots 1 and 2 only, random values in every block), and checks every Jacobian entry (and the
+// structure) and, for the types that provide one, the Lagrangian Hessian (raw q, quaternion
+// included) against central finite differences on the configuration manifold at seeded random
+// configurations. The kinematic types listed in kTypesWithHessians must provide one.
 
 #include <gtest/gtest.h>
 
@@ -14,6 +16,7 @@
 #include "constraints/constraint_registry.h"
 #include "constraints/posture_constraint.h"
 #include "constraints/spec_error.h"
+#include "constraints/trajectory/trajectory_knots.h"
 #include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
 #include "core/nlp/derivative_checker.h"
@@ -66,6 +69,11 @@ const std::set<std::string> kTypesWithHessians = {
     "com",          "point_distance", "frame_pose",     "posture",
     "joint_limits", "quasi_static",   "fixed_position", "fixed_orientation"};
 
+// The trajectory types (constraints/trajectory/): they build only on trajectory knots and
+// must provide exact Hessians.
+const std::set<std::string> kTrajectoryTypes = {"centroidal_dynamics", "momentum", "integration",
+                                                "duration"};
+
 // Builds `type` from its example with n postures; returns false (and the message) if the
 // entry rejects that many postures.
 bool BuildExample(const ConstraintRegistry& registry, const std::string& type, int n,
@@ -96,8 +104,11 @@ std::vector<std::string> CheckTypeDerivatives(const ConstraintRegistry& registry
     testing::TestPostures postures;
     std::string message;
     if (!BuildExample(registry, type, n, problem, postures, &message)) {
-      // Only a 1-posture build may be refused (types relating postures across a span).
-      if (n != 1 || message.find("at least 2 postures") == std::string::npos) {
+      // Only a 1-posture build may be refused (types relating postures across a span), and
+      // trajectory types refuse posture-only knots.
+      const bool trajectory_type = message.find("needs the trajectory blocks") != std::string::npos;
+      if (!trajectory_type &&
+          (n != 1 || message.find("at least 2 postures") == std::string::npos)) {
         failures.push_back("example does not build with " + std::to_string(n) +
                            " postures: " + message);
       }
@@ -125,6 +136,43 @@ std::vector<std::string> CheckTypeDerivatives(const ConstraintRegistry& registry
       }
       if (!result.passed || result.num_checked == 0) {
         failures.push_back(std::to_string(n) + " postures, seed " + std::to_string(seed) + ":\n" +
+                           result.Report());
+      }
+    }
+  }
+  // Every type (posture and trajectory types alike) on the trajectory test set.
+  {
+    Problem problem;
+    const TrajectoryBlocks blocks = testing::AddTrajectoryTestKnots(problem, model);
+    try {
+      registry.Build(YAML::Load(registry.Get(type).example_yaml), TestContext(model), blocks.knots,
+                     problem);
+    } catch (const SpecError& e) {
+      failures.push_back(std::string("example does not build on the trajectory knots: ") +
+                         e.what());
+      return failures;
+    }
+    ++built;
+    problem.Finalize();
+    if (problem.num_constraints() == 0) failures.push_back("example adds no trajectory rows");
+    bool any_hessian = false;
+    for (const auto& binding : problem.constraints()) {
+      any_hessian = any_hessian || binding.constraint->has_hessian();
+      if ((kTypesWithHessians.count(type) || kTrajectoryTypes.count(type)) &&
+          !binding.constraint->has_hessian()) {
+        failures.push_back("'" + binding.constraint->name() + "' provides no Hessian");
+      }
+    }
+    for (unsigned seed : {7u, 8u, 9u}) {
+      const Eigen::VectorXd x = testing::RandomTrajectoryPoint(problem, *model, blocks, seed);
+      DerivativeCheckOptions options;
+      options.check_hessian = true;
+      const DerivativeCheckResult result = CheckProblemDerivatives(problem, x, options);
+      if (any_hessian && !result.hessian_checked) {
+        failures.push_back("Hessian not checked on the trajectory knots");
+      }
+      if (!result.passed || result.num_checked == 0) {
+        failures.push_back("trajectory knots, seed " + std::to_string(seed) + ":\n" +
                            result.Report());
       }
     }

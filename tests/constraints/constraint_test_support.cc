@@ -1,9 +1,12 @@
 #include "tests/constraints/constraint_test_support.h"
 
+#include <Eigen/Geometry>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "constraints/posture_kinematics.h"
+#include "core/kinematics/configuration.h"
 #include "core/model/robot_state.h"
 #include "core/model/urdf_loader.h"
 
@@ -90,6 +93,80 @@ Eigen::VectorXd PostureConfiguration(const Problem& problem, const Model& model,
   Eigen::VectorXd q = x.segment(problem.block_offset(postures.q_blocks[i]), model.nq);
   if (model.floating_base) q.segment<4>(3).normalize();
   return q;
+}
+
+std::vector<Eigen::Vector3d> LeftFootSoleCorners(const Model& model) {
+  const Eigen::Isometry3d X_BS = model.frames.at(model.GetFrame("l_foot_sole")).X_BF;
+  std::vector<Eigen::Vector3d> corners;
+  for (const char* name :
+       {"l_foot_toe_left", "l_foot_toe_right", "l_foot_heel_left", "l_foot_heel_right"}) {
+    const Frame& frame = model.frames.at(model.GetFrame(name));
+    corners.push_back(X_BS.inverse() * frame.X_BF.translation());
+  }
+  return corners;
+}
+
+TrajectoryBlocks AddTrajectoryTestKnots(Problem& problem, std::shared_ptr<const Model> model) {
+  TrajectoryLayout layout;
+  layout.times = {0.0, 0.1, 0.2};
+  TrajectoryContactLayout left_foot;
+  left_foot.name = "left_foot";
+  left_foot.num_points = static_cast<int>(LeftFootSoleCorners(*model).size());
+  left_foot.has_torque = true;
+  left_foot.has_force = {true, true, true};
+  TrajectoryContactLayout right_hand;
+  right_hand.name = "right_hand";
+  right_hand.num_points = 1;
+  right_hand.has_torque = false;
+  right_hand.has_force = {false, true, true};
+  layout.contacts = {left_foot, right_hand};
+  return AddTrajectoryBlocks(problem, std::move(model), layout);
+}
+
+Eigen::VectorXd RandomTrajectoryPoint(const Problem& problem, const Model& model,
+                                      const TrajectoryBlocks& blocks, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double weight = model.total_mass * model.gravity_W.norm();
+  Eigen::VectorXd x = problem.x_initial();
+  auto fill = [&](BlockId id, auto draw) {
+    const int offset = problem.block_offset(id);
+    for (int i = 0; i < problem.block(id).size(); ++i) x[offset + i] = draw(i);
+  };
+  Eigen::VectorXd q0 = RandomConfiguration(model, seed * 101);
+  const Eigen::Vector3d w(0.5 * unit(rng), 0.5 * unit(rng), 0.5 * unit(rng));
+  const Eigen::Quaterniond r(
+      Eigen::AngleAxisd(0.8 * 2.0 * w.norm() / std::sqrt(3.0), w.normalized()));
+  q0.segment<4>(3) << r.w(), r.x(), r.y(), r.z();
+  for (const Knot& knot : blocks.knots.knots) {
+    Eigen::VectorXd dv(model.nv);
+    for (int i = 0; i < model.nv; ++i) dv[i] = knot.index == 0 ? 0.0 : 0.5 * unit(rng);
+    Eigen::VectorXd q(model.nq);
+    Integrate(model, q0, dv, 1.0, q);
+    x.segment(problem.block_offset(knot.q()), model.nq) = q;
+    for (const auto& [role, id] : knot.blocks) {
+      const auto ends_with = [&role](const std::string& suffix) {
+        return role.size() >= suffix.size() &&
+               role.compare(role.size() - suffix.size(), suffix.size(), suffix) == 0;
+      };
+      if (role == trajectory_roles::kQ) continue;
+      if (role == trajectory_roles::kH) {
+        fill(id, [&](int) { return 0.1 + 0.05 * unit(rng); });
+      } else if (role == trajectory_roles::kAngularMomentum ||
+                 role == trajectory_roles::kAngularMomentumRate) {
+        fill(id, [&](int) { return 5.0 * unit(rng); });
+      } else if (ends_with("/force")) {
+        fill(id, [&](int i) {
+          return i == 2 ? weight * (0.3 + 0.2 * unit(rng)) : 0.3 * weight * unit(rng);
+        });
+      } else if (ends_with("/torque")) {
+        fill(id, [&](int) { return 20.0 * unit(rng); });
+      } else {
+        fill(id, [&](int) { return unit(rng); });
+      }
+    }
+  }
+  return x;
 }
 
 }  // namespace wbp::testing
