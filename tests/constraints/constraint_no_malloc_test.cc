@@ -9,6 +9,7 @@
 
 #include "constraints/constraint_registry.h"
 #include "constraints/spec_error.h"
+#include "constraints/trajectory/trajectory_knots.h"
 #include "core/kinematics/configuration.h"
 #include "tests/constraints/constraint_test_support.h"
 #include "tests/nlp/allocation_counter.h"
@@ -45,7 +46,7 @@ TEST(ConstraintNoMalloc, EvaluationOfEveryTypeDoesNotAllocate) {
         registry.Build(YAML::Load(registry.Get(type).example_yaml), TestContext(model), postures,
                        problem);
       } catch (const SpecError&) {
-        continue;  // needs more postures; the 3-posture build covers it
+        continue;  // needs more postures (the 3-posture build covers it) or trajectory blocks
       }
       problem.Finalize();
       Eigen::VectorXd x = problem.x_initial();
@@ -92,6 +93,53 @@ TEST(ConstraintNoMalloc, EvaluationOfEveryTypeDoesNotAllocate) {
       }
       EXPECT_TRUE(g.allFinite());
       EXPECT_TRUE(values.allFinite());
+    }
+  }
+#endif
+}
+
+// The same on the trajectory test set (AddTrajectoryTestKnots), for every type: trajectory
+// types read the knots' dynamic blocks, posture types their q blocks.
+TEST(ConstraintNoMalloc, EvaluationOnTrajectoryKnotsDoesNotAllocate) {
+#if !defined(WBP_HAVE_ALLOCATION_COUNTER)
+  GTEST_SKIP() << "allocation counter needs glibc";
+#else
+  auto model = Humanoid();
+  if (!model) GTEST_SKIP() << "models/humanoid/humanoid.urdf is missing";
+  ConstraintRegistry registry;
+  RegisterBuiltinConstraints(registry);
+  for (const std::string& type : registry.type_names()) {
+    SCOPED_TRACE("constraint type '" + type + "'");
+    Problem problem;
+    const TrajectoryBlocks blocks = testing::AddTrajectoryTestKnots(problem, model);
+    registry.Build(YAML::Load(registry.Get(type).example_yaml), TestContext(model), blocks.knots,
+                   problem);
+    problem.Finalize();
+    const Eigen::VectorXd x = testing::RandomTrajectoryPoint(problem, *model, blocks, 31);
+    const Eigen::VectorXd x_warm = testing::RandomTrajectoryPoint(problem, *model, blocks, 32);
+    Eigen::VectorXd g(problem.num_constraints());
+    Eigen::VectorXd values(problem.jacobian_rows().size());
+    const bool hessians = problem.has_exact_hessian();
+    const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(problem.num_constraints());
+    Eigen::VectorXd hessian(problem.hessian_rows().size());
+    problem.EvaluateConstraints(x_warm, g);  // warm up at another point
+    problem.EvaluateJacobian(x_warm, values);
+    if (hessians) problem.EvaluateHessian(x_warm, 0.0, lambda, hessian);
+    int allocations = 0;
+    {
+      wbp::testing::AllocationFence fence;
+      problem.EvaluateConstraints(x, g);
+      problem.EvaluateJacobian(x, values);
+      if (hessians) problem.EvaluateHessian(x, 0.0, lambda, hessian);
+      allocations = fence.Stop();
+    }
+    if (kTypesCallingFcl.count(type) == 0) {
+      EXPECT_EQ(allocations, 0);
+    }
+    EXPECT_TRUE(g.allFinite());
+    EXPECT_TRUE(values.allFinite());
+    if (hessians) {
+      EXPECT_TRUE(hessian.allFinite());
     }
   }
 #endif
