@@ -14,6 +14,7 @@
 
 #include "constraints/constraint_registry.h"
 #include "constraints/posture_constraint.h"
+#include "constraints/trajectory/trajectory_knots.h"
 #include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
 #include "tests/constraints/constraint_test_support.h"
@@ -281,6 +282,79 @@ TEST(ConstraintHessian, ConeRowsOnTheAxis) {
       EXPECT_LE(WorstHessianError(evaluator, q, lambda, &where), 1.0) << where;
     }
   }
+}
+
+// Every registered type with an exact Hessian, built from its example on the trajectory test
+// set (AddTrajectoryTestKnots): the problem's Lagrangian Hessian (raw coordinates of every
+// block, quaternions included) against central differences of J(x)' lambda along every
+// variable, at random points whose raw quaternions have norm 1.3 (the normalisation inside the
+// trajectory rows and the quaternion chart curvature are exercised).
+TEST(ConstraintHessian, TrajectoryKnotsRawHessiansMatchDifferencesOfTheJacobian) {
+  auto model = Humanoid();
+  if (!model) GTEST_SKIP() << "models/humanoid/humanoid.urdf is missing";
+  ConstraintRegistry registry;
+  RegisterBuiltinConstraints(registry);
+  int checked = 0;
+  for (const std::string& type : registry.type_names()) {
+    SCOPED_TRACE("constraint type '" + type + "'");
+    Problem problem;
+    const TrajectoryBlocks blocks = testing::AddTrajectoryTestKnots(problem, model);
+    registry.Build(YAML::Load(registry.Get(type).example_yaml), TestContext(model), blocks.knots,
+                   problem);
+    problem.Finalize();
+    if (!problem.has_exact_hessian()) continue;
+    ++checked;
+    const int n = problem.num_variables();
+    const int rows = problem.num_constraints();
+    for (unsigned seed : {41u, 42u}) {
+      Eigen::VectorXd x = testing::RandomTrajectoryPoint(problem, *model, blocks, seed);
+      for (const Knot& knot : blocks.knots.knots) {
+        x.segment<4>(problem.block_offset(knot.q()) + 3) *= 1.3;
+      }
+      const Eigen::VectorXd lambda = RandomMultipliers(rows, seed);
+      Eigen::VectorXd values(problem.hessian_rows().size());
+      problem.EvaluateHessian(x, 0.0, lambda, values);
+      Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+      for (Eigen::Index k = 0; k < values.size(); ++k) {
+        H(problem.hessian_rows()[k], problem.hessian_cols()[k]) += values[k];
+        if (problem.hessian_rows()[k] != problem.hessian_cols()[k]) {
+          H(problem.hessian_cols()[k], problem.hessian_rows()[k]) += values[k];
+        }
+      }
+      ASSERT_TRUE(H.allFinite());
+      Eigen::VectorXd jacobian(problem.jacobian_rows().size());
+      const auto gradient = [&](const Eigen::VectorXd& at) {
+        problem.EvaluateJacobian(at, jacobian);
+        Eigen::VectorXd out = Eigen::VectorXd::Zero(n);
+        for (Eigen::Index k = 0; k < jacobian.size(); ++k) {
+          out[problem.jacobian_cols()[k]] += lambda[problem.jacobian_rows()[k]] * jacobian[k];
+        }
+        return out;
+      };
+      const double h = 1e-6;
+      double worst = 0.0;
+      std::string where;
+      for (int j = 0; j < n; ++j) {
+        Eigen::VectorXd plus = x, minus = x;
+        plus[j] += h;
+        minus[j] -= h;
+        const Eigen::VectorXd numeric = (gradient(plus) - gradient(minus)) / (2 * h);
+        for (int i = 0; i < n; ++i) {
+          const double error = std::abs(H(i, j) - numeric[i]) /
+                               (1e-6 * (1.0 + std::abs(H(i, j)) + std::abs(numeric[i])));
+          if (error > worst) {
+            worst = error;
+            std::ostringstream out;
+            out << "H(" << problem.variable_name(i) << ", " << problem.variable_name(j)
+                << ") = " << H(i, j) << ", numeric " << numeric[i];
+            where = out.str();
+          }
+        }
+      }
+      EXPECT_LE(worst, 1.0) << "seed " << seed << ": " << where;
+    }
+  }
+  EXPECT_GE(checked, 4);
 }
 
 }  // namespace
