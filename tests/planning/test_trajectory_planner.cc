@@ -1,0 +1,79 @@
+// The trajectory planner end to end on the bundled quadruped (planning/trajectory_planner.h):
+// a ballistic flight is planned and passes the independent check; an infeasible request is
+// reported unsolved with the violated rows named; a warm start from the solved plan re-solves.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "constraints/constraint_registry.h"
+#include "planning/trajectory_planner.h"
+#include "planning/trajectory_spec.h"
+
+namespace wbp {
+namespace {
+
+const std::string kModels = WBP_SOURCE_DIR "/models/quadruped";
+
+std::string FlightSpec(const std::string& extra = "") {
+  return "model: " + kModels + "/quadruped.urdf\nnominal: " + kModels +
+         "/nominal_state.json\nknots: 6\nduration: 0.2\nvelocity: [0.4, 0, 0]\n" +
+         "solver: {name: ceres+ipopt, max_seconds: 30}\n" + extra;
+}
+
+ConstraintRegistry Registry() {
+  ConstraintRegistry registry;
+  RegisterBuiltinConstraints(registry);
+  return registry;
+}
+
+TEST(TrajectoryPlanner, PlansABallisticFlight) {
+  const TrajectorySpec spec = ParseTrajectorySpec(FlightSpec(), "flight.yaml", ".");
+  const PlanResult result = PlanTrajectory(spec, Registry());
+  ASSERT_TRUE(result.solved) << result.failure;
+  EXPECT_TRUE(result.check.ok());
+  ASSERT_EQ(result.plan.num_knots(), 6);
+  EXPECT_NEAR(result.plan.duration(), 0.2, 1e-9);
+  // No contact: the CoM falls freely (r'' = g) and the angular momentum is conserved.
+  const Eigen::Vector3d g = spec.model->gravity_W;
+  for (const PlanKnot& knot : result.plan.knots) {
+    EXPECT_LT((knot.com_acceleration - g).norm(), 1e-5) << "knot at t = " << knot.t;
+    EXPECT_LT((knot.angular_momentum - result.plan.knots[0].angular_momentum).norm(), 1e-5);
+  }
+  EXPECT_TRUE(result.plan.solver.solved);
+  EXPECT_GT(result.total_iterations, 0);
+
+  // Re-planning from the solved plan (same and different knot counts) converges again.
+  PlannerOptions warm;
+  warm.warm_start = &result.plan;
+  const PlanResult again = PlanTrajectory(spec, Registry(), warm);
+  EXPECT_TRUE(again.solved) << again.failure;
+  const TrajectorySpec finer = ParseTrajectorySpec(
+      FlightSpec().replace(FlightSpec().find("knots: 6"), 8, "knots: 9"), "flight9.yaml", ".");
+  const PlanResult resampled = PlanTrajectory(finer, Registry(), warm);
+  EXPECT_TRUE(resampled.solved) << resampled.failure;
+  EXPECT_EQ(resampled.plan.num_knots(), 9);
+}
+
+TEST(TrajectoryPlanner, AnInfeasibleRequestIsReportedWithItsRows) {
+  // A flight of 0.2 s that starts and ends at the same height cannot rise 10 m.
+  const TrajectorySpec spec = ParseTrajectorySpec(
+      FlightSpec("constraints:\n"
+                 "  - {type: com, name: start, knots: [0, 0], lower: [null, null, 0.1], "
+                 "upper: [null, null, 0.2]}\n"
+                 "  - {type: com, name: end, knots: [5, 5], lower: [null, null, 0.1], "
+                 "upper: [null, null, 0.2]}\n"
+                 "  - {type: com, name: high, knots: [2, 2], lower: [null, null, 10]}\n"),
+      "high.yaml", ".");
+  PlannerOptions options;
+  options.max_seconds = 10;
+  const PlanResult result = PlanTrajectory(spec, Registry(), options);
+  EXPECT_FALSE(result.solved);
+  EXPECT_FALSE(result.plan.solver.solved);
+  EXPECT_FALSE(result.failure.empty());
+  EXPECT_FALSE(result.violations.feasible());
+  EXPECT_NE(result.failure.find("worst rows"), std::string::npos) << result.failure;
+}
+
+}  // namespace
+}  // namespace wbp
