@@ -28,7 +28,8 @@ target_sources(wbp_planning PRIVATE
   trajectory_spec.cc
   trajectory_cost.cc
   trajectory_problem.cc
-  trajectory_planner.cc)
+  trajectory_planner.cc
+  trajectory_guess.cc)
 
 install(TARGETS wbp_planning EXPORT wbpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
 #include "planning/ik_problem.h"
 #include "planning/plan_model.h"
 #include "planning/trajectory_cost.h"
+#include "planning/trajectory_guess.h"
 
 namespace wbp {
 namespace {
@@ -124,6 +126,11 @@ TrajectoryProblem::TrajectoryProblem(const TrajectorySpec& spec, const Constrain
     layout.contacts.push_back(std::move(contact));
   }
   blocks_ = AddTrajectoryBlocks(problem_, spec_->model, layout);
+  if (options.ik_guess) {
+    guess_postures_ = GuessPostures(*spec_, registry, times_);
+  } else {
+    for (double t : times_) guess_postures_.push_back(spec_->NominalAt(t));
+  }
   AddBounds();
   const SpecContext context = spec_->context();
   for (const YAML::Node& entry : PlannerEntries(*spec_, options)) {
@@ -202,20 +209,25 @@ Eigen::VectorXd TrajectoryProblem::InitialGuess() const {
   KinematicsData data(model);
   const int n = spec_->num_knots;
   const double h0 = spec_->duration / (n - 1);
+  std::vector<Eigen::VectorXd> v(n, Eigen::VectorXd::Zero(model.nv));
+  for (int k = 1; k < n; ++k) {
+    Difference(model, guess_postures_[k - 1], guess_postures_[k], v[k]);
+    v[k] /= h0;
+  }
+  v[0] = v[1];
+  Eigen::Vector3d r_previous = Eigen::Vector3d::Zero();
   for (const Knot& knot : blocks_.knots.knots) {
-    const double t = knot.index * h0;
-    const Eigen::VectorXd q = spec_->NominalAt(t);
+    const Eigen::VectorXd& q = guess_postures_[knot.index];
     set(knot.q(), q);
-    Eigen::VectorXd v = Eigen::VectorXd::Zero(model.nv);
-    const Eigen::Quaterniond quat(q[3], q[4], q[5], q[6]);
-    // v layout: [w_B; v_B] in base axes (docs/model.md).
-    v.segment<3>(3) = quat.toRotationMatrix().transpose() * spec_->velocity;
-    set(knot.Get(roles::kV), v);
+    set(knot.Get(roles::kV), v[knot.index]);
     if (const auto h = knot.Find(roles::kH)) set(*h, Eigen::VectorXd::Constant(1, h0));
     ForwardKinematics(model, data, q);
-    CenterOfMass(model, data);
+    CentroidalMomentumDerivatives(model, data, v[knot.index]);
     set(knot.Get(roles::kCom), data.p_WCm);
-    set(knot.Get(roles::kComVelocity), spec_->velocity);
+    set(knot.Get(roles::kComVelocity),
+        knot.index == 0 ? spec_->velocity : ((data.p_WCm - r_previous) / h0).eval());
+    set(knot.Get(roles::kAngularMomentum), data.h.tail<3>());
+    r_previous = data.p_WCm;
     int active = 0;
     for (const ContactModel& c : spec_->contacts) {
       if (!c.free_schedule && c.schedule[knot.index]) ++active;

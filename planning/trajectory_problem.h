@@ -24,6 +24,9 @@ namespace wbp {
 struct TrajectoryProblemOptions {
   /// eps (N m) of the complementarity rows of free-schedule contacts (a homotopy stage).
   double complementarity_eps = 1e-2;
+  /// Compute the IK postures of the initial guess (planning/trajectory_guess.h); false: the
+  /// nominal posture moved along the path (a later homotopy stage, or a warm start).
+  bool ik_guess = true;
 };
 
 /// The registry entries the planner composes from a spec (one YAML map each, in build order):
@@ -46,10 +49,11 @@ class TrajectoryProblem {
   const TrajectoryBlocks& blocks() const { return blocks_; }
   const TrajectorySpec& spec() const { return *spec_; }
 
-  /// The initial guess (docs/plan_spec.md "Initial guess"): the nominal posture moved along
-  /// the commanded path, v from the commanded velocity, h = T / (N - 1), r = com(q),
-  /// r' = velocity, contact points at their frames, each knot's weight split over its active
-  /// contacts along their normals.
+  /// The initial guess (docs/plan_spec.md "Initial guess"): per knot the IK posture with the
+  /// contacts on their footholds (or the nominal posture moved along the commanded path),
+  /// h = T / (N - 1), v the backward difference of the postures, r = com(q), r' its
+  /// backward difference, L = A_ang(q) v, contact points at their frames, each knot's weight
+  /// split over its active contacts along their normals.
   Eigen::VectorXd InitialGuess() const;
   /// x from an earlier plan (resampled in time by linear interpolation of every knot quantity,
   /// the base orientation by normalised interpolation, if its knot count differs).
@@ -67,6 +71,7 @@ class TrajectoryProblem {
   Problem problem_;
   TrajectoryBlocks blocks_;
   std::vector<double> times_;
+  std::vector<Eigen::VectorXd> guess_postures_;
 };
 
 }  // namespace wbp
