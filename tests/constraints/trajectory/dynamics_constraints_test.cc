@@ -7,12 +7,15 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <string>
 
 #include "constraints/constraint_registry.h"
 #include "constraints/spec_error.h"
+#include "constraints/trajectory/base_integration_rows.h"
 #include "constraints/trajectory/trajectory_knots.h"
 #include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
@@ -351,6 +354,53 @@ TEST(TrajectoryDynamics, StandingOnFourFeetBalances) {
   EXPECT_NEAR(changed.at("centroidal_dynamics@1[euler_z]"), 0.0, 1e-14);
   EXPECT_GT(std::abs(euler.x()) + std::abs(euler.y()), 1e-4);  // the moment arm is not zero
   EXPECT_NEAR(changed.at("centroidal_dynamics@0[newton_z]"), 0.0, 1e-12);
+}
+
+// c(s) = cos(sqrt(s) / 2), k(s) = sin(sqrt(s) / 2) / sqrt(s) and their first and second
+// derivatives (series below s = 1, closed forms above) against the closed forms and central
+// differences, on both sides of the switch.
+TEST(TrajectoryDynamics, HalfAngleFunctionsAndDerivatives) {
+  using base_integration::HalfAngle;
+  for (double s : {0.0, 1e-10, 1e-4, 0.3, 0.999, 1.0, 1.001, 2.5, 9.0, 30.0}) {
+    SCOPED_TRACE("s = " + std::to_string(s));
+    const auto f = HalfAngle(s);
+    const double u = std::sqrt(s);
+    EXPECT_NEAR(f.c, std::cos(0.5 * u), 1e-15);
+    EXPECT_NEAR(f.k, s == 0.0 ? 0.5 : std::sin(0.5 * u) / u, 1e-15);
+    const double h = 1e-5;
+    const double s0 = std::max(s, h);  // one-sided range stays in s >= 0
+    const auto plus = HalfAngle(s0 + h), minus = HalfAngle(s0 - h), at = HalfAngle(s0);
+    EXPECT_NEAR(at.dc, (plus.c - minus.c) / (2 * h), 1e-9);
+    EXPECT_NEAR(at.dk, (plus.k - minus.k) / (2 * h), 1e-9);
+    EXPECT_NEAR(at.ddc, (plus.dc - minus.dc) / (2 * h), 1e-9);
+    EXPECT_NEAR(at.ddk, (plus.dk - minus.dk) / (2 * h), 1e-9);
+  }
+  EXPECT_NEAR(HalfAngle(0.0).dk, -1.0 / 48.0, 1e-15);
+  EXPECT_NEAR(HalfAngle(0.0).ddk, 2.0 / 3840.0, 1e-15);
+}
+
+// The configuration rows with base rotations |w h| of up to a few rad per step (the closed
+// forms of exp(w h / 2)) and at w = 0 exactly (the series at s = 0).
+TEST(TrajectoryDynamics, ConfigurationIntegrationLargeAndZeroRotations) {
+  auto model = Quadruped();
+  if (!model) GTEST_SKIP() << "models/quadruped/quadruped.urdf is missing";
+  TrajectoryLayout layout;
+  layout.times = {0.0, 0.1, 0.25};
+  Problem problem;
+  const TrajectoryBlocks blocks = AddTrajectoryBlocks(problem, model, layout);
+  Build("{type: integration, parts: [configuration]}", model, blocks, problem);
+  problem.Finalize();
+  for (double scale : {0.0, 15.0}) {
+    SCOPED_TRACE("angular velocity scale " + std::to_string(scale));
+    Eigen::VectorXd x = testing::RandomTrajectoryPoint(problem, *model, blocks, 17);
+    for (const Knot& knot : blocks.knots.knots) {
+      x.segment<3>(problem.block_offset(knot.Get(roles::kV))) *= scale;
+    }
+    DerivativeCheckOptions options;
+    options.check_hessian = true;
+    const DerivativeCheckResult result = CheckProblemDerivatives(problem, x, options);
+    EXPECT_TRUE(result.passed) << result.Report();
+  }
 }
 
 // Entries that are wrong, or trajectory types on posture-only knots, are SpecErrors naming the
