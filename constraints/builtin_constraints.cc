@@ -14,6 +14,11 @@
 #include "constraints/point_distance_constraint.h"
 #include "constraints/position_constraint.h"
 #include "constraints/quasi_static_constraint.h"
+#include "constraints/trajectory/complementarity_constraint.h"
+#include "constraints/trajectory/contact_constraint.h"
+#include "constraints/trajectory/friction_cone_constraint.h"
+#include "constraints/trajectory/grasp_limits_constraint.h"
+#include "constraints/trajectory/periodic_constraint.h"
 
 namespace wbp {
 
@@ -31,6 +36,12 @@ void RegisterBuiltinConstraints(ConstraintRegistry& registry) {
   registry.Register(FixedOrientationConstraintType());
   registry.Register(FramePoseConstraintType());
   registry.Register(CollisionAvoidanceConstraintType());
+  // Trajectory types (constraints/trajectory/): need the knots of a trajectory problem.
+  registry.Register(ContactConstraintType());
+  registry.Register(FrictionConeConstraintType());
+  registry.Register(GraspLimitsConstraintType());
+  registry.Register(ComplementarityConstraintType());
+  registry.Register(PeriodicConstraintType());
 }
 
 }  // namespace wbp

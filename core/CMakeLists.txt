@@ -19,6 +19,7 @@ add_subdirectory(model)
 add_subdirectory(kinematics)
 add_subdirectory(nlp)
 add_subdirectory(util)
+add_subdirectory(geometry)
 
 install(TARGETS wbp_core EXPORT wbpTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

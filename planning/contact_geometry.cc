@@ -31,14 +31,6 @@ double Cross2d(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 
 }  // namespace
 
-void PlaneTangentBasis(const Eigen::Vector3d& n, Eigen::Vector3d& t1, Eigen::Vector3d& t2) {
-  const Eigen::Vector3d axis = std::abs(n.x()) > std::cos(25.0 * M_PI / 180.0)
-                                   ? Eigen::Vector3d::UnitY()
-                                   : Eigen::Vector3d::UnitX();
-  t1 = (axis - axis.dot(n) * n).normalized();
-  t2 = n.cross(t1);
-}
-
 double SurfaceGap(const ContactSurface& surface, const Eigen::Vector3d& p) {
   if (surface.type == ContactSurface::Type::kPlane) return surface.normal.dot(p - surface.point);
   const double s = SegmentParameter(surface.end_a, surface.end_b, p);

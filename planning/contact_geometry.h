@@ -7,14 +7,10 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/geometry/plane_tangent_basis.h"  // PlaneTangentBasis
 #include "planning/contact_model.h"
 
 namespace wbp {
-
-/// A tangent basis [t1, t2] of the unit normal n: t1 is the world x axis projected on the plane
-/// (world y if n is within 25 degrees of x), normalised; t2 = n x t1. The first facet of a
-/// linearised cone is measured from t1.
-void PlaneTangentBasis(const Eigen::Vector3d& n, Eigen::Vector3d& t1, Eigen::Vector3d& t2);
 
 /// Signed gap phi (m) of world point p to the surface: plane n . (p - point); bar
 /// |p - closest point of the segment| - radius. Positive outside, 0 on the surface.

@@ -57,3 +57,6 @@ wbp_add_test(constraint_conditioning_test SOURCES constraint_conditioning_test.c
   LIBS wbp_constraints_test_support wbp_planning)
 wbp_add_test(constraint_hessian_test SOURCES constraint_hessian_test.cc
   LIBS wbp_constraints_test_support)
+
+# Trajectory constraint types.
+add_subdirectory(trajectory)

@@ -96,6 +96,9 @@ std::vector<std::string> CheckTypeDerivatives(const ConstraintRegistry& registry
     testing::TestPostures postures;
     std::string message;
     if (!BuildExample(registry, type, n, problem, postures, &message)) {
+      // Trajectory types need trajectory knots, not postures: their own tests check them on
+      // such sets (tests/constraints/trajectory/).
+      if (message.find("needs a trajectory problem") != std::string::npos) return {};
       // Only a 1-posture build may be refused (types relating postures across a span).
       if (n != 1 || message.find("at least 2 postures") == std::string::npos) {
         failures.push_back("example does not build with " + std::to_string(n) +
