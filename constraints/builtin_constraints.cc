@@ -15,9 +15,14 @@
 #include "constraints/position_constraint.h"
 #include "constraints/quasi_static_constraint.h"
 #include "constraints/trajectory/centroidal_dynamics_constraint.h"
+#include "constraints/trajectory/complementarity_constraint.h"
+#include "constraints/trajectory/contact_constraint.h"
 #include "constraints/trajectory/duration_constraint.h"
+#include "constraints/trajectory/friction_cone_constraint.h"
+#include "constraints/trajectory/grasp_limits_constraint.h"
 #include "constraints/trajectory/integration_type.h"
 #include "constraints/trajectory/momentum_constraint.h"
+#include "constraints/trajectory/periodic_constraint.h"
 
 namespace wbp {
 
@@ -40,6 +45,11 @@ void RegisterBuiltinConstraints(ConstraintRegistry& registry) {
   registry.Register(MomentumConstraintType());
   registry.Register(IntegrationConstraintType());
   registry.Register(DurationConstraintType());
+  registry.Register(ContactConstraintType());
+  registry.Register(FrictionConeConstraintType());
+  registry.Register(GraspLimitsConstraintType());
+  registry.Register(ComplementarityConstraintType());
+  registry.Register(PeriodicConstraintType());
 }
 
 }  // namespace wbp

@@ -8,4 +8,12 @@ target_sources(wbp_constraints PRIVATE
   angular_momentum_integration_constraint.cc
   com_integration_constraint.cc
   integration_type.cc
-  duration_constraint.cc)
+  duration_constraint.cc
+  trajectory_entry.cc
+  knot_rows.cc
+  surface_geometry.cc
+  contact_constraint.cc
+  friction_cone_constraint.cc
+  grasp_limits_constraint.cc
+  complementarity_constraint.cc
+  periodic_constraint.cc)

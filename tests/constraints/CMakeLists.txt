@@ -60,3 +60,6 @@ wbp_add_test(constraint_hessian_test SOURCES constraint_hessian_test.cc
 # The trajectory dynamics types (constraints/trajectory/).
 wbp_add_test(trajectory_dynamics_constraints_test
   SOURCES trajectory/dynamics_constraints_test.cc LIBS wbp_constraints_test_support)
+
+# Trajectory constraint types.
+add_subdirectory(trajectory)

@@ -71,8 +71,9 @@ const std::set<std::string> kTypesWithHessians = {
 
 // The trajectory types (constraints/trajectory/): they build only on trajectory knots and
 // must provide exact Hessians.
-const std::set<std::string> kTrajectoryTypes = {"centroidal_dynamics", "momentum", "integration",
-                                                "duration"};
+const std::set<std::string> kTrajectoryTypes = {
+    "centroidal_dynamics", "momentum",     "integration",     "duration", "contact",
+    "friction_cone",       "grasp_limits", "complementarity", "periodic"};
 
 // Builds `type` from its example with n postures; returns false (and the message) if the
 // entry rejects that many postures.
@@ -99,16 +100,14 @@ std::vector<std::string> CheckTypeDerivatives(const ConstraintRegistry& registry
   std::vector<std::string> failures;
   if (registry.Get(type).example_yaml.empty()) return {type + " has no example_yaml"};
   int built = 0;
-  for (int n : {1, 3}) {
+  // Trajectory types need the blocks of a trajectory knot (checked below), not postures.
+  for (int n : kTrajectoryTypes.count(type) ? std::vector<int>{} : std::vector<int>{1, 3}) {
     Problem problem;
     testing::TestPostures postures;
     std::string message;
     if (!BuildExample(registry, type, n, problem, postures, &message)) {
-      // Only a 1-posture build may be refused (types relating postures across a span), and
-      // trajectory types refuse posture-only knots.
-      const bool trajectory_type = message.find("needs the trajectory blocks") != std::string::npos;
-      if (!trajectory_type &&
-          (n != 1 || message.find("at least 2 postures") == std::string::npos)) {
+      // Only a 1-posture build may be refused (types relating postures across a span).
+      if (n != 1 || message.find("at least 2 postures") == std::string::npos) {
         failures.push_back("example does not build with " + std::to_string(n) +
                            " postures: " + message);
       }
