@@ -89,7 +89,7 @@ std::vector<YAML::Node> PlannerEntries(const TrajectorySpec& spec,
       cone["normal"] = Vec(c.surface.normal);
       cone["mu"] = c.cone.mu;
       cone["cone"] = c.cone.type == FrictionCone::Type::kExact ? "exact" : "linear";
-      cone["edges"] = c.cone.edges;
+      if (c.cone.type == FrictionCone::Type::kLinear) cone["edges"] = c.cone.edges;
       entries.push_back(cone);
     }
     if (c.free_schedule) {
@@ -103,7 +103,9 @@ std::vector<YAML::Node> PlannerEntries(const TrajectorySpec& spec,
   if (spec.periodicity.enabled) {
     YAML::Node periodic = Entry("periodic", "periodic");
     periodic["stride"] = Vec(spec.periodicity.stride);
-    if (spec.periodicity.mirror) periodic["mirror"] = spec.periodicity.mirror;
+    if (spec.periodicity.mirror.IsDefined() && !spec.periodicity.mirror.IsNull()) {
+      periodic["mirror"] = spec.periodicity.mirror;
+    }
     entries.push_back(periodic);
   }
   return entries;
@@ -334,6 +336,8 @@ Plan TrajectoryProblem::ToPlan(const Eigen::VectorXd& x) const {
     }
     pk.t = t;
     pk.q = get(knot.q());
+    // The plan stores a unit quaternion (the solver's |q| = 1 row holds to its tolerance).
+    if (pk.q.segment<4>(3).norm() > 0) pk.q.segment<4>(3).normalize();
     pk.v = get(knot.Get(roles::kV));
     pk.com = get(knot.Get(roles::kCom));
     pk.com_velocity = get(knot.Get(roles::kComVelocity));

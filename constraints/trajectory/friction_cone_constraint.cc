@@ -62,7 +62,7 @@ center_of_pressure: true
       }
       edges = static_cast<int>(value);
     }
-    double smoothing = 1e-5;
+    double smoothing = 1e-2;
     if (reader.Has("smoothing")) {
       if (linear) throw reader.Error("smoothing", "only the exact cone is smoothed");
       smoothing = reader.RequiredDouble("smoothing");

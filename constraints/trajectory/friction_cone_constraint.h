@@ -42,7 +42,7 @@ struct ExactFrictionConeRows {
   static constexpr int kMaxLocals = 3;
   Eigen::Vector3d normal;
   double mu = 1.0;
-  double smoothing = 1e-5;
+  double smoothing = 1e-2;
   double inv_weight = 1.0;
   template <typename T>
   void operator()(const T* y, T* out) const {
@@ -91,7 +91,7 @@ struct CenterOfPressureRows {
 
 /// The registry entry of `friction_cone`. Fields: contact, normal ([x, y, z], default
 /// [0, 0, 1]) or surface (plane only), mu (> 0), cone (exact | linear), edges (linear, 3..15),
-/// smoothing (exact, fraction of W_g, default 1e-5), center_of_pressure (default true).
+/// smoothing (exact, fraction of W_g, default 1e-2), center_of_pressure (default true).
 ConstraintType FrictionConeConstraintType();
 
 }  // namespace wbp

@@ -9,13 +9,13 @@ duration_tolerance: 0.1
 velocity: [0.9, 0, 0]
 contacts:
   - {name: front_left, frame: front_left_foot_contact, surface: {type: plane},
-     friction: {mu: 1.0}, schedule: [], clearance: 0}
+     friction: {mu: 1.0, cone: linear}, schedule: [], clearance: 0}
   - {name: front_right, frame: front_right_foot_contact, surface: {type: plane},
-     friction: {mu: 1.0}, schedule: [[3, 16]], clearance: 0}
+     friction: {mu: 1.0, cone: linear}, schedule: [[3, 16]], clearance: 0}
   - {name: hind_left, frame: hind_left_foot_contact, surface: {type: plane},
-     friction: {mu: 1.0}, schedule: [[3, 16]], clearance: 0}
+     friction: {mu: 1.0, cone: linear}, schedule: [[3, 16]], clearance: 0}
   - {name: hind_right, frame: hind_right_foot_contact, surface: {type: plane},
-     friction: {mu: 1.0}, schedule: [], clearance: 0}
+     friction: {mu: 1.0, cone: linear}, schedule: [], clearance: 0}
 periodic:
   stride: [0.275, 0, 0]
   mirror:

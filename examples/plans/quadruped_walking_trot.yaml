@@ -10,13 +10,13 @@ duration_tolerance: 0.1
 velocity: [0.4, 0, 0]
 contacts:
   - {name: front_left, frame: front_left_foot_contact, surface: {type: plane},
-     friction: {mu: 1.0}, schedule: [[0, 10]], clearance: 0}
+     friction: {mu: 1.0, cone: linear}, schedule: [[0, 10]], clearance: 0}
   - {name: front_right, frame: front_right_foot_contact, surface: {type: plane},
-     friction: {mu: 1.0}, schedule: [[8, 20]], clearance: 0}
+     friction: {mu: 1.0, cone: linear}, schedule: [[8, 20]], clearance: 0}
   - {name: hind_left, frame: hind_left_foot_contact, surface: {type: plane},
-     friction: {mu: 1.0}, schedule: [[8, 20]], clearance: 0}
+     friction: {mu: 1.0, cone: linear}, schedule: [[8, 20]], clearance: 0}
   - {name: hind_right, frame: hind_right_foot_contact, surface: {type: plane},
-     friction: {mu: 1.0}, schedule: [[0, 10]], clearance: 0}
+     friction: {mu: 1.0, cone: linear}, schedule: [[0, 10]], clearance: 0}
 periodic:
   stride: [0.125, 0, 0]
   mirror:
