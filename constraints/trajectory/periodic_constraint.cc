@@ -102,7 +102,7 @@ mirror:
            [l_leg_kny, r_leg_kny, 1], [l_leg_aky, r_leg_aky, 1], [l_leg_akx, r_leg_akx, -1],
            [l_arm_shz, r_arm_shz, -1], [l_arm_shx, r_arm_shx, -1], [l_arm_ely, r_arm_ely, 1],
            [l_arm_elx, r_arm_elx, -1], [l_arm_wry, r_arm_wry, 1], [l_arm_wrx, r_arm_wrx, -1],
-           [l_arm_wry2, r_arm_wry2, 1]]
+           [l_arm_wry2, r_arm_wry2, 1], [back_bkz, back_bkz, -1], [back_bkx, back_bkx, -1]]
 )";
   type.factory = [](const YAML::Node& node, const SpecContext& context, const KnotSet& knots,
                     Problem& problem) {

@@ -78,7 +78,8 @@ std::string Role(const std::string& block_name) {
 
 }  // namespace
 
-Eigen::VectorXd RandomTrajectoryPoint(const TrajectoryFixture& fixture, unsigned seed) {
+Eigen::VectorXd RandomTrajectoryPoint(TrajectoryFixture& fixture, unsigned seed) {
+  fixture.problem.Finalize();
   const Problem& problem = fixture.problem;
   const Model& model = *fixture.model;
   const double weight = model.total_mass * model.gravity_W.norm();

@@ -38,12 +38,12 @@ std::unique_ptr<TrajectoryFixture> MakeFixture(std::shared_ptr<const Model> mode
 /// @throws SpecError from the entry.
 void BuildEntry(TrajectoryFixture& fixture, const std::string& yaml);
 
-/// A seeded random point: each q a random configuration (base turned by at most 0.8 rad,
-/// joints within limits), every other trajectory block random in [-1, 1] (m, m/s, ...),
-/// contact points near the ground (|z| <= 0.05 m), forces of magnitude ~ W_g / 4 with a
+/// A seeded random point (finalizes the problem): each q a random configuration (base turned by at
+/// most 0.8 rad, joints within limits), every other trajectory block random in [-1, 1] (m, m/s,
+/// ...), contact points near the ground (|z| <= 0.05 m), forces of magnitude ~ W_g / 4 with a
 /// positive z component and a smaller tangential one, torques ~ 0.05 W_g m, auxiliary blocks
 /// bounded below by 0 random positive ~ W_g / 4.
-Eigen::VectorXd RandomTrajectoryPoint(const TrajectoryFixture& fixture, unsigned seed);
+Eigen::VectorXd RandomTrajectoryPoint(TrajectoryFixture& fixture, unsigned seed);
 
 /// The example_yaml of a built-in type.
 std::string Example(const std::string& type);
