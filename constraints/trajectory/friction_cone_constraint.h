@@ -40,6 +40,7 @@ struct LinearFrictionConeRows {
 /// reads -s^2 / (2 mu f_n) to first order: 0 for practical purposes.
 struct ExactFrictionConeRows {
   static constexpr int kMaxLocals = 3;
+  static constexpr int kMaxRowCount = 1;
   Eigen::Vector3d normal;
   double mu = 1.0;
   double smoothing = 1e-5;
@@ -61,6 +62,7 @@ struct ExactFrictionConeRows {
 /// sum_i (lambda_i / F_n) (c_i - c) of the points, i.e. the CoP is in their hull.
 struct CenterOfPressureRows {
   static constexpr int kMaxLocals = 32;
+  static constexpr int kMaxRowCount = 3;
   Eigen::Vector3d normal, t1, t2;
   int num_points = 1;
   double inv_weight = 1.0;

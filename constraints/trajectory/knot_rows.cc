@@ -213,7 +213,6 @@ void KnotRowsBase::FinishPostureJacobian(const TermContext& x, Data& data,
 void KnotRowsBase::WriteHessian(const TermContext& x, Data& data, const double* gamma,
                                 const double* Gamma, int ld, const BlockOutputs& hessian) const {
   const Eigen::Map<const Eigen::MatrixXd> H_local(Gamma, ld, ld);
-  const int first = has_posture() ? 1 : 0;
   int out = 0;
   if (has_posture()) {
     const PostureKinematics& kinematics = x.shared<PostureKinematics>(0);
@@ -255,7 +254,6 @@ void KnotRowsBase::WriteHessian(const TermContext& x, Data& data, const double* 
       }
     }
   }
-  (void)first;
   const int n3 = num_inputs3_;
   for (const EntryPairs& pairs : entry_pairs_) {
     auto values = hessian[out++];

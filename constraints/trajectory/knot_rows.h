@@ -11,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "constraints/kinematic_input.h"
@@ -125,16 +126,29 @@ class KnotRowsBase : public ConstraintBlock {
   std::vector<EntryPairs> entry_pairs_;
 };
 
+/// The most rows `Rows` writes: `Rows::kMaxRowCount` if it declares one, else
+/// KnotRowsBase::kMaxRows (sizes the jets' stack buffers).
+template <typename Rows, typename = void>
+struct MaxRowsOf {
+  static constexpr int value = KnotRowsBase::kMaxRows;
+};
+template <typename Rows>
+struct MaxRowsOf<Rows, std::void_t<decltype(Rows::kMaxRowCount)>> {
+  static constexpr int value = Rows::kMaxRowCount;
+};
+
 /// A KnotRows block with row function `Rows`: a class with
 /// `template <typename T> void operator()(const T* y, T* out) const` writing num_rows values
 /// from the num_local() local variables y (T = double, Jet1<N>, Jet2<N>), and
-/// `static constexpr int kMaxLocals`, the most local variables it reads. N >= num_local().
+/// `static constexpr int kMaxLocals`, the most local variables it reads (and optionally
+/// `kMaxRowCount`, the most rows). N >= num_local(). The jets live on the stack: a Hessian
+/// evaluation holds N + max rows Jet2<N> (8.5 kB each for N = 32).
 template <int N, typename Rows>
 class KnotRows final : public KnotRowsBase {
  public:
   KnotRows(std::string name, KnotRowsLayout layout, Rows rows)
       : KnotRowsBase(std::move(name), std::move(layout)), rows_(std::move(rows)) {
-    if (num_local() > N || num_rows() > kMaxRows) {
+    if (num_local() > N || num_rows() > kRows) {
       throw std::invalid_argument(this->name() + ": too many local variables or rows");
     }
   }
@@ -146,7 +160,7 @@ class KnotRows final : public KnotRowsBase {
     const int n = num_local(), m = num_rows();
     if (!jacobian) {
       double y[N];
-      double out[kMaxRows];
+      double out[kRows];
       for (int j = 0; j < n; ++j) y[j] = data.y[j];
       rows_(y, out);
       for (int r = 0; r < m; ++r) g[r] = out[r];
@@ -154,7 +168,7 @@ class KnotRows final : public KnotRowsBase {
     }
     using T = Jet1<N>;
     T y[N];
-    T out[kMaxRows];
+    T out[kRows];
     for (int j = 0; j < n; ++j) y[j] = T::Variable(data.y[j], j);
     rows_(y, out);
     for (int r = 0; r < m; ++r) g[r] = out[r].v;
@@ -169,7 +183,7 @@ class KnotRows final : public KnotRowsBase {
     ReadLocals(x, data, has_posture());
     using T = Jet2<N>;
     T y[N];
-    T out[kMaxRows];
+    T out[kRows];
     const int n = num_local();
     for (int j = 0; j < n; ++j) y[j] = T::Variable(data.y[j], j);
     rows_(y, out);
@@ -181,6 +195,7 @@ class KnotRows final : public KnotRowsBase {
   const Rows& rows() const { return rows_; }
 
  private:
+  static constexpr int kRows = MaxRowsOf<Rows>::value;
   Rows rows_;
 };
 

@@ -20,6 +20,7 @@ namespace wbp {
 /// normalised (R = R(q) / |q|^2 written with the quadratic form: no square root).
 struct PeriodicBaseRows {
   static constexpr int kMaxLocals = 14;
+  static constexpr int kMaxRowCount = 6;
   Eigen::Vector3d stride = Eigen::Vector3d::Zero();
   bool mirror = false;
 

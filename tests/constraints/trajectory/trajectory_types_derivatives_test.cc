@@ -26,14 +26,12 @@ using testing::RandomTrajectoryPoint;
 void CheckEntries(std::shared_ptr<const Model> model, const TrajectoryLayout& layout,
                   const std::vector<std::string>& entries) {
   auto fixture = MakeFixture(model, layout);
-  const int before = fixture->problem.num_blocks();
   for (const std::string& entry : entries) BuildEntry(*fixture, entry);
   fixture->problem.Finalize();
   ASSERT_GT(fixture->problem.num_constraints(), 0);
   for (const auto& binding : fixture->problem.constraints()) {
     EXPECT_TRUE(binding.constraint->has_hessian()) << binding.constraint->name();
   }
-  (void)before;
   for (unsigned seed : {1u, 2u, 3u}) {
     const Eigen::VectorXd x = RandomTrajectoryPoint(*fixture, seed);
     DerivativeCheckOptions options;
