@@ -122,6 +122,44 @@ clearance: 0.03
   EXPECT_TRUE(Evaluate(*fixture, "fl.point@3", x).g.isApprox(Eigen::Vector3d(0, 0, 1e-3), 1e-9));
 }
 
+TEST(TrajectoryTypeValues, NoSlipNeedsBothKnotsInTheSpan) {
+  REQUIRE_MODELS();
+  auto fixture = MakeFixture(Quadruped(), QuadrupedLayout());
+  // hind_left is active at every knot; the span [1, 3] leaves out the step 0 -> 1.
+  BuildEntry(*fixture, R"(type: contact
+name: hl
+contact: hind_left
+frame: hind_left_foot_contact
+points: [[0, 0, 0]]
+surface: {type: plane, point: [0, 0, 0], normal: [0, 0, 1]}
+knots: [1, 3]
+)");
+  EXPECT_FALSE(Has(*fixture, "hl.no_slip@1"));
+  EXPECT_TRUE(Has(*fixture, "hl.no_slip@2"));
+  EXPECT_TRUE(Has(*fixture, "hl.no_slip@3"));
+  EXPECT_FALSE(Has(*fixture, "hl.point@0"));
+  EXPECT_TRUE(Has(*fixture, "hl.on_surface@1"));
+  EXPECT_FALSE(Has(*fixture, "hl.clearance@1"));
+  // A free schedule: only the point rows.
+  BuildEntry(*fixture, R"(type: contact
+name: free
+contact: front_left
+frame: front_left_foot_contact
+points: [[0, 0, 0]]
+surface: {type: plane, point: [0, 0, 0], normal: [0, 0, 1]}
+schedule: free
+)");
+  int free_blocks = 0;
+  for (const auto& binding : fixture->problem.constraints()) {
+    const std::string& name = binding.constraint->name();
+    if (name.rfind("free.", 0) == 0) {
+      ++free_blocks;
+      EXPECT_EQ(name.rfind("free.point@", 0), 0u) << name;
+    }
+  }
+  EXPECT_EQ(free_blocks, 4);
+}
+
 TEST(TrajectoryTypeValues, BarGapAndAxialPosition) {
   REQUIRE_MODELS();
   auto fixture = MakeFixture(Humanoid(), HumanoidLayout());
