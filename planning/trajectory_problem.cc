@@ -171,9 +171,11 @@ void TrajectoryProblem::AddCosts() {
   const TrajectoryCostWeights& w = spec_->cost;
   const double weight = Weight(model);
   for (const Knot& knot : blocks_.knots.knots) {
-    if (knot.index == 0) continue;
+    // Knot 0 has no time step of its own: it is weighted by h[1], so that its forces and
+    // accelerations (which no integration row ties to anything) are regularised too.
+    const Knot& time_knot = knot.index == 0 ? blocks_.knots[1] : knot;
     std::vector<WeightedBlock> weighted;
-    std::vector<BlockId> ids = {knot.Get(roles::kH)};
+    std::vector<BlockId> ids = {time_knot.Get(roles::kH)};
     weighted.push_back({spec_->NominalAt(knot.time), w.q_weights});
     ids.push_back(knot.q());
     weighted.push_back(

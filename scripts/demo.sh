@@ -1,12 +1,21 @@
 #!/usr/bin/env bash
-# The main job on a bundled model: print the humanoid's model summary, the kinematics of its
-# nominal posture (abridged), then solve the humanoid reach IK example (feet fixed, right hand on
-# a target, gaze, quasi-static balance, self-collision avoidance) and write the posture.
+# The main job on the bundled models: plan the quadruped's walking trot (centroidal dynamics +
+# full kinematics), write the plan and verify it with the independent checker; then, as a
+# second step, the humanoid's model summary, the kinematics of its nominal posture (abridged)
+# and the humanoid reach IK example (feet fixed, right hand on a target, gaze, quasi-static
+# balance, self-collision avoidance).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$root/build}"
 wbp="$build/tools/wbp/wbp"
 humanoid="$root/models/humanoid/humanoid.urdf"
+echo "== trajectory: examples/plans/quadruped_walking_trot.yaml =="
+"$wbp" plan "$root/examples/plans/quadruped_walking_trot.yaml" -o "$build/quadruped_walking_trot.plan.json" \
+  --csv "$build/quadruped_walking_trot_csv"
+echo
+echo "== independent check of the plan =="
+"$wbp" check "$build/quadruped_walking_trot.plan.json"
+echo
 "$wbp" model-info "$humanoid"
 echo
 echo "== kinematics of the nominal posture (mass, CoM, momentum; all frames: wbp kinematics) =="
