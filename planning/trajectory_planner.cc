@@ -55,8 +55,16 @@ PlanResult PlanTrajectory(const TrajectorySpec& spec, const ConstraintRegistry& 
         solver_name + (stages.size() > 1 ? ", eps " + Format(stages[s]) + " N m" : "");
     CommonSolverOptions stage_options = common;
     if (options.progress) {
-      stage_options.callback = [&options, stage](const IterationInfo& info) {
-        return options.progress(PlanProgress{stage, info});
+      stage_options.callback = [&options, &problem, stage,
+                                tolerance =
+                                    common.feasibility_tolerance](const IterationInfo& info) {
+        PlanProgress progress{stage, info, ""};
+        const Eigen::VectorXd* point = problem.last_constraint_point();
+        if (options.name_worst_row && point) {
+          const ViolationReport report = MakeViolationReport(problem, *point, tolerance, 1, 1);
+          if (!report.worst_rows.empty()) progress.worst_row = report.Summary(1);
+        }
+        return options.progress(progress);
       };
     }
     std::unique_ptr<Solver> solver = MakeSolver(solver_name, stage_options);

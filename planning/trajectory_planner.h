@@ -23,6 +23,9 @@ namespace wbp {
 struct PlanProgress {
   std::string stage;  ///< e.g. "ceres+ipopt" or "ceres+ipopt, eps 1e-4"
   IterationInfo iteration;
+  /// With PlannerOptions::name_worst_row: the most violated row at the point last evaluated,
+  /// e.g. "dynamics@7[newton_z] = 0.02 > upper 0 (by 0.02)"; "" if none is violated.
+  std::string worst_row;
 };
 
 /// Options of PlanTrajectory (on top of the spec's).
@@ -33,6 +36,8 @@ struct PlannerOptions {
   const Plan* warm_start = nullptr;  ///< seed from an earlier plan (resampled if N differs)
   /// Called per iteration; return false to stop (the best point is kept, marked unsolved).
   std::function<bool(const PlanProgress&)> progress;
+  /// Fill PlanProgress::worst_row (one extra constraint evaluation per iteration).
+  bool name_worst_row = false;
 };
 
 /// The outcome of PlanTrajectory.

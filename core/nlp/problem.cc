@@ -85,6 +85,9 @@ struct Problem::Impl {
 
   // Built by Finalize.
   bool finalized = false;
+  // The x of the last EvaluateConstraints call (size num_variables after Finalize).
+  Eigen::VectorXd last_constraint_point;
+  bool has_constraint_point = false;
   Eigen::VectorXd x_lower, x_upper, x_initial, g_lower, g_upper;
   std::vector<int> quaternion_offsets;
   std::vector<int> jacobian_rows, jacobian_cols;
@@ -713,6 +716,8 @@ void Problem::Finalize() {
   d.hessian_term_values = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(hessian_entries.size()));
 
   for (SharedState& state : d.shared_state) state.level = -1;
+  d.last_constraint_point = Eigen::VectorXd::Zero(n);
+  d.has_constraint_point = false;
   d.finalized = true;
 }
 
@@ -806,6 +811,8 @@ void Problem::EvaluateConstraints(const Eigen::Ref<const Eigen::VectorXd>& x,
                                 std::to_string(g.size()) + ", expected " +
                                 std::to_string(d.num_constraints));
   d.UpdateAllShared(x.data(), DerivativeLevel::kValues);
+  if (x.data() != d.last_constraint_point.data()) d.last_constraint_point = x;
+  d.has_constraint_point = true;
   for (size_t c = 0; c < d.constraints.size(); ++c) {
     const BindingData& data = d.constraint_data[c];
     d.constraints[c].constraint->Evaluate(MakeContext(x.data(), data, DerivativeLevel::kValues),
@@ -816,6 +823,10 @@ void Problem::EvaluateConstraints(const Eigen::Ref<const Eigen::VectorXd>& x,
 
 const std::vector<int>& Problem::jacobian_rows() const { return impl_->jacobian_rows; }
 const std::vector<int>& Problem::jacobian_cols() const { return impl_->jacobian_cols; }
+
+const Eigen::VectorXd* Problem::last_constraint_point() const {
+  return impl_->has_constraint_point ? &impl_->last_constraint_point : nullptr;
+}
 
 void Problem::EvaluateJacobian(const Eigen::Ref<const Eigen::VectorXd>& x,
                                Eigen::Ref<Eigen::VectorXd> values) {

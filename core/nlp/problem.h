@@ -139,6 +139,10 @@ class Problem {
   /// g(x), size num_constraints().
   void EvaluateConstraints(const Eigen::Ref<const Eigen::VectorXd>& x,
                            Eigen::Ref<Eigen::VectorXd> g);
+  /// The x of the most recent EvaluateConstraints call, or nullptr before the first one: what
+  /// an iteration callback can report on when its backend does not pass the iterate (with
+  /// IPOPT, the last trial point evaluated, normally the accepted iterate).
+  const Eigen::VectorXd* last_constraint_point() const;
   /// Jacobian triplets: rows/cols fixed after Finalize; values written in that order.
   const std::vector<int>& jacobian_rows() const;
   const std::vector<int>& jacobian_cols() const;

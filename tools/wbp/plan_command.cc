@@ -68,12 +68,14 @@ void Run(const PlanArguments& arguments) {
   const bool progress = arguments.progress;
   options.progress = [progress](const PlanProgress& p) {
     if (progress) {
-      std::fprintf(stderr, "  [%s] iteration %5d  cost %-13.6g  worst violation %-10.3e  %8.3f s\n",
-                   p.stage.c_str(), p.iteration.iteration, p.iteration.cost,
-                   p.iteration.max_violation, p.iteration.elapsed_seconds);
+      std::fprintf(
+          stderr, "  [%s] iteration %5d  cost %-13.6g  worst violation %-10.3e  %8.3f s%s%s\n",
+          p.stage.c_str(), p.iteration.iteration, p.iteration.cost, p.iteration.max_violation,
+          p.iteration.elapsed_seconds, p.worst_row.empty() ? "" : "  ", p.worst_row.c_str());
     }
     return !g_interrupted.load();
   };
+  options.name_worst_row = progress;
   g_interrupted = false;
   auto previous = std::signal(SIGINT, OnInterrupt);
   PlanResult result = PlanTrajectory(spec, registry, options);
