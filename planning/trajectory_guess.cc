@@ -27,6 +27,7 @@ std::vector<std::vector<std::vector<Eigen::Vector3d>>> ContactTargets(
     const TrajectorySpec& spec, const std::vector<double>& times) {
   const Model& model = *spec.model;
   const int n = static_cast<int>(times.size());
+  const int num_contacts = static_cast<int>(spec.contacts.size());
   KinematicsData data(model);
   // The world position of every contact point on the nominal path at time t.
   auto nominal_points = [&](const ContactModel& c, double t) {
@@ -36,52 +37,82 @@ std::vector<std::vector<std::vector<Eigen::Vector3d>>> ContactTargets(
     for (const Eigen::Vector3d& p_FP : c.points_on_frame) points.push_back(X_WF * p_FP);
     return points;
   };
-  std::vector<std::vector<std::vector<Eigen::Vector3d>>> targets;
-  for (const ContactModel& c : spec.contacts) {
-    std::vector<std::vector<Eigen::Vector3d>> per_knot(n);
-    if (c.free_schedule) {
-      targets.push_back(std::move(per_knot));
-      continue;
-    }
-    const double lift = c.clearance ? *c.clearance : 0.0;
-    // Stance spans [first, last] and their footholds.
-    std::vector<std::pair<int, int>> spans;
+  // Stance spans [first, last] of every scheduled contact, with their footholds.
+  struct Span {
+    int contact, first, last;
+    std::vector<Eigen::Vector3d> foothold;
+  };
+  std::vector<std::vector<Span>> spans(num_contacts);
+  for (int j = 0; j < num_contacts; ++j) {
+    const ContactModel& c = spec.contacts[j];
+    if (c.free_schedule) continue;
     for (int k = 0; k < n; ++k) {
       if (!c.schedule[k]) continue;
-      if (spans.empty() || spans.back().second != k - 1) spans.push_back({k, k});
-      spans.back().second = k;
+      if (spans[j].empty() || spans[j].back().last != k - 1) spans[j].push_back({j, k, k, {}});
+      spans[j].back().last = k;
     }
-    std::vector<std::vector<Eigen::Vector3d>> footholds;
-    for (const auto& [a, b] : spans) {
-      std::vector<Eigen::Vector3d> points = nominal_points(c, 0.5 * (times[a] + times[b]));
-      for (Eigen::Vector3d& p : points) p = Project(c.surface, p, 0.0);
-      footholds.push_back(points);
+    for (Span& s : spans[j]) {
+      s.foothold = nominal_points(c, 0.5 * (times[s.first] + times[s.last]));
+      for (Eigen::Vector3d& p : s.foothold) p = Project(c.surface, p, 0.0);
+    }
+  }
+  auto lift_of = [](const ContactModel& c) { return c.clearance ? *c.clearance : 0.0; };
+  std::vector<std::vector<std::vector<Eigen::Vector3d>>> targets(
+      num_contacts, std::vector<std::vector<Eigen::Vector3d>>(n));
+  for (int j = 0; j < num_contacts; ++j) {
+    const ContactModel& c = spec.contacts[j];
+    if (c.free_schedule) continue;
+    // The spans of every scheduled contact on the same frame (a foot that changes surface has
+    // one contact per surface): between them the frame swings from one foothold to the next.
+    std::vector<const Span*> frame_spans;
+    for (int i = 0; i < num_contacts; ++i) {
+      if (spec.contacts[i].frame != c.frame) continue;
+      for (const Span& s : spans[i]) frame_spans.push_back(&s);
     }
     for (int k = 0; k < n; ++k) {
-      int before = -1, after = -1;
-      for (std::size_t s = 0; s < spans.size(); ++s) {
-        if (spans[s].first <= k && k <= spans[s].second) before = after = static_cast<int>(s);
-        if (spans[s].second < k) before = static_cast<int>(s);
-        if (spans[s].first > k && after < 0) after = static_cast<int>(s);
+      const Span* before = nullptr;
+      const Span* after = nullptr;
+      for (const Span* s : frame_spans) {
+        if (s->first <= k && k <= s->last) before = after = s;
       }
-      if (before >= 0 && before == after) {
-        per_knot[k] = footholds[before];
+      if (before != nullptr) {
+        // In stance on this contact, or on another one of the frame (which then has the target).
+        if (before->contact == j) targets[j][k] = before->foothold;
         continue;
       }
+      for (const Span* s : frame_spans) {
+        if (s->last < k && (before == nullptr || s->last > before->last)) before = s;
+        if (s->first > k && (after == nullptr || s->first < after->first)) after = s;
+      }
+      // One contact of the frame sets the target: that of the next stance (or of the last).
+      const Span* owner = after != nullptr ? after : before;
+      if (owner == nullptr || owner->contact != j) continue;
       std::vector<Eigen::Vector3d> points;
-      if (before >= 0 && after >= 0) {
-        const double t0 = times[spans[before].second], t1 = times[spans[after].first];
+      if (before != nullptr && after != nullptr &&
+          before->foothold.size() == after->foothold.size()) {
+        const double t0 = times[before->last], t1 = times[after->first];
         const double u = (times[k] - t0) / (t1 - t0);
-        for (std::size_t i = 0; i < c.points_on_frame.size(); ++i) {
-          points.push_back((1 - u) * footholds[before][i] + u * footholds[after][i]);
+        for (std::size_t i = 0; i < after->foothold.size(); ++i) {
+          points.push_back((1 - u) * before->foothold[i] + u * after->foothold[i]);
+        }
+        if (before->contact == j) {
+          for (Eigen::Vector3d& p : points) p = Project(c.surface, p, lift_of(c));
+        } else {
+          // From one surface to another: at least each one's clearance above both.
+          for (const int i : {before->contact, after->contact}) {
+            const ContactModel& ci = spec.contacts[i];
+            for (Eigen::Vector3d& p : points) {
+              const double gap = SurfaceGap(ci.surface, p);
+              if (gap < lift_of(ci)) p += (lift_of(ci) - gap) * SurfaceNormal(ci.surface, p);
+            }
+          }
         }
       } else {
         points = nominal_points(c, times[k]);
+        for (Eigen::Vector3d& p : points) p = Project(c.surface, p, lift_of(c));
       }
-      for (Eigen::Vector3d& p : points) p = Project(c.surface, p, lift);
-      per_knot[k] = points;
+      targets[j][k] = points;
     }
-    targets.push_back(std::move(per_knot));
   }
   return targets;
 }

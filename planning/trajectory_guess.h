@@ -16,7 +16,11 @@ namespace wbp {
 /// stance span, its position at the span's middle time on the nominal path, projected onto
 /// the surface; between two spans, linearly interpolated in time and lifted by the contact's
 /// clearance along the surface normal; before the first or after the last span, the nominal
-/// position projected (and lifted). Free-schedule contacts get no targets (empty lists).
+/// position projected (and lifted). Contacts on the same frame (a foot that changes surface)
+/// share one timeline: at each knot only one of them has targets (the one in stance, else the
+/// one of the next stance, else of the last), and a swing from one surface to another is
+/// interpolated between the two footholds and lifted to at least each one's clearance above
+/// both. Free-schedule contacts and knots without a target get empty lists.
 /// Indexed [contact][knot][point].
 std::vector<std::vector<std::vector<Eigen::Vector3d>>> ContactTargets(
     const TrajectorySpec& spec, const std::vector<double>& times);

@@ -56,3 +56,17 @@ target_compile_definitions(test_trajectory_spec PRIVATE WBP_SOURCE_DIR="${PROJEC
 wbp_add_test(test_trajectory_cost SOURCES test_trajectory_cost.cc LIBS wbp_planning)
 wbp_add_test(test_trajectory_planner SOURCES test_trajectory_planner.cc LIBS wbp_planning)
 target_compile_definitions(test_trajectory_planner PRIVATE WBP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# `wbp plan` on the example specs, then `wbp check` on the plans it wrote; a bad and an
+# infeasible spec. The small gaits (walking and running trot, the jump) run in the default
+# suite; the bound, the gallop and the robots of ../shared/models are labelled `long`
+# (`ctest -L long` runs only them, `ctest -LE long` leaves them out).
+wbp_add_test(test_plan_examples SOURCES test_plan_examples.cc
+  LIBS wbp_planning nlohmann_json::nlohmann_json)
+target_compile_definitions(test_plan_examples PRIVATE WBP_EXE="$<TARGET_FILE:wbp>")
+add_dependencies(test_plan_examples wbp)
+set_tests_properties(test_plan_examples PROPERTIES TIMEOUT 300)
+# wbp_add_test registers the whole binary: keep the long ones out of the default entry.
+set_property(TEST test_plan_examples PROPERTY ENVIRONMENT GTEST_FILTER=-*.Long*)
+add_test(NAME test_plan_examples_long COMMAND test_plan_examples --gtest_filter=*.Long*)
+set_tests_properties(test_plan_examples_long PROPERTIES LABELS long TIMEOUT 900)

@@ -1,0 +1,116 @@
+// `wbp plan` end to end on the bundled example specs (examples/plans/): every plan it writes as
+// solved passes `wbp check`; a bad spec exits 1 with one error line naming file, line and
+// field; an infeasible spec exits 2, prints the violated rows and writes a plan marked unsolved
+// that `wbp check` rejects. The gaits run by default are the small ones (a few seconds each);
+// the bound and the gallop, and the robots of ../shared/models, are the tests labelled `long`
+// (tests/planning/CMakeLists.txt), which skip with a message where ../shared/models is absent.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/common/cli_test.h"
+
+namespace wbp {
+namespace {
+
+namespace fs = std::filesystem;
+
+using Result = testing::CliResult;
+
+const fs::path kSource = WBP_SOURCE_DIR;
+
+class PlanExamples : public testing::CliTest {
+ protected:
+  // Plans `spec` (relative to the source folder) into the scratch folder; expects exit 0, a
+  // plan marked solved, and `wbp check` on it exiting 0.
+  void ExpectSolvedAndChecked(const fs::path& spec, const std::string& extra = "") {
+    const fs::path plan = dir_ / (spec.stem().string() + ".json");
+    const Result r = Run("plan '" + spec.string() + "' -o '" + plan.string() + "'" + extra);
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("independent check (tolerance 1e-06): passed"), std::string::npos)
+        << r.out;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    ASSERT_TRUE(fs::is_regular_file(plan));
+    std::ifstream file(plan);
+    const nlohmann::json doc = nlohmann::json::parse(file);
+    EXPECT_TRUE(doc["solver"]["solved"].get<bool>());
+    const Result check = Run("check '" + plan.string() + "'");
+    EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+    EXPECT_NE(check.out.find("\nPASS: worst "), std::string::npos) << check.out;
+  }
+
+  static fs::path Example(const std::string& name) {
+    return kSource / "examples" / "plans" / (name + ".yaml");
+  }
+
+  // The shared robot models (../shared/models beside the source folder), or "" when absent.
+  static fs::path SharedModels() {
+    const fs::path models = kSource.parent_path() / "shared" / "models";
+    return fs::is_directory(models) ? models : fs::path();
+  }
+};
+
+TEST_F(PlanExamples, WalkingTrot) { ExpectSolvedAndChecked(Example("quadruped_walking_trot")); }
+
+TEST_F(PlanExamples, RunningTrot) { ExpectSolvedAndChecked(Example("quadruped_running_trot")); }
+
+TEST_F(PlanExamples, JumpOntoAStep) { ExpectSolvedAndChecked(Example("quadruped_jump_step")); }
+
+TEST_F(PlanExamples, BadSpecExits1WithOneErrorLine) {
+  const fs::path spec = kSource / "tests" / "planning" / "specs" / "plan_bad_field.yaml";
+  const Result r = Run("plan '" + spec.string() + "' -o '" + (dir_ / "bad.json").string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_EQ(r.err.rfind("wbp: error: ", 0), 0u) << r.err;
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line: " << r.err;
+  EXPECT_NE(r.err.find("plan_bad_field.yaml:7: cost.velocty: unknown field"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad.json"));
+}
+
+TEST_F(PlanExamples, InfeasibleSpecExits2WithAnUnsolvedPlanThatCheckRejects) {
+  const fs::path spec = kSource / "tests" / "planning" / "specs" / "plan_infeasible.yaml";
+  const fs::path plan = dir_ / "infeasible.json";
+  const Result r = Run("plan '" + spec.string() + "' -o '" + plan.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.out.find("not solved: "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("worst rows"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("too_high"), std::string::npos) << "the violated row is named: " << r.out;
+  EXPECT_NE(r.out.find("(marked unsolved)"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("wbp: error: planning failed"), std::string::npos) << r.err;
+  ASSERT_TRUE(fs::is_regular_file(plan));
+  std::ifstream file(plan);
+  const nlohmann::json doc = nlohmann::json::parse(file);
+  EXPECT_FALSE(doc["solver"]["solved"].get<bool>());
+  const Result check = Run("check '" + plan.string() + "'");
+  EXPECT_EQ(check.exit_code, 2) << check.out << check.err;
+  EXPECT_NE(check.out.find("\nFAIL: worst "), std::string::npos) << check.out;
+}
+
+// Labelled `long` (run by `ctest -L long`, excluded by `-LE long`).
+TEST_F(PlanExamples, LongBound) { ExpectSolvedAndChecked(Example("quadruped_bound")); }
+
+TEST_F(PlanExamples, LongRotaryGallop) {
+  ExpectSolvedAndChecked(Example("quadruped_rotary_gallop"));
+}
+
+TEST_F(PlanExamples, LongSolo12WalkingTrot) {
+  if (SharedModels().empty()) {
+    GTEST_SKIP() << "../shared/models (the Solo 12 URDF) is not beside the source folder "
+                 << kSource;
+  }
+  ExpectSolvedAndChecked(Example("solo12_walking_trot"));
+}
+
+TEST_F(PlanExamples, LongHyqWalkingTrot) {
+  if (SharedModels().empty()) {
+    GTEST_SKIP() << "../shared/models (the HyQ URDF) is not beside the source folder " << kSource;
+  }
+  ExpectSolvedAndChecked(Example("hyq_walking_trot"));
+}
+
+}  // namespace
+}  // namespace wbp
