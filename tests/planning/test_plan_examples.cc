@@ -86,8 +86,14 @@ TEST_F(PlanExamples, InfeasibleSpecExits2WithAnUnsolvedPlanThatCheckRejects) {
   const nlohmann::json doc = nlohmann::json::parse(file);
   EXPECT_FALSE(doc["solver"]["solved"].get<bool>());
   const Result check = Run("check '" + plan.string() + "'");
+  // Its residuals pass (the body is simply not as high as asked): the violated row is one of
+  // the spec's constraints entries, which the checker does not evaluate; the plan is rejected
+  // because it is marked unsolved.
   EXPECT_EQ(check.exit_code, 2) << check.out << check.err;
-  EXPECT_NE(check.out.find("\nFAIL: worst "), std::string::npos) << check.out;
+  EXPECT_NE(check.out.find("\nREJECTED: the plan is marked unsolved"), std::string::npos)
+      << check.out;
+  EXPECT_NE(check.err.find("residuals pass, but the plan is marked unsolved"), std::string::npos)
+      << check.err;
 }
 
 // Labelled `long` (run by `ctest -L long`, excluded by `-LE long`).

@@ -153,6 +153,19 @@ void Run(const CheckArguments& arguments) {
               << (count > 3 ? "; ..." : "") << "\n";
     std::exit(2);
   }
+  // A plan its planner wrote as unsolved is rejected even when these residuals pass: the
+  // spec's own `constraints:` entries (and periodicity) are not re-evaluated here.
+  if (!plan.solver.backend.empty() && !plan.solver.solved) {
+    if (!arguments.json) {
+      std::cout << "REJECTED: the plan is marked unsolved (status '" << plan.solver.status
+                << "'); its spec's constraints entries are not re-checked here\n";
+    }
+    std::cout.flush();
+    std::cerr << "wbp: error: " << arguments.plan_path
+              << ": residuals pass, but the plan is marked unsolved (solver " << plan.solver.backend
+              << ", status '" << plan.solver.status << "')\n";
+    std::exit(2);
+  }
   if (!loaded.hash_matches) {
     std::cerr << "wbp: error: " << arguments.plan_path << ": residuals pass, but "
               << loaded.hash_message << "\n";
@@ -167,7 +180,7 @@ void AddCheckCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "check",
       "re-check every residual of a plan file against its model (docs/trajectory.md); exit 2 "
-      "above the tolerance, 3 if the model changed");
+      "above the tolerance or for a plan marked unsolved, 3 if the model changed");
   command->add_option("plan", arguments->plan_path, "plan file (JSON, docs/plan_format.md)")
       ->required();
   command
