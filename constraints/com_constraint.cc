@@ -13,12 +13,14 @@ ComConstraint::ComConstraint(std::string name, std::shared_ptr<const Model> mode
   SetInputs({KinematicInput::CenterOfMass()});
 }
 
-void ComConstraint::EvaluateTangentHessian(const PostureKinematics& kinematics,
-                                           const Eigen::Ref<const Eigen::VectorXd>& lambda,
-                                           Eigen::MatrixXd& H_tangent) const {
-  ComputeInputs(kinematics, true);
+void ComConstraint::EvaluateTangentHessianIn(const PostureKinematics& kinematics,
+                                             TermData* workspace,
+                                             const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                             Eigen::MatrixXd& H_tangent) const {
+  InputScratch& scratch = Inputs(workspace);
+  ComputeInputs(kinematics, scratch, true);
   const Eigen::Matrix3d zero = Eigen::Matrix3d::Zero();
-  AddInputHessians(kinematics, lambda.data(), zero.data(), 3, H_tangent);
+  AddInputHessians(kinematics, scratch, lambda.data(), zero.data(), 3, H_tangent);
 }
 
 void ComConstraint::EvaluateTangent(const PostureKinematics& kinematics,

@@ -22,9 +22,9 @@ class ComConstraint : public PostureConstraint {
   void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
                        Eigen::MatrixXd* J_tangent) const override;
   bool has_tangent_hessian() const override { return true; }
-  void EvaluateTangentHessian(const PostureKinematics& kinematics,
-                              const Eigen::Ref<const Eigen::VectorXd>& lambda,
-                              Eigen::MatrixXd& H_tangent) const override;
+  void EvaluateTangentHessianIn(const PostureKinematics& kinematics, TermData* workspace,
+                                const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                Eigen::MatrixXd& H_tangent) const override;
 };
 
 /// The registry entry of `com`. Fields: lower / upper ([x, y, z] in world, m, each entry a

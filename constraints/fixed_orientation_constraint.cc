@@ -16,11 +16,10 @@ FixedOrientationConstraint::FixedOrientationConstraint(std::string name,
       frame_(frame) {
   SetRowNames({this->name() + ".log_R_ab[x]", this->name() + ".log_R_ab[y]",
                this->name() + ".log_R_ab[z]"});
-  J_F_ = Matrix6Xd::Zero(6, model().nv);
 }
 
 void FixedOrientationConstraint::EvaluateTangent(const PostureKinematics& a,
-                                                 const PostureKinematics& b,
+                                                 const PostureKinematics& b, Scratch& scratch,
                                                  Eigen::Ref<Eigen::VectorXd> g,
                                                  Eigen::MatrixXd* J_a, Eigen::MatrixXd* J_b) const {
   const Eigen::Matrix3d R_a = FramePose(a.model(), a.data(), frame_).linear();
@@ -56,14 +55,14 @@ void FixedOrientationConstraint::EvaluateTangent(const PostureKinematics& a,
       C_b.row(r) += R_b.col(k).cross(db).transpose();
     }
   }
-  FrameJacobian(a.model(), a.data(), frame_, JacobianFrame::kWorld, J_F_);
-  J_a->noalias() = C_a * J_F_.topRows<3>();
-  FrameJacobian(b.model(), b.data(), frame_, JacobianFrame::kWorld, J_F_);
-  J_b->noalias() = C_b * J_F_.topRows<3>();
+  FrameJacobian(a.model(), a.data(), frame_, JacobianFrame::kWorld, scratch.frame_jacobian);
+  J_a->noalias() = C_a * scratch.frame_jacobian.topRows<3>();
+  FrameJacobian(b.model(), b.data(), frame_, JacobianFrame::kWorld, scratch.frame_jacobian);
+  J_b->noalias() = C_b * scratch.frame_jacobian.topRows<3>();
 }
 
 void FixedOrientationConstraint::EvaluateTangentHessian(
-    const PostureKinematics& a, const PostureKinematics& b,
+    const PostureKinematics& a, const PostureKinematics& b, Scratch& scratch,
     const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::MatrixXd& H_aa, Eigen::MatrixXd& H_bb,
     Eigen::MatrixXd& H_ba) const {
   // lambda . log(R_a' R_b) as a function of y = [columns of R_a (0..8), of R_b (9..17)]:
@@ -80,27 +79,27 @@ void FixedOrientationConstraint::EvaluateTangentHessian(
   }
   const Vec3<T> log = RotationLog(RelativeRotation(t, f));
   const T weighted = lambda[0] * log.x + lambda[1] * log.y + lambda[2] * log.z;
-  Eigen::MatrixXd& Y_a = vector_jacobian_a();
-  Eigen::MatrixXd& Y_b = vector_jacobian_b();
-  Eigen::MatrixXd& Y_tmp = vector_jacobian_scratch();
+  Eigen::MatrixXd& Y_a = scratch.vector_jacobian_a;
+  Eigen::MatrixXd& Y_b = scratch.vector_jacobian_b;
+  Eigen::MatrixXd& Y_tmp = scratch.vector_jacobian_tmp;
   const int nv = a.model().nv;
-  FrameJacobian(a.model(), a.data(), frame_, JacobianFrame::kWorld, J_F_);
+  FrameJacobian(a.model(), a.data(), frame_, JacobianFrame::kWorld, scratch.frame_jacobian);
   for (int k = 0; k < 3; ++k) {
     for (int c = 0; c < nv; ++c) {
-      Y_a.block<3, 1>(3 * k, c) = J_F_.block<3, 1>(0, c).cross(R_a.col(k));
+      Y_a.block<3, 1>(3 * k, c) = scratch.frame_jacobian.block<3, 1>(0, c).cross(R_a.col(k));
     }
     FrameVectorHessian(a.model(), a.data(), frame_, Eigen::Vector3d::Unit(k),
-                       weighted.d.segment<3>(3 * k), hessian_scratch());
-    H_aa += hessian_scratch();
+                       weighted.d.segment<3>(3 * k), scratch.hessian);
+    H_aa += scratch.hessian;
   }
-  FrameJacobian(b.model(), b.data(), frame_, JacobianFrame::kWorld, J_F_);
+  FrameJacobian(b.model(), b.data(), frame_, JacobianFrame::kWorld, scratch.frame_jacobian);
   for (int k = 0; k < 3; ++k) {
     for (int c = 0; c < nv; ++c) {
-      Y_b.block<3, 1>(3 * k, c) = J_F_.block<3, 1>(0, c).cross(R_b.col(k));
+      Y_b.block<3, 1>(3 * k, c) = scratch.frame_jacobian.block<3, 1>(0, c).cross(R_b.col(k));
     }
     FrameVectorHessian(b.model(), b.data(), frame_, Eigen::Vector3d::Unit(k),
-                       weighted.d.segment<3>(9 + 3 * k), hessian_scratch());
-    H_bb += hessian_scratch();
+                       weighted.d.segment<3>(9 + 3 * k), scratch.hessian);
+    H_bb += scratch.hessian;
   }
   Y_tmp.noalias() = weighted.h.topLeftCorner<9, 9>() * Y_a;
   H_aa.noalias() += Y_a.transpose() * Y_tmp;

@@ -22,18 +22,17 @@ class FixedOrientationConstraint : public TwoPostureConstraint {
   FixedOrientationConstraint(std::string name, std::shared_ptr<const Model> model, int frame);
 
  protected:
-  void EvaluateTangent(const PostureKinematics& a, const PostureKinematics& b,
+  void EvaluateTangent(const PostureKinematics& a, const PostureKinematics& b, Scratch& scratch,
                        Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* J_a,
                        Eigen::MatrixXd* J_b) const override;
   bool has_tangent_hessian() const override { return true; }
   void EvaluateTangentHessian(const PostureKinematics& a, const PostureKinematics& b,
-                              const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                              Scratch& scratch, const Eigen::Ref<const Eigen::VectorXd>& lambda,
                               Eigen::MatrixXd& H_aa, Eigen::MatrixXd& H_bb,
                               Eigen::MatrixXd& H_ba) const override;
 
  private:
   int frame_;
-  mutable Matrix6Xd J_F_;
 };
 
 /// The registry entry of `fixed_orientation`: binds (first posture of the span, each later

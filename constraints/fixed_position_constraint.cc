@@ -15,32 +15,31 @@ FixedPositionConstraint::FixedPositionConstraint(std::string name,
       frame_(frame),
       p_FP_(p_FP) {
   SetRowNames({this->name() + ".dp_W[x]", this->name() + ".dp_W[y]", this->name() + ".dp_W[z]"});
-  J_P_ = Eigen::Matrix3Xd::Zero(3, model().nv);
 }
 
 void FixedPositionConstraint::EvaluateTangent(const PostureKinematics& a,
-                                              const PostureKinematics& b,
+                                              const PostureKinematics& b, Scratch& scratch,
                                               Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* J_a,
                                               Eigen::MatrixXd* J_b) const {
   g = FramePose(b.model(), b.data(), frame_) * p_FP_ -
       FramePose(a.model(), a.data(), frame_) * p_FP_;
   if (!J_a) return;
-  PointJacobian(a.model(), a.data(), frame_, p_FP_, J_P_);
-  *J_a = -J_P_;
-  PointJacobian(b.model(), b.data(), frame_, p_FP_, J_P_);
-  *J_b = J_P_;
+  PointJacobian(a.model(), a.data(), frame_, p_FP_, scratch.point_jacobian);
+  *J_a = -scratch.point_jacobian;
+  PointJacobian(b.model(), b.data(), frame_, p_FP_, scratch.point_jacobian);
+  *J_b = scratch.point_jacobian;
 }
 
 void FixedPositionConstraint::EvaluateTangentHessian(
-    const PostureKinematics& a, const PostureKinematics& b,
+    const PostureKinematics& a, const PostureKinematics& b, Scratch& scratch,
     const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::MatrixXd& H_aa, Eigen::MatrixXd& H_bb,
     Eigen::MatrixXd& /*H_ba*/) const {
   // lambda . (p_b - p_a): no term couples the two postures.
   const Eigen::Vector3d l = lambda.head<3>();
-  PointPositionHessian(a.model(), a.data(), frame_, p_FP_, l, hessian_scratch());
-  H_aa -= hessian_scratch();
-  PointPositionHessian(b.model(), b.data(), frame_, p_FP_, l, hessian_scratch());
-  H_bb += hessian_scratch();
+  PointPositionHessian(a.model(), a.data(), frame_, p_FP_, l, scratch.hessian);
+  H_aa -= scratch.hessian;
+  PointPositionHessian(b.model(), b.data(), frame_, p_FP_, l, scratch.hessian);
+  H_bb += scratch.hessian;
 }
 
 ConstraintType FixedPositionConstraintType() {

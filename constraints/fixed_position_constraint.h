@@ -19,19 +19,18 @@ class FixedPositionConstraint : public TwoPostureConstraint {
                           const Eigen::Vector3d& p_FP);
 
  protected:
-  void EvaluateTangent(const PostureKinematics& a, const PostureKinematics& b,
+  void EvaluateTangent(const PostureKinematics& a, const PostureKinematics& b, Scratch& scratch,
                        Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* J_a,
                        Eigen::MatrixXd* J_b) const override;
   bool has_tangent_hessian() const override { return true; }
   void EvaluateTangentHessian(const PostureKinematics& a, const PostureKinematics& b,
-                              const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                              Scratch& scratch, const Eigen::Ref<const Eigen::VectorXd>& lambda,
                               Eigen::MatrixXd& H_aa, Eigen::MatrixXd& H_bb,
                               Eigen::MatrixXd& H_ba) const override;
 
  private:
   int frame_;
   Eigen::Vector3d p_FP_;
-  mutable Eigen::Matrix3Xd J_P_;
 };
 
 /// The registry entry of `fixed_position`: binds (first posture of the span, each later one).

@@ -92,9 +92,9 @@ FramePoseConstraint::FramePoseConstraint(std::string name, std::shared_ptr<const
   SetRowNames(std::move(names));
 }
 
-void FramePoseConstraint::EvaluateTangent(const PostureKinematics& kinematics,
-                                          Eigen::Ref<Eigen::VectorXd> g,
-                                          Eigen::MatrixXd* J_tangent) const {
+void FramePoseConstraint::EvaluateTangentIn(const PostureKinematics& kinematics,
+                                            TermData* workspace, Eigen::Ref<Eigen::VectorXd> g,
+                                            Eigen::MatrixXd* J_tangent) const {
   auto relative = [&](const auto* y, auto* out) {
     FramePoseRows<true>(y, p_target_, R_target_, orientation_tolerance_, out);
   };
@@ -102,15 +102,16 @@ void FramePoseConstraint::EvaluateTangent(const PostureKinematics& kinematics,
     FramePoseRows<false>(y, p_target_, R_target_, orientation_tolerance_, out);
   };
   if (relative_to_ >= 0) {
-    EvaluateInputRows<8>(kinematics, relative, g, J_tangent);
+    EvaluateInputRows<8>(kinematics, Inputs(workspace), relative, g, J_tangent);
   } else {
-    EvaluateInputRows<4>(kinematics, world, g, J_tangent);
+    EvaluateInputRows<4>(kinematics, Inputs(workspace), world, g, J_tangent);
   }
 }
 
-void FramePoseConstraint::EvaluateTangentHessian(const PostureKinematics& kinematics,
-                                                 const Eigen::Ref<const Eigen::VectorXd>& lambda,
-                                                 Eigen::MatrixXd& H_tangent) const {
+void FramePoseConstraint::EvaluateTangentHessianIn(const PostureKinematics& kinematics,
+                                                   TermData* workspace,
+                                                   const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                                   Eigen::MatrixXd& H_tangent) const {
   auto relative = [&](const auto* y, auto* out) {
     FramePoseRows<true>(y, p_target_, R_target_, orientation_tolerance_, out);
   };
@@ -118,9 +119,9 @@ void FramePoseConstraint::EvaluateTangentHessian(const PostureKinematics& kinema
     FramePoseRows<false>(y, p_target_, R_target_, orientation_tolerance_, out);
   };
   if (relative_to_ >= 0) {
-    AddInputRowsHessian<8>(kinematics, relative, lambda, H_tangent);
+    AddInputRowsHessian<8>(kinematics, Inputs(workspace), relative, lambda, H_tangent);
   } else {
-    AddInputRowsHessian<4>(kinematics, world, lambda, H_tangent);
+    AddInputRowsHessian<4>(kinematics, Inputs(workspace), world, lambda, H_tangent);
   }
 }
 

@@ -48,12 +48,12 @@ GazeDirectionConstraint::GazeDirectionConstraint(std::string name,
   SetInputs(std::move(inputs));
 }
 
-void GazeDirectionConstraint::EvaluateTangent(const PostureKinematics& kinematics,
-                                              Eigen::Ref<Eigen::VectorXd> g,
-                                              Eigen::MatrixXd* J_tangent) const {
+void GazeDirectionConstraint::EvaluateTangentIn(const PostureKinematics& kinematics,
+                                                TermData* workspace, Eigen::Ref<Eigen::VectorXd> g,
+                                                Eigen::MatrixXd* J_tangent) const {
   if (exact_) {
     EvaluateInputRows<3>(
-        kinematics,
+        kinematics, Inputs(workspace),
         [&](const auto* y, auto* out) {
           using T = std::remove_reference_t<decltype(out[0])>;
           GazeOffAxisAngles(y[0], y[1], y[2], Constant3<T>(direction_W_), out);
@@ -62,7 +62,7 @@ void GazeDirectionConstraint::EvaluateTangent(const PostureKinematics& kinematic
     return;
   }
   EvaluateInputRows<1>(
-      kinematics,
+      kinematics, Inputs(workspace),
       [&](const auto* y, auto* out) {
         using T = std::remove_reference_t<decltype(out[0])>;
         out[0] = ConeRow(GazeAngleSquared(y[0], Constant3<T>(direction_W_)), half_angle_);
@@ -70,12 +70,12 @@ void GazeDirectionConstraint::EvaluateTangent(const PostureKinematics& kinematic
       g, J_tangent);
 }
 
-void GazeDirectionConstraint::EvaluateTangentHessian(
-    const PostureKinematics& kinematics, const Eigen::Ref<const Eigen::VectorXd>& lambda,
-    Eigen::MatrixXd& H_tangent) const {
+void GazeDirectionConstraint::EvaluateTangentHessianIn(
+    const PostureKinematics& kinematics, TermData* workspace,
+    const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::MatrixXd& H_tangent) const {
   if (exact_) {
     AddInputRowsHessian<3>(
-        kinematics,
+        kinematics, Inputs(workspace),
         [&](const auto* y, auto* out) {
           using T = std::remove_reference_t<decltype(out[0])>;
           GazeOffAxisAngles(y[0], y[1], y[2], Constant3<T>(direction_W_), out);
@@ -84,7 +84,7 @@ void GazeDirectionConstraint::EvaluateTangentHessian(
     return;
   }
   AddInputRowsHessian<1>(
-      kinematics,
+      kinematics, Inputs(workspace),
       [&](const auto* y, auto* out) {
         using T = std::remove_reference_t<decltype(out[0])>;
         out[0] = ConeRow(GazeAngleSquared(y[0], Constant3<T>(direction_W_)), half_angle_);

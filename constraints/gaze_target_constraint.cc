@@ -60,9 +60,9 @@ void GazeTargetRows(const Vec3<T>* y, const Eigen::Vector3d& target_W, double ha
 
 }  // namespace
 
-void GazeTargetConstraint::EvaluateTangent(const PostureKinematics& kinematics,
-                                           Eigen::Ref<Eigen::VectorXd> g,
-                                           Eigen::MatrixXd* J_tangent) const {
+void GazeTargetConstraint::EvaluateTangentIn(const PostureKinematics& kinematics,
+                                             TermData* workspace, Eigen::Ref<Eigen::VectorXd> g,
+                                             Eigen::MatrixXd* J_tangent) const {
   auto exact = [&](const auto* y, auto* out) {
     GazeTargetRows<true>(y, target_W_, half_angle_, out);
   };
@@ -70,15 +70,16 @@ void GazeTargetConstraint::EvaluateTangent(const PostureKinematics& kinematics,
     GazeTargetRows<false>(y, target_W_, half_angle_, out);
   };
   if (exact_) {
-    EvaluateInputRows<4>(kinematics, exact, g, J_tangent);
+    EvaluateInputRows<4>(kinematics, Inputs(workspace), exact, g, J_tangent);
   } else {
-    EvaluateInputRows<2>(kinematics, cone, g, J_tangent);
+    EvaluateInputRows<2>(kinematics, Inputs(workspace), cone, g, J_tangent);
   }
 }
 
-void GazeTargetConstraint::EvaluateTangentHessian(const PostureKinematics& kinematics,
-                                                  const Eigen::Ref<const Eigen::VectorXd>& lambda,
-                                                  Eigen::MatrixXd& H_tangent) const {
+void GazeTargetConstraint::EvaluateTangentHessianIn(const PostureKinematics& kinematics,
+                                                    TermData* workspace,
+                                                    const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                                    Eigen::MatrixXd& H_tangent) const {
   auto exact = [&](const auto* y, auto* out) {
     GazeTargetRows<true>(y, target_W_, half_angle_, out);
   };
@@ -86,9 +87,9 @@ void GazeTargetConstraint::EvaluateTangentHessian(const PostureKinematics& kinem
     GazeTargetRows<false>(y, target_W_, half_angle_, out);
   };
   if (exact_) {
-    AddInputRowsHessian<4>(kinematics, exact, lambda, H_tangent);
+    AddInputRowsHessian<4>(kinematics, Inputs(workspace), exact, lambda, H_tangent);
   } else {
-    AddInputRowsHessian<2>(kinematics, cone, lambda, H_tangent);
+    AddInputRowsHessian<2>(kinematics, Inputs(workspace), cone, lambda, H_tangent);
   }
 }
 

@@ -26,12 +26,12 @@ class GazeTargetConstraint : public PostureConstraint {
                        const Eigen::Vector3d& target_W, double half_angle);
 
  protected:
-  void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
-                       Eigen::MatrixXd* J_tangent) const override;
+  void EvaluateTangentIn(const PostureKinematics& kinematics, TermData* workspace,
+                         Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* J_tangent) const override;
   bool has_tangent_hessian() const override { return true; }
-  void EvaluateTangentHessian(const PostureKinematics& kinematics,
-                              const Eigen::Ref<const Eigen::VectorXd>& lambda,
-                              Eigen::MatrixXd& H_tangent) const override;
+  void EvaluateTangentHessianIn(const PostureKinematics& kinematics, TermData* workspace,
+                                const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                Eigen::MatrixXd& H_tangent) const override;
 
  private:
   int frame_;

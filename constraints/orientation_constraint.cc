@@ -70,9 +70,9 @@ OrientationConstraint::OrientationConstraint(std::string name,
   }
 }
 
-void OrientationConstraint::EvaluateTangent(const PostureKinematics& kinematics,
-                                            Eigen::Ref<Eigen::VectorXd> g,
-                                            Eigen::MatrixXd* J_tangent) const {
+void OrientationConstraint::EvaluateTangentIn(const PostureKinematics& kinematics,
+                                              TermData* workspace, Eigen::Ref<Eigen::VectorXd> g,
+                                              Eigen::MatrixXd* J_tangent) const {
   auto relative = [&](const auto* y, auto* out) {
     OrientationRows<true>(y, R_target_, tolerance_, out);
   };
@@ -80,15 +80,15 @@ void OrientationConstraint::EvaluateTangent(const PostureKinematics& kinematics,
     OrientationRows<false>(y, R_target_, tolerance_, out);
   };
   if (relative_to_ >= 0) {
-    EvaluateInputRows<6>(kinematics, relative, g, J_tangent);
+    EvaluateInputRows<6>(kinematics, Inputs(workspace), relative, g, J_tangent);
   } else {
-    EvaluateInputRows<3>(kinematics, world, g, J_tangent);
+    EvaluateInputRows<3>(kinematics, Inputs(workspace), world, g, J_tangent);
   }
 }
 
-void OrientationConstraint::EvaluateTangentHessian(const PostureKinematics& kinematics,
-                                                   const Eigen::Ref<const Eigen::VectorXd>& lambda,
-                                                   Eigen::MatrixXd& H_tangent) const {
+void OrientationConstraint::EvaluateTangentHessianIn(
+    const PostureKinematics& kinematics, TermData* workspace,
+    const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::MatrixXd& H_tangent) const {
   auto relative = [&](const auto* y, auto* out) {
     OrientationRows<true>(y, R_target_, tolerance_, out);
   };
@@ -96,9 +96,9 @@ void OrientationConstraint::EvaluateTangentHessian(const PostureKinematics& kine
     OrientationRows<false>(y, R_target_, tolerance_, out);
   };
   if (relative_to_ >= 0) {
-    AddInputRowsHessian<6>(kinematics, relative, lambda, H_tangent);
+    AddInputRowsHessian<6>(kinematics, Inputs(workspace), relative, lambda, H_tangent);
   } else {
-    AddInputRowsHessian<3>(kinematics, world, lambda, H_tangent);
+    AddInputRowsHessian<3>(kinematics, Inputs(workspace), world, lambda, H_tangent);
   }
 }
 

@@ -29,12 +29,12 @@ class OrientationConstraint : public PostureConstraint {
                         const Eigen::Matrix3d& R_target, int relative_to, double tolerance);
 
  protected:
-  void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
-                       Eigen::MatrixXd* J_tangent) const override;
+  void EvaluateTangentIn(const PostureKinematics& kinematics, TermData* workspace,
+                         Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* J_tangent) const override;
   bool has_tangent_hessian() const override { return true; }
-  void EvaluateTangentHessian(const PostureKinematics& kinematics,
-                              const Eigen::Ref<const Eigen::VectorXd>& lambda,
-                              Eigen::MatrixXd& H_tangent) const override;
+  void EvaluateTangentHessianIn(const PostureKinematics& kinematics, TermData* workspace,
+                                const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                Eigen::MatrixXd& H_tangent) const override;
 
  private:
   int frame_;

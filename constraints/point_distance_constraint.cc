@@ -63,20 +63,20 @@ void PointDistanceRows(const Vec3<T>* y, bool coincident, double cone_upper, T* 
 
 }  // namespace
 
-void PointDistanceConstraint::EvaluateTangent(const PostureKinematics& kinematics,
-                                              Eigen::Ref<Eigen::VectorXd> g,
-                                              Eigen::MatrixXd* J_tangent) const {
+void PointDistanceConstraint::EvaluateTangentIn(const PostureKinematics& kinematics,
+                                                TermData* workspace, Eigen::Ref<Eigen::VectorXd> g,
+                                                Eigen::MatrixXd* J_tangent) const {
   EvaluateInputRows<2>(
-      kinematics,
+      kinematics, Inputs(workspace),
       [&](const auto* y, auto* out) { PointDistanceRows(y, coincident_, cone_upper_, out); }, g,
       J_tangent);
 }
 
-void PointDistanceConstraint::EvaluateTangentHessian(
-    const PostureKinematics& kinematics, const Eigen::Ref<const Eigen::VectorXd>& lambda,
-    Eigen::MatrixXd& H_tangent) const {
+void PointDistanceConstraint::EvaluateTangentHessianIn(
+    const PostureKinematics& kinematics, TermData* workspace,
+    const Eigen::Ref<const Eigen::VectorXd>& lambda, Eigen::MatrixXd& H_tangent) const {
   AddInputRowsHessian<2>(
-      kinematics,
+      kinematics, Inputs(workspace),
       [&](const auto* y, auto* out) { PointDistanceRows(y, coincident_, cone_upper_, out); },
       lambda, H_tangent);
 }

@@ -31,9 +31,6 @@ PositionConstraint::PositionConstraint(std::string name, std::shared_ptr<const M
   }
   SetRowBounds(lo, up);
   SetRowNames(std::move(names));
-  J_P_ = Eigen::Matrix3Xd::Zero(3, m.nv);
-  J_work_ = Eigen::Matrix3Xd::Zero(3, m.nv);
-  J_R_ = Matrix6Xd::Zero(6, m.nv);
   std::vector<KinematicInput> inputs;
   for (const Eigen::Vector3d& p : p_FP_) inputs.push_back(KinematicInput::Point(frame_, p));
   if (relative_to_ >= 0) {
@@ -45,14 +42,23 @@ PositionConstraint::PositionConstraint(std::string name, std::shared_ptr<const M
   SetInputs(std::move(inputs));
 }
 
-void PositionConstraint::EvaluateTangentHessian(const PostureKinematics& kinematics,
-                                                const Eigen::Ref<const Eigen::VectorXd>& lambda,
-                                                Eigen::MatrixXd& H_tangent) const {
+std::unique_ptr<TermData> PositionConstraint::CreateWorkspace() const {
+  auto workspace = std::make_unique<Workspace>();
+  SizeInputScratch(*workspace);
+  workspace->J_work = Eigen::Matrix3Xd::Zero(3, model().nv);
+  return workspace;
+}
+
+void PositionConstraint::EvaluateTangentHessianIn(const PostureKinematics& kinematics,
+                                                  TermData* workspace,
+                                                  const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                                  Eigen::MatrixXd& H_tangent) const {
   // lambda . g = sum_i sum_a lambda_ia r_a . (p_i - o) (world: r_a = e_a, o = 0).
-  ComputeInputs(kinematics, true);
-  const Eigen::VectorXd& y = input_values();
-  Eigen::VectorXd& gamma = input_gradient_workspace();
-  Eigen::MatrixXd& Gamma = input_curvature_workspace();
+  InputScratch& scratch = Inputs(workspace);
+  ComputeInputs(kinematics, scratch, true);
+  const Eigen::VectorXd& y = scratch.values;
+  Eigen::VectorXd& gamma = scratch.gradient;
+  Eigen::MatrixXd& Gamma = scratch.curvature;
   const int n = static_cast<int>(p_FP_.size());
   gamma.setZero();
   Gamma.setZero();
@@ -79,18 +85,22 @@ void PositionConstraint::EvaluateTangentHessian(const PostureKinematics& kinemat
       }
     }
   }
-  AddInputHessians(kinematics, gamma.data(), Gamma.data(), static_cast<int>(gamma.size()),
+  AddInputHessians(kinematics, scratch, gamma.data(), Gamma.data(), static_cast<int>(gamma.size()),
                    H_tangent);
 }
 
-void PositionConstraint::EvaluateTangent(const PostureKinematics& kinematics,
-                                         Eigen::Ref<Eigen::VectorXd> g,
-                                         Eigen::MatrixXd* J_tangent) const {
+void PositionConstraint::EvaluateTangentIn(const PostureKinematics& kinematics, TermData* workspace,
+                                           Eigen::Ref<Eigen::VectorXd> g,
+                                           Eigen::MatrixXd* J_tangent) const {
+  Workspace& w = static_cast<Workspace&>(*workspace);
+  Eigen::Matrix3Xd& J_P = w.J_point;
+  Eigen::Matrix3Xd& J_work = w.J_work;
+  Matrix6Xd& J_R = w.J_frame;
   const Model& m = kinematics.model();
   const KinematicsData& data = kinematics.data();
   const Eigen::Isometry3d X_WF = FramePose(m, data, frame_);
   if (relative_to_ >= 0 && J_tangent) {
-    FrameJacobian(m, data, relative_to_, JacobianFrame::kWorld, J_R_);
+    FrameJacobian(m, data, relative_to_, JacobianFrame::kWorld, J_R);
   }
   for (size_t i = 0; i < p_FP_.size(); ++i) {
     const Eigen::Vector3d p_WP = X_WF * p_FP_[i];
@@ -98,8 +108,8 @@ void PositionConstraint::EvaluateTangent(const PostureKinematics& kinematics,
     if (relative_to_ < 0) {
       g.segment<3>(row) = p_WP;
       if (J_tangent) {
-        PointJacobian(m, data, frame_, p_FP_[i], J_P_);
-        J_tangent->middleRows<3>(row) = J_P_;
+        PointJacobian(m, data, frame_, p_FP_[i], J_P);
+        J_tangent->middleRows<3>(row) = J_P;
       }
       continue;
     }
@@ -107,10 +117,10 @@ void PositionConstraint::EvaluateTangent(const PostureKinematics& kinematics,
     const Eigen::Vector3d p_RP_W = p_WP - X_WR.translation();
     g.segment<3>(row) = X_WR.linear().transpose() * p_RP_W;
     if (J_tangent) {
-      PointJacobian(m, data, frame_, p_FP_[i], J_P_);
-      J_work_ = J_P_ - J_R_.bottomRows<3>();
-      J_work_.noalias() += Skew(p_RP_W) * J_R_.topRows<3>();
-      J_tangent->middleRows<3>(row).noalias() = X_WR.linear().transpose() * J_work_;
+      PointJacobian(m, data, frame_, p_FP_[i], J_P);
+      J_work = J_P - J_R.bottomRows<3>();
+      J_work.noalias() += Skew(p_RP_W) * J_R.topRows<3>();
+      J_tangent->middleRows<3>(row).noalias() = X_WR.linear().transpose() * J_work;
     }
   }
 }

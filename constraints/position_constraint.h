@@ -25,20 +25,23 @@ class PositionConstraint : public PostureConstraint {
                      const Eigen::Vector3d& lower, const Eigen::Vector3d& upper);
 
  protected:
-  void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
-                       Eigen::MatrixXd* J_tangent) const override;
+  std::unique_ptr<TermData> CreateWorkspace() const override;
+  void EvaluateTangentIn(const PostureKinematics& kinematics, TermData* workspace,
+                         Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* J_tangent) const override;
   bool has_tangent_hessian() const override { return true; }
-  void EvaluateTangentHessian(const PostureKinematics& kinematics,
-                              const Eigen::Ref<const Eigen::VectorXd>& lambda,
-                              Eigen::MatrixXd& H_tangent) const override;
+  void EvaluateTangentHessianIn(const PostureKinematics& kinematics, TermData* workspace,
+                                const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                Eigen::MatrixXd& H_tangent) const override;
 
  private:
+  /// The input scratch plus the Jacobian of p_RP_W (3 x nv).
+  struct Workspace : InputScratch {
+    Eigen::Matrix3Xd J_work;
+  };
+
   int frame_;
   std::vector<Eigen::Vector3d> p_FP_;
   int relative_to_;
-  mutable Eigen::Matrix3Xd J_P_;
-  mutable Eigen::Matrix3Xd J_work_;
-  mutable Matrix6Xd J_R_;
 };
 
 /// The registry entry of `position`.

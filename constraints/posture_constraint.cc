@@ -23,10 +23,6 @@ PostureConstraint::PostureConstraint(std::string name, std::shared_ptr<const Mod
       jacobian_map_(CheckedModel(model_, this->name()), num_rows, std::move(tangent_dependencies),
                     this->name()),
       hessian_map_(*model_, jacobian_map_.raw_columns()) {
-  const int nv = model_->nv;
-  input_hessian_ = Eigen::MatrixXd::Zero(nv, nv);
-  J_frame_ = Matrix6Xd::Zero(6, nv);
-  J_point_ = Eigen::Matrix3Xd::Zero(3, nv);
   lower_ = upper_ = Eigen::VectorXd::Zero(num_rows_);
 }
 
@@ -38,16 +34,31 @@ void PostureConstraint::SetInputs(std::vector<KinematicInput> inputs) {
     }
   }
   inputs_ = std::move(inputs);
-  const int size = 3 * static_cast<int>(inputs_.size());
-  input_values_ = Eigen::VectorXd::Zero(size);
-  input_jacobian_ = Eigen::MatrixXd::Zero(size, m.nv);
-  row_jacobian_ = Eigen::MatrixXd::Zero(num_rows_, size);
-  gamma_jacobian_ = Eigen::MatrixXd::Zero(size, m.nv);
-  input_gradient_ = Eigen::VectorXd::Zero(size);
-  input_curvature_ = Eigen::MatrixXd::Zero(size, size);
 }
 
-void PostureConstraint::ComputeInputs(const PostureKinematics& kinematics, bool jacobian) const {
+void PostureConstraint::SizeInputScratch(InputScratch& scratch) const {
+  const int nv = model_->nv;
+  const int size = 3 * static_cast<int>(inputs_.size());
+  scratch.values = Eigen::VectorXd::Zero(size);
+  scratch.jacobian = Eigen::MatrixXd::Zero(size, nv);
+  scratch.row_jacobian = Eigen::MatrixXd::Zero(num_rows_, size);
+  scratch.input_hessian = Eigen::MatrixXd::Zero(nv, nv);
+  scratch.gamma_jacobian = Eigen::MatrixXd::Zero(size, nv);
+  scratch.gradient = Eigen::VectorXd::Zero(size);
+  scratch.curvature = Eigen::MatrixXd::Zero(size, size);
+  scratch.J_frame = Matrix6Xd::Zero(6, nv);
+  scratch.J_point = Eigen::Matrix3Xd::Zero(3, nv);
+}
+
+std::unique_ptr<TermData> PostureConstraint::CreateWorkspace() const {
+  if (inputs_.empty()) return nullptr;
+  auto scratch = std::make_unique<InputScratch>();
+  SizeInputScratch(*scratch);
+  return scratch;
+}
+
+void PostureConstraint::ComputeInputs(const PostureKinematics& kinematics, InputScratch& scratch,
+                                      bool jacobian) const {
   const Model& m = kinematics.model();
   const KinematicsData& data = kinematics.data();
   for (size_t k = 0; k < inputs_.size(); ++k) {
@@ -55,34 +66,35 @@ void PostureConstraint::ComputeInputs(const PostureKinematics& kinematics, bool 
     const int row = 3 * static_cast<int>(k);
     switch (input.kind) {
       case KinematicInput::Kind::kPoint:
-        input_values_.segment<3>(row) = FramePose(m, data, input.frame) * input.vector_F;
+        scratch.values.segment<3>(row) = FramePose(m, data, input.frame) * input.vector_F;
         if (jacobian) {
-          PointJacobian(m, data, input.frame, input.vector_F, J_point_);
-          input_jacobian_.middleRows<3>(row) = J_point_;
+          PointJacobian(m, data, input.frame, input.vector_F, scratch.J_point);
+          scratch.jacobian.middleRows<3>(row) = scratch.J_point;
         }
         break;
       case KinematicInput::Kind::kFrameVector: {
         const Eigen::Vector3d u_W = FramePose(m, data, input.frame).linear() * input.vector_F;
-        input_values_.segment<3>(row) = u_W;
+        scratch.values.segment<3>(row) = u_W;
         if (jacobian) {
           // du_W = w x u_W = -[u_W]x w.
-          FrameJacobian(m, data, input.frame, JacobianFrame::kWorld, J_frame_);
+          FrameJacobian(m, data, input.frame, JacobianFrame::kWorld, scratch.J_frame);
           for (int c = 0; c < m.nv; ++c) {
-            input_jacobian_.block<3, 1>(row, c) = J_frame_.block<3, 1>(0, c).cross(u_W);
+            scratch.jacobian.block<3, 1>(row, c) = scratch.J_frame.block<3, 1>(0, c).cross(u_W);
           }
         }
         break;
       }
       case KinematicInput::Kind::kCenterOfMass:
-        input_values_.segment<3>(row) = data.p_WCm;
-        if (jacobian) input_jacobian_.middleRows<3>(row) = data.J_com;
+        scratch.values.segment<3>(row) = data.p_WCm;
+        if (jacobian) scratch.jacobian.middleRows<3>(row) = data.J_com;
         break;
     }
   }
 }
 
-void PostureConstraint::AddInputHessians(const PostureKinematics& kinematics, const double* gamma,
-                                         const double* Gamma, int size, Eigen::MatrixXd& H) const {
+void PostureConstraint::AddInputHessians(const PostureKinematics& kinematics, InputScratch& scratch,
+                                         const double* gamma, const double* Gamma, int size,
+                                         Eigen::MatrixXd& H) const {
   const Model& m = kinematics.model();
   const KinematicsData& data = kinematics.data();
   for (size_t k = 0; k < inputs_.size(); ++k) {
@@ -91,20 +103,20 @@ void PostureConstraint::AddInputHessians(const PostureKinematics& kinematics, co
     if (weights.isZero(0.0)) continue;
     switch (input.kind) {
       case KinematicInput::Kind::kPoint:
-        PointPositionHessian(m, data, input.frame, input.vector_F, weights, input_hessian_);
+        PointPositionHessian(m, data, input.frame, input.vector_F, weights, scratch.input_hessian);
         break;
       case KinematicInput::Kind::kFrameVector:
-        FrameVectorHessian(m, data, input.frame, input.vector_F, weights, input_hessian_);
+        FrameVectorHessian(m, data, input.frame, input.vector_F, weights, scratch.input_hessian);
         break;
       case KinematicInput::Kind::kCenterOfMass:
-        CenterOfMassHessian(m, data, weights, input_hessian_);
+        CenterOfMassHessian(m, data, weights, scratch.input_hessian);
         break;
     }
-    H += input_hessian_;
+    H += scratch.input_hessian;
   }
   const Eigen::Map<const Eigen::MatrixXd> Gamma_map(Gamma, size, size);
-  gamma_jacobian_.noalias() = Gamma_map * input_jacobian_;
-  H.noalias() += input_jacobian_.transpose() * gamma_jacobian_;
+  scratch.gamma_jacobian.noalias() = Gamma_map * scratch.jacobian;
+  H.noalias() += scratch.jacobian.transpose() * scratch.gamma_jacobian;
 }
 
 void PostureConstraint::SetRowBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
@@ -179,7 +191,10 @@ std::vector<HessianBlockPattern> PostureConstraint::hessian_structure() const {
 Eigen::MatrixXd PostureConstraint::TangentHessian(
     const PostureKinematics& kinematics, const Eigen::Ref<const Eigen::VectorXd>& lambda) const {
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(model_->nv, model_->nv);
-  if (has_tangent_hessian()) EvaluateTangentHessian(kinematics, lambda, H);
+  if (has_tangent_hessian()) {
+    const std::unique_ptr<TermData> workspace = CreateWorkspace();
+    EvaluateTangentHessianIn(kinematics, workspace.get(), lambda, H);
+  }
   return H;
 }
 
@@ -190,7 +205,7 @@ void PostureConstraint::EvaluateHessian(const TermContext& x,
   const PostureKinematics& kinematics = x.shared<PostureKinematics>(0);
   Data& data = x.data<Data>();
   data.H_tangent.setZero();
-  EvaluateTangentHessian(kinematics, lambda, data.H_tangent);
+  EvaluateTangentHessianIn(kinematics, data.workspace.get(), lambda, data.H_tangent);
   // The chart curvature term needs the tangent gradient of lambda . g.
   data.J_tangent.setZero();
   EvaluateTangentIn(kinematics, data.workspace.get(), data.g_scratch, &data.J_tangent);

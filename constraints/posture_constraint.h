@@ -3,6 +3,7 @@
 /// Base class of constraints on one posture q that read a shared PostureKinematics.
 
 #include <Eigen/Core>
+#include <cassert>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,8 +29,9 @@ namespace wbp {
 /// Rows written as functions of a few kinematic 3-vectors (points, frame-fixed vectors, the
 /// CoM: `KinematicInput`) use EvaluateInputRows / AddInputRowsHessian, which give the value,
 /// the Jacobian and the Hessian from one templated row function (second_order_jet.h).
-/// The kinematic-input scratch of EvaluateInputRows is still a `mutable` member: an instance
-/// may be bound at many knots of one problem, but is used by one thread at a time.
+/// No evaluation scratch lives in the instance: the base's lives in the per-binding data, a
+/// subclass's in its workspace (CreateWorkspace; by default the kinematic-input scratch,
+/// `InputScratch`), so one instance may be bound at every knot.
 class PostureConstraint : public ConstraintBlock {
  public:
   /// @param tangent_dependencies velocity coordinates g may depend on; empty = all.
@@ -94,13 +96,16 @@ class PostureConstraint : public ConstraintBlock {
   /// Writes g (num_rows) and, if J_tangent is non-null, dg/dq along the tangent
   /// (num_rows x nv; columns outside the declared dependencies are ignored). The shared
   /// kinematics are up to date for the current q.
-  /// Subclasses override this one, or, if they need scratch space, CreateWorkspace and
-  /// EvaluateTangentIn.
+  /// Subclasses override this one, or, if they need scratch space (the kinematic-input helpers
+  /// do), EvaluateTangentIn and possibly CreateWorkspace.
   virtual void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
                                Eigen::MatrixXd* J_tangent) const;
 
   /// A subclass's per-binding scratch space (sized for the model; may allocate), or nullptr.
-  virtual std::unique_ptr<TermData> CreateWorkspace() const { return nullptr; }
+  /// Default: an InputScratch sized for the declared inputs (SetInputs), or nullptr if none.
+  /// A subclass that needs more derives its workspace from InputScratch and sizes the base
+  /// part with SizeInputScratch.
+  virtual std::unique_ptr<TermData> CreateWorkspace() const;
   /// As EvaluateTangent, with this binding's workspace from CreateWorkspace (or nullptr).
   /// Default: EvaluateTangent(kinematics, g, J_tangent).
   virtual void EvaluateTangentIn(const PostureKinematics& kinematics, TermData* workspace,
@@ -115,6 +120,33 @@ class PostureConstraint : public ConstraintBlock {
   virtual void EvaluateTangentHessian(const PostureKinematics& kinematics,
                                       const Eigen::Ref<const Eigen::VectorXd>& lambda,
                                       Eigen::MatrixXd& H_tangent) const {}
+  /// As EvaluateTangentHessian, with this binding's workspace from CreateWorkspace (or
+  /// nullptr). Default: EvaluateTangentHessian(kinematics, lambda, H_tangent).
+  virtual void EvaluateTangentHessianIn(const PostureKinematics& kinematics, TermData* workspace,
+                                        const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                        Eigen::MatrixXd& H_tangent) const {
+    EvaluateTangentHessian(kinematics, lambda, H_tangent);
+  }
+
+  /// Scratch of the kinematic-input helpers, one per binding (the default workspace).
+  struct InputScratch : TermData {
+    Eigen::VectorXd values;          // 3 per input
+    Eigen::MatrixXd jacobian;        // 3 per input x nv
+    Eigen::MatrixXd row_jacobian;    // num_rows x 3 per input
+    Eigen::MatrixXd input_hessian;   // nv x nv, one input's weighted Hessian
+    Eigen::MatrixXd gamma_jacobian;  // 3 per input x nv
+    Eigen::VectorXd gradient;        // 3 per input: for a subclass's own gamma
+    Eigen::MatrixXd curvature;       // 3 per input, square: for a subclass's own Gamma
+    Matrix6Xd J_frame;               // 6 x nv
+    Eigen::Matrix3Xd J_point;        // 3 x nv
+  };
+  /// Sizes `scratch` for the declared inputs and the model.
+  void SizeInputScratch(InputScratch& scratch) const;
+  /// The InputScratch of a workspace made by CreateWorkspace. @pre it is (derived from) one.
+  static InputScratch& Inputs(TermData* workspace) {
+    assert(workspace != nullptr);
+    return static_cast<InputScratch&>(*workspace);
+  }
 
   /// Declares the kinematic 3-vectors the rows are functions of (sizes the workspace).
   void SetInputs(std::vector<KinematicInput> inputs);
@@ -125,28 +157,28 @@ class PostureConstraint : public ConstraintBlock {
   /// taking `const Vec3<T>* y` and writing num_rows values `T* out`, for T = double and
   /// Jet1<3 kNumInputs>.
   template <int kNumInputs, typename Rows>
-  void EvaluateInputRows(const PostureKinematics& kinematics, const Rows& rows,
-                         Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* J_tangent) const;
+  void EvaluateInputRows(const PostureKinematics& kinematics, InputScratch& scratch,
+                         const Rows& rows, Eigen::Ref<Eigen::VectorXd> g,
+                         Eigen::MatrixXd* J_tangent) const;
   /// Adds the tangent Hessian of lambda . rows(y) to H_tangent: the inputs' own Hessians
   /// weighted by d(lambda . rows)/dy plus J_y' d2(lambda . rows)/dy2 J_y (T = Jet2<3 kNumInputs>).
   template <int kNumInputs, typename Rows>
-  void AddInputRowsHessian(const PostureKinematics& kinematics, const Rows& rows,
-                           const Eigen::Ref<const Eigen::VectorXd>& lambda,
+  void AddInputRowsHessian(const PostureKinematics& kinematics, InputScratch& scratch,
+                           const Rows& rows, const Eigen::Ref<const Eigen::VectorXd>& lambda,
                            Eigen::MatrixXd& H_tangent) const;
 
   /// Values (3 per input, in input order) and, if `jacobian`, tangent Jacobians (3 per input
-  /// x nv) of the inputs, in the base's workspace (valid until the next call).
-  void ComputeInputs(const PostureKinematics& kinematics, bool jacobian) const;
-  const Eigen::VectorXd& input_values() const { return input_values_; }
-  const Eigen::MatrixXd& input_jacobian() const { return input_jacobian_; }
+  /// x nv) of the inputs, into scratch.values and scratch.jacobian.
+  void ComputeInputs(const PostureKinematics& kinematics, InputScratch& scratch,
+                     bool jacobian) const;
   /// For a scalar function phi(y) of all inputs with gradient `gamma` (size 3 per input) and
   /// Hessian `Gamma` (column-major, that size squared): adds the tangent Hessian of phi(y(q)),
-  /// sum_k gamma_k d2 y_k / d delta^2 + J_y' Gamma J_y, to H. @pre ComputeInputs(.., true).
-  void AddInputHessians(const PostureKinematics& kinematics, const double* gamma,
-                        const double* Gamma, int size, Eigen::MatrixXd& H) const;
-  /// Workspace for a subclass that builds gamma (3 per input) and Gamma (square) by hand.
-  Eigen::VectorXd& input_gradient_workspace() const { return input_gradient_; }
-  Eigen::MatrixXd& input_curvature_workspace() const { return input_curvature_; }
+  /// sum_k gamma_k d2 y_k / d delta^2 + J_y' Gamma J_y, to H.
+  /// @pre ComputeInputs(kinematics, scratch, true). gamma / Gamma may be scratch.gradient /
+  /// scratch.curvature.
+  void AddInputHessians(const PostureKinematics& kinematics, InputScratch& scratch,
+                        const double* gamma, const double* Gamma, int size,
+                        Eigen::MatrixXd& H) const;
 
  private:
   /// Per-binding workspace: the tangent derivatives and the subclass's own workspace.
@@ -166,28 +198,20 @@ class PostureConstraint : public ConstraintBlock {
   Eigen::VectorXd upper_;
   std::vector<std::string> row_names_;
   std::vector<KinematicInput> inputs_;
-  // Scratch of the kinematic-input helpers (one place for every subclass).
-  mutable Eigen::VectorXd input_values_;     // 3 per input
-  mutable Eigen::MatrixXd input_jacobian_;   // 3 per input x nv
-  mutable Eigen::MatrixXd row_jacobian_;     // num_rows x 3 per input
-  mutable Eigen::MatrixXd input_hessian_;    // nv x nv, one input's weighted Hessian
-  mutable Eigen::MatrixXd gamma_jacobian_;   // 3 per input x nv
-  mutable Eigen::VectorXd input_gradient_;   // 3 per input
-  mutable Eigen::MatrixXd input_curvature_;  // 3 per input, square
-  mutable Matrix6Xd J_frame_;                // 6 x nv
-  mutable Eigen::Matrix3Xd J_point_;         // 3 x nv
 };
 
 template <int kNumInputs, typename Rows>
-void PostureConstraint::EvaluateInputRows(const PostureKinematics& kinematics, const Rows& rows,
+void PostureConstraint::EvaluateInputRows(const PostureKinematics& kinematics,
+                                          InputScratch& scratch, const Rows& rows,
                                           Eigen::Ref<Eigen::VectorXd> g,
                                           Eigen::MatrixXd* J_tangent) const {
   constexpr int N = 3 * kNumInputs;
-  ComputeInputs(kinematics, J_tangent != nullptr);
+  ComputeInputs(kinematics, scratch, J_tangent != nullptr);
+  const Eigen::VectorXd& values = scratch.values;
   if (!J_tangent) {
     Vec3<double> y[kNumInputs];
     for (int k = 0; k < kNumInputs; ++k) {
-      y[k] = {input_values_[3 * k], input_values_[3 * k + 1], input_values_[3 * k + 2]};
+      y[k] = {values[3 * k], values[3 * k + 1], values[3 * k + 2]};
     }
     double out[16];
     rows(y, out);
@@ -197,37 +221,37 @@ void PostureConstraint::EvaluateInputRows(const PostureKinematics& kinematics, c
   using T = Jet1<N>;
   Vec3<T> y[kNumInputs];
   for (int k = 0; k < kNumInputs; ++k) {
-    y[k] = {T::Variable(input_values_[3 * k], 3 * k),
-            T::Variable(input_values_[3 * k + 1], 3 * k + 1),
-            T::Variable(input_values_[3 * k + 2], 3 * k + 2)};
+    y[k] = {T::Variable(values[3 * k], 3 * k), T::Variable(values[3 * k + 1], 3 * k + 1),
+            T::Variable(values[3 * k + 2], 3 * k + 2)};
   }
   T out[16];
   rows(y, out);
   for (int r = 0; r < num_rows_; ++r) {
     g[r] = out[r].v;
-    row_jacobian_.row(r) = out[r].d.transpose();
+    scratch.row_jacobian.row(r) = out[r].d.transpose();
   }
-  J_tangent->noalias() = row_jacobian_ * input_jacobian_;
+  J_tangent->noalias() = scratch.row_jacobian * scratch.jacobian;
 }
 
 template <int kNumInputs, typename Rows>
-void PostureConstraint::AddInputRowsHessian(const PostureKinematics& kinematics, const Rows& rows,
+void PostureConstraint::AddInputRowsHessian(const PostureKinematics& kinematics,
+                                            InputScratch& scratch, const Rows& rows,
                                             const Eigen::Ref<const Eigen::VectorXd>& lambda,
                                             Eigen::MatrixXd& H_tangent) const {
   constexpr int N = 3 * kNumInputs;
   using T = Jet2<N>;
-  ComputeInputs(kinematics, true);
+  ComputeInputs(kinematics, scratch, true);
+  const Eigen::VectorXd& values = scratch.values;
   Vec3<T> y[kNumInputs];
   for (int k = 0; k < kNumInputs; ++k) {
-    y[k] = {T::Variable(input_values_[3 * k], 3 * k),
-            T::Variable(input_values_[3 * k + 1], 3 * k + 1),
-            T::Variable(input_values_[3 * k + 2], 3 * k + 2)};
+    y[k] = {T::Variable(values[3 * k], 3 * k), T::Variable(values[3 * k + 1], 3 * k + 1),
+            T::Variable(values[3 * k + 2], 3 * k + 2)};
   }
   T out[16];
   rows(y, out);
   T weighted(0.0);
   for (int r = 0; r < num_rows_; ++r) weighted = weighted + lambda[r] * out[r];
-  AddInputHessians(kinematics, weighted.d.data(), weighted.h.data(), N, H_tangent);
+  AddInputHessians(kinematics, scratch, weighted.d.data(), weighted.h.data(), N, H_tangent);
 }
 
 }  // namespace wbp

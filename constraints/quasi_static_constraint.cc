@@ -38,16 +38,22 @@ QuasiStaticConstraint::QuasiStaticConstraint(std::string name,
       throw std::invalid_argument(this->name() + ": contact frame index out of range");
     }
   }
-  J_C_ = Eigen::Matrix3Xd::Zero(3, model.nv);
-  J_tangent_ = Eigen::MatrixXd::Zero(2, model.nv);
-  p_C_ = Eigen::Matrix2Xd::Zero(2, num_contacts());
-  H_tangent_ = Eigen::MatrixXd::Zero(model.nv, model.nv);
-  H_point_ = Eigen::MatrixXd::Zero(model.nv, model.nv);
-  gradient_ = Eigen::VectorXd::Zero(model.nv);
-  lambda_J_ = Eigen::MatrixXd::Zero(num_contacts(), model.nv);
-  row_raw_ = Eigen::RowVectorXd::Zero(model.nq);
-  mean_row_ = Eigen::RowVectorXd::Zero(model.nv);
-  row_tangent_ = Eigen::RowVectorXd::Zero(model.nv);
+}
+
+std::unique_ptr<TermData> QuasiStaticConstraint::CreateData() const {
+  const Model& model = *model_;
+  auto d = std::make_unique<Data>();
+  d->J_C = Eigen::Matrix3Xd::Zero(3, model.nv);
+  d->J_tangent = Eigen::MatrixXd::Zero(2, model.nv);
+  d->p_C = Eigen::Matrix2Xd::Zero(2, num_contacts());
+  d->H_tangent = Eigen::MatrixXd::Zero(model.nv, model.nv);
+  d->H_point = Eigen::MatrixXd::Zero(model.nv, model.nv);
+  d->gradient = Eigen::VectorXd::Zero(model.nv);
+  d->lambda_J = Eigen::MatrixXd::Zero(num_contacts(), model.nv);
+  d->row_raw = Eigen::RowVectorXd::Zero(model.nq);
+  d->mean_row = Eigen::RowVectorXd::Zero(model.nv);
+  d->row_tangent = Eigen::RowVectorXd::Zero(model.nv);
+  return d;
 }
 
 std::vector<HessianBlockPattern> QuasiStaticConstraint::hessian_structure() const {
@@ -75,28 +81,30 @@ void QuasiStaticConstraint::EvaluateHessian(const TermContext& x,
   const Eigen::Map<const Eigen::VectorXd> w = x[1];
   const int n = num_contacts();
   const double sum_w = w.sum();
+  Data& d = x.data<Data>();
   const Eigen::Vector3d l(lambda[0], lambda[1], 0.0);
   // q-q: CoM Hessian minus the alpha-weighted contact Hessians; the tangent gradient too.
-  CenterOfMassHessian(model, data, l, H_tangent_);
-  gradient_.noalias() = data.J_com.transpose() * l;
+  CenterOfMassHessian(model, data, l, d.H_tangent);
+  d.gradient.noalias() = data.J_com.transpose() * l;
   for (int i = 0; i < n; ++i) {
     const double alpha = (1.0 - shrink_ * sum_w) / n + shrink_ * w[i];
-    PointPositionHessian(model, data, contacts_[i].first, contacts_[i].second, l, H_point_);
-    H_tangent_ -= alpha * H_point_;
-    PointJacobian(model, data, contacts_[i].first, contacts_[i].second, J_C_);
-    lambda_J_.row(i).noalias() = l.transpose() * J_C_;
-    gradient_.noalias() -= alpha * lambda_J_.row(i).transpose();
+    PointPositionHessian(model, data, contacts_[i].first, contacts_[i].second, l, d.H_point);
+    d.H_tangent -= alpha * d.H_point;
+    PointJacobian(model, data, contacts_[i].first, contacts_[i].second, d.J_C);
+    d.lambda_J.row(i).noalias() = l.transpose() * d.J_C;
+    d.gradient.noalias() -= alpha * d.lambda_J.row(i).transpose();
   }
-  hessian_map_.Convert(H_tangent_, gradient_, kinematics.q(), kinematics.tangent_map(), hessian[0]);
+  hessian_map_.Convert(d.H_tangent, d.gradient, kinematics.q(), kinematics.tangent_map(),
+                       hessian[0]);
   // w-q: d2/dw_j dq = (s/N) sum_i lambda . J_i - s lambda . J_j, times G for raw q.
   auto values = hessian[1];
-  mean_row_ = lambda_J_.colwise().sum() * (shrink_ / n);
+  d.mean_row = d.lambda_J.colwise().sum() * (shrink_ / n);
   const std::vector<int>& columns = q_map_.raw_columns();
   int k = 0;
   for (int j = 0; j < n; ++j) {
-    row_tangent_ = mean_row_ - shrink_ * lambda_J_.row(j);
-    row_raw_.noalias() = row_tangent_ * kinematics.tangent_map();
-    for (int c : columns) values[k++] = row_raw_[c];
+    d.row_tangent = d.mean_row - shrink_ * d.lambda_J.row(j);
+    d.row_raw.noalias() = d.row_tangent * kinematics.tangent_map();
+    for (int c : columns) values[k++] = d.row_raw[c];
   }
 }
 
@@ -124,26 +132,27 @@ void QuasiStaticConstraint::Evaluate(const TermContext& x, Eigen::Ref<Eigen::Vec
   const KinematicsData& data = kinematics.data();
   const Eigen::Map<const Eigen::VectorXd> w = x[1];
   const int n = num_contacts();
+  Data& d = x.data<Data>();
   for (int i = 0; i < n; ++i) {
-    p_C_.col(i) = (FramePose(model, data, contacts_[i].first) * contacts_[i].second).head<2>();
+    d.p_C.col(i) = (FramePose(model, data, contacts_[i].first) * contacts_[i].second).head<2>();
   }
-  const Eigen::Vector2d c = p_C_.rowwise().mean();
+  const Eigen::Vector2d c = d.p_C.rowwise().mean();
   const double sum_w = w.sum();
   // com_xy - c - s sum_i w_i (p_i - c) = com_xy - (1 - s sum w) c - s P w.
   g.head<2>() = data.p_WCm.head<2>() - (1.0 - shrink_ * sum_w) * c;
-  g.head<2>().noalias() -= shrink_ * p_C_ * w;
+  g.head<2>().noalias() -= shrink_ * d.p_C * w;
   g[2] = sum_w - 1.0;
   if (!jacobian) return;
-  J_tangent_ = data.J_com.topRows<2>();
+  d.J_tangent = data.J_com.topRows<2>();
   for (int i = 0; i < n; ++i) {
-    PointJacobian(model, data, contacts_[i].first, contacts_[i].second, J_C_);
+    PointJacobian(model, data, contacts_[i].first, contacts_[i].second, d.J_C);
     const double factor = (1.0 - shrink_ * sum_w) / n + shrink_ * w[i];
-    J_tangent_ -= factor * J_C_.topRows<2>();
+    d.J_tangent -= factor * d.J_C.topRows<2>();
   }
-  q_map_.Convert(J_tangent_, kinematics.tangent_map(), (*jacobian)[0]);
+  q_map_.Convert(d.J_tangent, kinematics.tangent_map(), (*jacobian)[0]);
   auto J_w = jacobian->Dense(1, 3, n);
   for (int i = 0; i < n; ++i) {
-    J_w.block<2, 1>(0, i) = -shrink_ * (p_C_.col(i) - c);
+    J_w.block<2, 1>(0, i) = -shrink_ * (d.p_C.col(i) - c);
     J_w(2, i) = 1.0;
   }
 }

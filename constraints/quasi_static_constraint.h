@@ -41,6 +41,8 @@ class QuasiStaticConstraint : public ConstraintBlock {
   std::vector<SparsityPattern> jacobian_structure() const override;
   /// The posture kinematics of the q block (binding position 0).
   std::vector<SharedInput> shared_inputs() const override;
+  /// The per-binding workspace (Jacobian and Hessian scratch, sized for the model).
+  std::unique_ptr<TermData> CreateData() const override;
   void Evaluate(const TermContext& x, Eigen::Ref<Eigen::VectorXd> g,
                 const BlockOutputs* jacobian) const override;
 
@@ -59,21 +61,24 @@ class QuasiStaticConstraint : public ConstraintBlock {
   VariableBlock MakeWeightBlock(const std::string& block_name) const;
 
  private:
+  struct Data : TermData {
+    Eigen::Matrix3Xd J_C;            // 3 x nv
+    Eigen::MatrixXd J_tangent;       // 2 x nv
+    Eigen::Matrix2Xd p_C;            // xy of each contact point
+    Eigen::MatrixXd H_tangent;       // nv x nv
+    Eigen::MatrixXd H_point;         // nv x nv
+    Eigen::VectorXd gradient;        // nv, tangent gradient of lambda . g
+    Eigen::MatrixXd lambda_J;        // N x nv: lambda_xy . J_i,xy per contact
+    Eigen::RowVectorXd row_raw;      // nq
+    Eigen::RowVectorXd mean_row;     // nv
+    Eigen::RowVectorXd row_tangent;  // nv
+  };
+
   std::shared_ptr<const Model> model_;
   std::vector<std::pair<int, Eigen::Vector3d>> contacts_;
   double shrink_;
   TangentJacobianMap q_map_;
-  mutable Eigen::Matrix3Xd J_C_;
-  mutable Eigen::MatrixXd J_tangent_;  // 2 x nv
-  mutable Eigen::Matrix2Xd p_C_;       // xy of each contact point
   TangentHessianMap hessian_map_;
-  mutable Eigen::MatrixXd H_tangent_;       // nv x nv
-  mutable Eigen::MatrixXd H_point_;         // nv x nv
-  mutable Eigen::VectorXd gradient_;        // nv, tangent gradient of lambda . g
-  mutable Eigen::MatrixXd lambda_J_;        // N x nv: lambda_xy . J_i,xy per contact
-  mutable Eigen::RowVectorXd row_raw_;      // nq
-  mutable Eigen::RowVectorXd mean_row_;     // nv
-  mutable Eigen::RowVectorXd row_tangent_;  // nv
 };
 
 /// The registry entry of `quasi_static`. Fields: contacts (list; each a frame name, meaning

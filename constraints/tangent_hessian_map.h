@@ -31,17 +31,15 @@ class TangentHessianMap {
   SparsityPattern Pattern() const;
   /// Writes the declared entries of the raw Hessian. `H_tangent` nv x nv (symmetric),
   /// `gradient_tangent` df/d delta (nv), `q` the raw configuration, `G` its tangent map
-  /// (nv x nq). Allocation-free.
+  /// (nv x nq). Allocation-free and without workspace: each declared entry is computed
+  /// directly (the 7 x 7 base block on the stack).
   void Convert(const Eigen::MatrixXd& H_tangent, const Eigen::VectorXd& gradient_tangent,
                const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::MatrixXd& G,
                Eigen::Ref<Eigen::VectorXd> values) const;
-  /// The full raw Hessian (nq x nq) of the last Convert (tests).
-  const Eigen::MatrixXd& raw_hessian() const { return H_raw_; }
 
  private:
   bool floating_;
   std::vector<int> raw_columns_;
-  mutable Eigen::MatrixXd H_raw_;  // nq x nq workspace
 };
 
 }  // namespace wbp

@@ -29,7 +29,6 @@ TangentJacobianMap::TangentJacobianMap(const Model& model, int num_rows,
     for (int c = 0; c < 7; ++c) columns.insert(c);
   }
   raw_columns_.assign(columns.begin(), columns.end());
-  J_raw_base_ = Eigen::MatrixXd::Zero(num_rows_, 7);
 }
 
 SparsityPattern TangentJacobianMap::Pattern() const {
@@ -42,14 +41,14 @@ SparsityPattern TangentJacobianMap::Pattern() const {
 
 void TangentJacobianMap::Convert(const Eigen::MatrixXd& J_tangent, const Eigen::MatrixXd& G,
                                  Eigen::Ref<Eigen::VectorXd> values) const {
-  if (depends_on_base_) {
-    J_raw_base_.noalias() = J_tangent.leftCols<6>() * G.topLeftCorner<6, 7>();
-  }
   int k = 0;
   for (int r = 0; r < num_rows_; ++r) {
     for (int c : raw_columns_) {
       if (floating_ && c < 7) {
-        values[k++] = J_raw_base_(r, c);
+        // (J_tangent G)(r, c) on a base column: only the 6 base dofs map to it.
+        double sum = 0.0;
+        for (int i = 0; i < 6; ++i) sum += J_tangent(r, i) * G(i, c);
+        values[k++] = sum;
       } else {
         values[k++] = J_tangent(r, floating_ ? c - 1 : c);
       }

@@ -28,7 +28,8 @@ class TangentJacobianMap {
   /// The structure: every row times every raw column, row-major (the order Convert writes).
   SparsityPattern Pattern() const;
   /// Writes the declared entries of J_tangent * G into `values` (size num_rows * columns).
-  /// Allocation-free. @pre J_tangent is num_rows x nv, G is nv x nq.
+  /// Allocation-free and without workspace (base columns are 6-term dot products).
+  /// @pre J_tangent is num_rows x nv, G is nv x nq.
   void Convert(const Eigen::MatrixXd& J_tangent, const Eigen::MatrixXd& G,
                Eigen::Ref<Eigen::VectorXd> values) const;
 
@@ -42,7 +43,6 @@ class TangentJacobianMap {
   bool floating_;
   bool depends_on_base_ = false;
   std::vector<int> raw_columns_;
-  mutable Eigen::MatrixXd J_raw_base_;  // workspace, num_rows x 7
 };
 
 }  // namespace wbp

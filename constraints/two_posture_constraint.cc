@@ -22,16 +22,31 @@ TwoPostureConstraint::TwoPostureConstraint(std::string name, std::shared_ptr<con
       map_b_(*model_, num_rows, std::move(dependencies_b), this->name()),
       hessian_map_a_(*model_, map_a_.raw_columns()),
       hessian_map_b_(*model_, map_b_.raw_columns()) {
-  const int nv = model_->nv, nq = model_->nq;
-  J_a_ = Eigen::MatrixXd::Zero(num_rows_, nv);
-  J_b_ = Eigen::MatrixXd::Zero(num_rows_, nv);
   lower_ = upper_ = Eigen::VectorXd::Zero(num_rows_);
-  H_aa_ = H_bb_ = H_ba_ = H_scratch_ = Eigen::MatrixXd::Zero(nv, nv);
-  H_ba_G_a_ = Eigen::MatrixXd::Zero(nv, nq);
-  H_ba_raw_ = Eigen::MatrixXd::Zero(nq, nq);
-  g_scratch_ = Eigen::VectorXd::Zero(num_rows_);
-  gradient_a_ = gradient_b_ = Eigen::VectorXd::Zero(nv);
-  Y_a_ = Y_b_ = Y_tmp_ = Eigen::MatrixXd::Zero(9, nv);
+}
+
+TwoPostureConstraint::Scratch TwoPostureConstraint::MakeScratch() const {
+  const int nv = model_->nv;
+  Scratch scratch;
+  scratch.hessian = Eigen::MatrixXd::Zero(nv, nv);
+  scratch.vector_jacobian_a = scratch.vector_jacobian_b = scratch.vector_jacobian_tmp =
+      Eigen::MatrixXd::Zero(9, nv);
+  scratch.frame_jacobian = Matrix6Xd::Zero(6, nv);
+  scratch.point_jacobian = Eigen::Matrix3Xd::Zero(3, nv);
+  return scratch;
+}
+
+std::unique_ptr<TermData> TwoPostureConstraint::CreateData() const {
+  const int nv = model_->nv, nq = model_->nq;
+  auto data = std::make_unique<Data>();
+  data->J_a = data->J_b = Eigen::MatrixXd::Zero(num_rows_, nv);
+  data->H_aa = data->H_bb = data->H_ba = Eigen::MatrixXd::Zero(nv, nv);
+  data->H_ba_G_a = Eigen::MatrixXd::Zero(nv, nq);
+  data->H_ba_raw = Eigen::MatrixXd::Zero(nq, nq);
+  data->g = Eigen::VectorXd::Zero(num_rows_);
+  data->gradient_a = data->gradient_b = Eigen::VectorXd::Zero(nv);
+  data->scratch = MakeScratch();
+  return data;
 }
 
 std::vector<HessianBlockPattern> TwoPostureConstraint::hessian_structure() const {
@@ -58,23 +73,24 @@ void TwoPostureConstraint::EvaluateHessian(const TermContext& x,
   const PostureKinematics& a = x.shared<PostureKinematics>(0);
   const PostureKinematics& b = x.shared<PostureKinematics>(1);
   if (!has_tangent_hessian()) return;
-  H_aa_.setZero();
-  H_bb_.setZero();
-  H_ba_.setZero();
-  EvaluateTangentHessian(a, b, lambda, H_aa_, H_bb_, H_ba_);
-  J_a_.setZero();
-  J_b_.setZero();
-  EvaluateTangent(a, b, g_scratch_, &J_a_, &J_b_);
-  gradient_a_.noalias() = J_a_.transpose() * lambda;
-  gradient_b_.noalias() = J_b_.transpose() * lambda;
-  hessian_map_a_.Convert(H_aa_, gradient_a_, a.q(), a.tangent_map(), hessian[0]);
-  hessian_map_b_.Convert(H_bb_, gradient_b_, b.q(), b.tangent_map(), hessian[1]);
-  H_ba_G_a_.noalias() = H_ba_ * a.tangent_map();
-  H_ba_raw_.noalias() = b.tangent_map().transpose() * H_ba_G_a_;
+  Data& d = x.data<Data>();
+  d.H_aa.setZero();
+  d.H_bb.setZero();
+  d.H_ba.setZero();
+  EvaluateTangentHessian(a, b, d.scratch, lambda, d.H_aa, d.H_bb, d.H_ba);
+  d.J_a.setZero();
+  d.J_b.setZero();
+  EvaluateTangent(a, b, d.scratch, d.g, &d.J_a, &d.J_b);
+  d.gradient_a.noalias() = d.J_a.transpose() * lambda;
+  d.gradient_b.noalias() = d.J_b.transpose() * lambda;
+  hessian_map_a_.Convert(d.H_aa, d.gradient_a, a.q(), a.tangent_map(), hessian[0]);
+  hessian_map_b_.Convert(d.H_bb, d.gradient_b, b.q(), b.tangent_map(), hessian[1]);
+  d.H_ba_G_a.noalias() = d.H_ba * a.tangent_map();
+  d.H_ba_raw.noalias() = b.tangent_map().transpose() * d.H_ba_G_a;
   auto values = hessian[2];
   int k = 0;
   for (int r : map_b_.raw_columns()) {
-    for (int c : map_a_.raw_columns()) values[k++] = H_ba_raw_(r, c);
+    for (int c : map_a_.raw_columns()) values[k++] = d.H_ba_raw(r, c);
   }
 }
 
@@ -88,15 +104,16 @@ void TwoPostureConstraint::Evaluate(const TermContext& x, Eigen::Ref<Eigen::Vect
                                     const BlockOutputs* jacobian) const {
   const PostureKinematics& a = x.shared<PostureKinematics>(0);
   const PostureKinematics& b = x.shared<PostureKinematics>(1);
+  Data& d = x.data<Data>();
   if (!jacobian) {
-    EvaluateTangent(a, b, g, nullptr, nullptr);
+    EvaluateTangent(a, b, d.scratch, g, nullptr, nullptr);
     return;
   }
-  J_a_.setZero();
-  J_b_.setZero();
-  EvaluateTangent(a, b, g, &J_a_, &J_b_);
-  map_a_.Convert(J_a_, a.tangent_map(), (*jacobian)[0]);
-  map_b_.Convert(J_b_, b.tangent_map(), (*jacobian)[1]);
+  d.J_a.setZero();
+  d.J_b.setZero();
+  EvaluateTangent(a, b, d.scratch, g, &d.J_a, &d.J_b);
+  map_a_.Convert(d.J_a, a.tangent_map(), (*jacobian)[0]);
+  map_b_.Convert(d.J_b, b.tangent_map(), (*jacobian)[1]);
 }
 
 void TwoPostureConstraint::SetRowBounds(const Eigen::VectorXd& lower,
