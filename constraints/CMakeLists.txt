@@ -26,6 +26,7 @@ target_sources(wbp_constraints PRIVATE
   com_constraint.cc
   quasi_static_constraint.cc
   joint_bounds_constraint.cc
+  posture_bounds_type.cc
   point_distance_constraint.cc
   fixed_position_constraint.cc
   fixed_orientation_constraint.cc)

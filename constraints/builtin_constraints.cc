@@ -13,6 +13,7 @@
 #include "constraints/orientation_constraint.h"
 #include "constraints/point_distance_constraint.h"
 #include "constraints/position_constraint.h"
+#include "constraints/posture_bounds_type.h"
 #include "constraints/quasi_static_constraint.h"
 
 namespace wbp {

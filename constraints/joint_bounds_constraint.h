@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// `posture` and `joint_limits`: bounds on joint positions. (The file is not named after the
-/// `posture` type because posture_constraint.h is the base class of all posture constraints.)
+/// Bounds on joint positions (JointBoundsConstraint) and the `joint_limits` type; the `posture`
+/// type, which builds the same constraint from per-joint bounds, is in posture_bounds_type.h.
 
 #include <Eigen/Core>
 #include <memory>
@@ -26,6 +26,8 @@ class JointBoundsConstraint : public PostureConstraint {
   /// type). Returns null if no joint has a limit.
   static std::shared_ptr<JointBoundsConstraint> UrdfLimits(std::string name,
                                                            std::shared_ptr<const Model> model);
+  /// True for a revolute or prismatic joint with a coordinate of its own (not a mimic joint).
+  static bool IsOneDof(const Body& body);
 
  protected:
   void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
@@ -37,12 +39,6 @@ class JointBoundsConstraint : public PostureConstraint {
   std::vector<int> idx_q_;
   std::vector<int> idx_v_;
 };
-
-/// The registry entry of `posture`. Fields: joints (map joint name -> [lower, upper] in the
-/// joint's SI unit, rad or m) and/or joints_deg (map revolute joint name -> [lower, upper] in
-/// deg); each bound may be null (= the URDF limit). Bounds are intersected with the URDF
-/// limits; an empty intersection is an error.
-ConstraintType PostureBoundsConstraintType();
 
 /// The registry entry of `joint_limits`: every joint within its URDF limits (no fields).
 ConstraintType JointLimitsConstraintType();
