@@ -135,8 +135,10 @@ class SpecFields {
         const std::string name = item.first.Scalar();
         const auto body = model.FindJoint(name);
         if (!body) {
-          throw Error(item.first, field + ".joints." + name,
-                      "model '" + model.name + "' has no joint of that name");
+          const std::string mimic = model.MimicJointMessage(name);
+          throw Error(
+              item.first, field + ".joints." + name,
+              !mimic.empty() ? mimic : "model '" + model.name + "' has no joint of that name");
         }
         q[model.bodies[*body].idx_q] = Double(item.second, field + ".joints." + name);
       }
@@ -233,8 +235,10 @@ IkSpec ParseIkSpec(const std::string& yaml_text, const std::string& file,
       const std::string name = item.first.Scalar();
       const auto body = model.FindJoint(name);
       if (!body) {
-        throw f.Error(item.first, "cost.joint_weights." + name,
-                      "model '" + model.name + "' has no joint of that name");
+        const std::string mimic = model.MimicJointMessage(name);
+        throw f.Error(
+            item.first, "cost.joint_weights." + name,
+            !mimic.empty() ? mimic : "model '" + model.name + "' has no joint of that name");
       }
       spec.cost_weights[model.bodies[*body].idx_q] =
           f.NonNegative(item.second, "cost.joint_weights." + name);

@@ -52,6 +52,18 @@ std::optional<int> Model::FindMimicJoint(const std::string& joint_name) const {
   return std::nullopt;
 }
 
+std::string Model::MimicJointMessage(const std::string& joint_name) const {
+  const std::optional<int> mimic = FindMimicJoint(joint_name);
+  if (!mimic) return "";
+  const Body& body = bodies[*mimic];
+  const std::string& source = bodies[body.mimic_source].joint_name;
+  std::ostringstream message;
+  message << "'" << joint_name << "' is a mimic joint of '" << source << "' (" << joint_name
+          << " = " << body.mimic_multiplier << " * " << source << " + " << body.mimic_offset
+          << ", rad or m): it has no coordinate of its own; give '" << source << "' instead";
+  return message.str();
+}
+
 Eigen::VectorXd Model::NeutralConfiguration() const {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(nq);
   for (const Body& body : bodies) {

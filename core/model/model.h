@@ -133,6 +133,10 @@ class Model {
   std::optional<int> FindJoint(const std::string& joint_name) const;
   /// Index of the body whose mimic joint has this name, if any.
   std::optional<int> FindMimicJoint(const std::string& joint_name) const;
+  /// For a mimic joint's name, a message for a user who named it where a joint with its own
+  /// coordinate is needed: "'j' is a mimic joint of 's' (j = m * s + o, rad or m): it has no
+  /// coordinate of its own; give 's' instead". Empty for any other name.
+  std::string MimicJointMessage(const std::string& joint_name) const;
 
   /// Position (rad or m) of the 1-dof joint of body `body_index` at configuration q: q[idx_q],
   /// or multiplier * q_source + offset for a mimic joint. @pre the body has a 1-dof joint.

@@ -96,6 +96,32 @@ TEST(IkSpec, BadSpecsNameFileLineAndField) {
   ExpectSpecError(kModel + "plugins: [libnothing.so]\n", 2, "plugins[0]", "does not exist");
 }
 
+// A mimic joint has no coordinate: naming one says so and names the joint to write instead.
+TEST(IkSpec, MimicJointIsNamedAsSuch) {
+  const std::string gripper = "model: ../../tests/model/data/mimic_gripper.urdf\n";
+  const std::string expected =
+      "'right_finger_joint' is a mimic joint of 'left_finger_joint' (right_finger_joint = -1 * "
+      "left_finger_joint + 0.1, rad or m): it has no coordinate of its own; give "
+      "'left_finger_joint' instead";
+  ExpectSpecError(gripper + "nominal: {joints: {right_finger_joint: 0.2}}\n", 2,
+                  "nominal.joints.right_finger_joint", expected);
+  ExpectSpecError(gripper + "cost: {joint_weights: {right_finger_joint: 2}}\n", 2,
+                  "cost.joint_weights.right_finger_joint", expected);
+  const IkSpec spec = ParseIkSpec(gripper + R"(constraints:
+  - {type: posture, joints: {right_finger_joint: [0, 0.1]}}
+)",
+                                  "spec.yaml", kDirectory);
+  ConstraintRegistry registry;
+  RegisterBuiltinConstraints(registry);
+  try {
+    BuildIkProblem(spec, registry, 0, {}, spec.q_seed);
+    FAIL() << "expected a SpecError";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.field(), "joints.right_finger_joint") << e.what();
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+}
+
 TEST(IkSpec, BadConstraintEntryIsReportedWhenTheProblemIsBuilt) {
   const IkSpec spec = ParseIkSpec(kModel + R"(constraints:
   - {type: com, upper: [null, null, 2]}
