@@ -1,9 +1,12 @@
 #include "core/model/robot_state.h"
 
 #include <cmath>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace wbp {
 namespace {
@@ -67,16 +70,75 @@ void CheckKeys(const json& object, const std::set<std::string>& allowed, const s
   }
 }
 
+// The path of the value being parsed ("joints.knee.position", "base.position[2]"), kept up to
+// date from the parser's events, so that an error nlohmann raises while reading a value (a
+// number that overflows a double: 1e999) can name its field.
+class JsonPathTracker {
+ public:
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+        frames_.push_back({false, "", 0});
+        break;
+      case json::parse_event_t::array_start:
+        frames_.push_back({true, "", 0});
+        break;
+      case json::parse_event_t::key:
+        if (!frames_.empty()) frames_.back().key = parsed.get<std::string>();
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        if (!frames_.empty()) frames_.pop_back();
+        NextElement();
+        break;
+      case json::parse_event_t::value:
+        NextElement();
+        break;
+    }
+    return true;
+  }
+
+  std::string Path() const {
+    std::string path;
+    for (const Frame& frame : frames_) {
+      if (frame.array) {
+        path += "[" + std::to_string(frame.index) + "]";
+      } else if (!frame.key.empty()) {
+        path += (path.empty() ? "" : ".") + frame.key;
+      }
+    }
+    return path.empty() ? "(top level)" : path;
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    std::string key;
+    int index;
+  };
+  void NextElement() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+  std::vector<Frame> frames_;
+};
+
 }  // namespace
 
 RobotState ParseRobotStateJson(const Model& model, const std::string& json_text,
                                const std::string& source_name) {
   const StateReader reader(source_name);
   json document;
+  JsonPathTracker path;
   try {
-    document = json::parse(json_text);
+    document = json::parse(json_text, std::ref(path));
   } catch (const json::parse_error& e) {
     throw std::runtime_error(source_name + ": malformed JSON: " + e.what());
+  } catch (const json::out_of_range& e) {
+    // 406: a number outside the range of a double (1e999) while reading a value.
+    throw reader.Error(path.Path(), "number out of range of a double; expected a finite number (" +
+                                        std::string(e.what()) + ")");
+  } catch (const json::exception& e) {
+    throw std::runtime_error(source_name + ": invalid JSON: " + e.what());
   }
   if (!document.is_object()) {
     throw reader.Error("(top level)", "is " + StateReader::TypeName(document) +

@@ -120,6 +120,11 @@ TEST(RobotState, Errors) {
   ExpectError(model, R"({"joints": {)" + joints + "}}", "base", "missing");
   ExpectError(model, "{" + base + R"(, "joints": {)" + joints + R"(}, "velocity": 1})", "velocity",
               "unknown field");
+  // A number that overflows a double: nlohmann's own error, with the file and the field.
+  ExpectError(model, "{" + base + R"(, "joints": {"shoulder": {"position": 1e999}}})",
+              "joints.shoulder.position", "out of range of a double");
+  ExpectError(model, R"({"base": {"position": [0, -1e999, 0], "quaternion_wxyz": [1, 0, 0, 0]}})",
+              "base.position[1]", "finite number");
   ExpectError(LoadModel(false), "{" + base + R"(, "joints": {)" + joints + "}}", "base",
               "fixed base");
 }
