@@ -8,6 +8,8 @@
 #include "constraints/collision/collision_avoidance_constraint.h"
 #include "constraints/constraint_registry.h"
 #include "constraints/spec_error.h"
+#include "constraints/spec_reader.h"
+#include "constraints/time_span.h"
 #include "core/kinematics/kinematics.h"
 #include "core/model/rpy.h"
 
@@ -147,18 +149,14 @@ std::vector<Eigen::Vector2d> Hull2d(std::vector<Eigen::Vector2d> points) {
   return hull;
 }
 
-// True if the entry's knots/time span includes the sample.
+// True if the entry's knots/time span (constraints/time_span.h, the registry's reading of it)
+// includes the sample.
 bool InSpan(const YAML::Node& entry, const IkSpec& spec, int sample) {
-  const YAML::Node knots = entry["knots"];
-  if (knots && knots.IsSequence() && knots.size() == 2) {
-    return sample >= knots[0].as<double>() && sample <= knots[1].as<double>();
-  }
-  const YAML::Node time = entry["time"];
-  if (time && time.IsSequence() && time.size() == 2) {
-    const double t = spec.samples.at(sample);
-    return t >= time[0].as<double>() - 1e-9 && t <= time[1].as<double>() + 1e-9;
-  }
-  return true;
+  const SpecContext context = spec.context();
+  const SpecReader reader(entry, context);
+  const TimeSpan span = ReadTimeSpan(reader);
+  const double time = span.kind == TimeSpan::Kind::kTime ? spec.samples.at(sample) : 0.0;
+  return span.Includes(sample, time);
 }
 
 EntryCheck CheckCollision(const Reader& r, const Eigen::VectorXd& q, EntryCheck check) {
