@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "constraints/collision/collision_shapes.h"
+#include "constraints/collision/pair_distance_model.h"
 #include "constraints/posture_constraint.h"
 
 namespace wbp {
@@ -64,9 +65,22 @@ std::vector<CollisionPair> SelectCollisionPairs(const Model& model, const Collis
 /// squared hinge. Why this form: the set of rows never changes; a pair beyond the influence
 /// distance has value and gradient exactly 0, so its FCL query is skipped after a bounding-sphere
 /// test; phi is C1, which SQP line searches need; and the one-row form keeps dense solvers (SLSQP)
-/// fast on models with hundreds of candidate pairs. Gradient from the witness points: dd/dv = n'
+/// fast on models with hundreds of candidate pairs. Where the distance has a smooth local form
+/// (below), d, its gradient and its Hessian come from that form, FCL only choosing the closest
+/// features; elsewhere d is FCL's and the gradient comes from the witness points: dd/dv = n'
 /// (J_A(p_A) - J_B(p_B)) with n = (p_A - p_B) / d, J_X(p) the Jacobian of the world point p fixed
 /// on X's body. FCL allocates internally, so this constraint's evaluation is not allocation-free.
+///
+/// Hessian: exact where the pair's signed distance is smooth (PairDistanceModel: sphere and
+/// capsule pairs, overlapping or not, while their cores do not touch; a box face against a
+/// sphere, capsule, cylinder or box; a box edge or vertex against a sphere or capsule; all with
+/// the closest features away from a switch): the second derivative of the distance formula of
+/// the closest features in the body-fixed points and unit vectors it reads, through their
+/// kinematic Hessians, plus phi'' grad d grad d'. Elsewhere (features at a switch, parallel
+/// features, other cylinder pairs, meshes, overlapping boxes) the distance is not twice
+/// differentiable, and the Hessian returned is that of n . (p_A - p_B) with the witness points
+/// fixed on their bodies and n fixed (the kinematic curvature at the witness points, no surface
+/// curvature), plus phi'' grad d grad d': symmetric, consistent with the gradient, not exact.
 class CollisionAvoidanceConstraint : public PostureConstraint {
  public:
   /// @throws std::invalid_argument if min_distance is not finite, influence_distance is not
@@ -91,18 +105,44 @@ class CollisionAvoidanceConstraint : public PostureConstraint {
   std::string PairName(int i) const;
 
  protected:
-  void EvaluateTangent(const PostureKinematics& kinematics, Eigen::Ref<Eigen::VectorXd> g,
-                       Eigen::MatrixXd* J_tangent) const override;
+  std::unique_ptr<TermData> CreateWorkspace() const override;
+  void EvaluateTangentIn(const PostureKinematics& kinematics, TermData* workspace,
+                         Eigen::Ref<Eigen::VectorXd> g, Eigen::MatrixXd* J_tangent) const override;
+  bool has_tangent_hessian() const override { return true; }
+  void EvaluateTangentHessianIn(const PostureKinematics& kinematics, TermData* workspace,
+                                const Eigen::Ref<const Eigen::VectorXd>& lambda,
+                                Eigen::MatrixXd& H_tangent) const override;
 
  private:
+  /// Per-binding scratch (sized for the model).
+  struct Workspace : TermData {
+    Eigen::Matrix3Xd J_a, J_b;  // 3 x nv point Jacobians
+    Matrix6Xd J_frame;          // 6 x nv
+    Eigen::MatrixXd J_inputs;   // 18 x nv: the distance formula's inputs
+    Eigen::MatrixXd Gamma_J;    // 18 x nv
+    Eigen::RowVectorXd J_d;     // 1 x nv
+    Eigen::MatrixXd H_input;    // nv x nv
+  };
+  /// One pair at the current kinematics: FCL's distance, its smooth model (if any), the
+  /// distance d used (the model's where there is one) and its inputs' values y; with
+  /// `jacobian`, the tangent gradient of d in w.J_d (and the inputs' Jacobians in w.J_inputs).
+  struct PairState {
+    ShapeDistance result;
+    PairDistanceModel model;
+    double d = 0.0;
+    Eigen::Vector3d n = Eigen::Vector3d::UnitZ();  // no model: the witness direction
+    Eigen::Matrix<double, 18, 1> y = Eigen::Matrix<double, 18, 1>::Zero();
+  };
+  /// False (and nothing computed) if the pair is surely beyond the influence distance.
+  bool EvaluatePair(const PostureKinematics& kinematics, Workspace& w, int pair, bool jacobian,
+                    PairState& state) const;
+
   static std::vector<int> Dependencies(const Model& model, const CollisionShapes& shapes,
                                        const std::vector<CollisionPair>& pairs);
 
   std::shared_ptr<const CollisionShapes> shapes_;
   std::vector<CollisionPair> pairs_;
   CollisionAvoidanceOptions options_;
-  mutable Eigen::Matrix3Xd J_a_;  // workspaces, 3 x nv
-  mutable Eigen::Matrix3Xd J_b_;
 };
 
 }  // namespace wbp

@@ -141,6 +141,10 @@ CollisionShapes::CollisionShapes(const Model& model,
     info.name = g.name;
     info.body = body;
     info.X_BG = g.X_BG;
+    info.type = g.type;
+    info.radius = g.radius;
+    info.length = g.length;
+    info.box_size = g.box_size;
     impl_->geometries.push_back(impl_->Make(g, Describe(g, body, model), info));
     impl_->geometries.back()->computeLocalAABB();
     info_.push_back(info);

@@ -24,6 +24,12 @@ struct CollisionShapeInfo {
   Eigen::Vector3d p_GC = Eigen::Vector3d::Zero();
   double bounding_radius = 0.0;
   Eigen::Vector3d half_extents_G = Eigen::Vector3d::Zero();
+  /// The primitive (a mesh is its convex hull): radius (m; sphere, capsule, cylinder), length
+  /// (m; the capsule's segment, the cylinder's height, along G's z) and box size (m).
+  CollisionGeometry::Type type = CollisionGeometry::Type::kMesh;
+  double radius = 0.0;
+  double length = 0.0;
+  Eigen::Vector3d box_size = Eigen::Vector3d::Zero();
 };
 
 /// A lower bound (m) on the distance between shapes a and b at world poses X_WGa, X_WGb: the

@@ -61,10 +61,19 @@ Eigen::VectorXd RandomPoint(const Problem& problem, const Model& model,
 }
 
 // Types whose every constraint block must provide an exact Hessian.
-const std::set<std::string> kTypesWithHessians = {
-    "position",     "orientation",    "gaze_direction", "gaze_target",
-    "com",          "point_distance", "frame_pose",     "posture",
-    "joint_limits", "quasi_static",   "fixed_position", "fixed_orientation"};
+const std::set<std::string> kTypesWithHessians = {"position",
+                                                  "orientation",
+                                                  "gaze_direction",
+                                                  "gaze_target",
+                                                  "com",
+                                                  "point_distance",
+                                                  "frame_pose",
+                                                  "posture",
+                                                  "joint_limits",
+                                                  "quasi_static",
+                                                  "fixed_position",
+                                                  "fixed_orientation",
+                                                  "collision_avoidance"};
 
 // Builds `type` from its example with n postures; returns false (and the message) if the
 // entry rejects that many postures.

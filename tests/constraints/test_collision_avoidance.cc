@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <set>
 
 #include "constraints/collision/collision_avoidance_constraint.h"
 #include "constraints/collision/collision_shapes.h"
+#include "constraints/collision/pair_distance_model.h"
 #include "constraints/constraint_registry.h"
 #include "constraints/spec_error.h"
 #include "core/kinematics/configuration.h"
@@ -217,11 +219,125 @@ TEST(CollisionAvoidance, JacobianMatchesCentralDifferencesOnTheManifold) {
       check.step = 1e-6;
       check.absolute_tolerance = 1e-6;
       check.relative_tolerance = 1e-5;
+      // The pairs here include cylinder-rim pairs, whose distance is not twice differentiable:
+      // the Hessian is checked where it is exact, in the test below.
+      check.check_hessian = false;
       const DerivativeCheckResult result = CheckProblemDerivatives(problem, q, check);
       EXPECT_TRUE(result.passed) << "seed " << seed << "\n" << result.Report();
       ++checked;
     }
     EXPECT_GE(checked, 4) << "too few separated random postures";
+  }
+}
+
+// The world value of a distance-model input at the kinematics of `data`.
+Vec3<double> InputValue(const KinematicsData& data, const DistanceInput& input) {
+  Eigen::Vector3d y = input.value;
+  if (input.body >= 0) {
+    y = input.point ? Eigen::Vector3d(data.X_WB[input.body] * input.value)
+                    : Eigen::Vector3d(data.X_WB[input.body].linear() * input.value);
+  }
+  return {y.x(), y.y(), y.z()};
+}
+
+// Where ClassifyPair finds smooth closest features, their formula gives FCL's distance (called
+// directly), and every kind of formula is met on the test robot.
+TEST(CollisionAvoidance, SmoothDistanceModelsMatchFcl) {
+  auto model = TestRobot();
+  auto shapes = std::make_shared<const CollisionShapes>(*model, Floor());
+  CollisionAvoidanceOptions options;
+  const auto pairs = SelectCollisionPairs(*model, *shapes, options);
+  KinematicsData data(*model);
+  std::set<PairDistanceModel::Kind> kinds;
+  int smooth = 0, total = 0;
+  for (unsigned seed = 1; seed <= 60; ++seed) {
+    ForwardKinematics(*model, data, RandomPosture(*model, seed));
+    for (const CollisionPair& pair : pairs) {
+      const CollisionShapeInfo& a = shapes->info(pair.a);
+      const CollisionShapeInfo& b = shapes->info(pair.b);
+      const Eigen::Isometry3d X_a = a.body >= 0 ? data.X_WB[a.body] * a.X_BG : a.X_BG;
+      const Eigen::Isometry3d X_b = b.body >= 0 ? data.X_WB[b.body] * b.X_BG : b.X_BG;
+      const ShapeDistance result = shapes->Distance(pair.a, X_a, pair.b, X_b);
+      const PairDistanceModel m = ClassifyPair(a, X_a, b, X_b, result);
+      ++total;
+      if (m.kind == PairDistanceModel::Kind::kNone) continue;
+      Vec3<double> y[6];
+      for (int k = 0; k < m.num_inputs; ++k) y[k] = InputValue(data, m.inputs[k]);
+      const double d = DirectDistance(*model, data, a.body, b.body);
+      EXPECT_NEAR(ModelDistance(m, y), d, 2e-6)
+          << a.name << "|" << b.name << " seed " << seed << " kind " << static_cast<int>(m.kind);
+      kinds.insert(m.kind);
+      ++smooth;
+    }
+  }
+  EXPECT_GT(smooth, total / 2) << "most pairs have a smooth form";
+  for (auto kind : {PairDistanceModel::Kind::kPointPoint, PairDistanceModel::Kind::kPointLine,
+                    PairDistanceModel::Kind::kFaceSupport}) {
+    EXPECT_TRUE(kinds.count(kind)) << "kind " << static_cast<int>(kind) << " never met";
+  }
+}
+
+// The exact Hessian (and the Jacobian) against central differences on the manifold, at
+// postures where every pair in the influence zone has smooth closest features (not at a
+// feature switch). The pairs with the leg's cylinder and a sphere or capsule have no smooth form
+// (a cylinder's rim) and are left out; the cylinder against the floor's face is kept.
+TEST(CollisionAvoidance, HessianMatchesCentralDifferencesWhereTheDistanceIsSmooth) {
+  auto model = TestRobot();
+  auto shapes = std::make_shared<const CollisionShapes>(*model, Floor());
+  auto kinematics = std::make_shared<PostureKinematics>(model);
+  CollisionAvoidanceOptions options;
+  options.min_distance = 0.01;
+  options.influence_distance = 0.5;
+  std::vector<CollisionPair> pairs;
+  for (const CollisionPair& pair : SelectCollisionPairs(*model, *shapes, options)) {
+    const bool cylinder = shapes->info(pair.a).type == CollisionGeometry::Type::kCylinder ||
+                          shapes->info(pair.b).type == CollisionGeometry::Type::kCylinder;
+    const bool floor = pair.b >= shapes->num_model_shapes();
+    if (!cylinder || floor) pairs.push_back(pair);
+  }
+  ASSERT_EQ(pairs.size(), 5u);
+  KinematicsData data(*model);
+  for (bool per_pair : {true, false}) {
+    options.one_row_per_pair = per_pair;
+    options.exponent = per_pair ? 2.0 : 8.0;
+    int checked = 0;
+    for (unsigned seed = 200; seed < 260 && checked < 6; ++seed) {
+      const Eigen::VectorXd q = RandomPosture(*model, seed);
+      ForwardKinematics(*model, data, q);
+      bool all_smooth = true;
+      for (const CollisionPair& pair : pairs) {
+        const CollisionShapeInfo& a = shapes->info(pair.a);
+        const CollisionShapeInfo& b = shapes->info(pair.b);
+        const Eigen::Isometry3d X_a = data.X_WB[a.body] * a.X_BG;
+        const Eigen::Isometry3d X_b = b.body >= 0 ? data.X_WB[b.body] * b.X_BG : b.X_BG;
+        const ShapeDistance result = shapes->Distance(pair.a, X_a, pair.b, X_b);
+        if (result.distance < options.influence_distance &&
+            ClassifyPair(a, X_a, b, X_b, result).kind == PairDistanceModel::Kind::kNone) {
+          all_smooth = false;
+        }
+      }
+      if (!all_smooth) continue;
+      Problem problem;
+      VariableBlock block = VariableBlock::Free("q", model->nq, q);
+      block.unit_quaternions = {3};
+      const BlockId id = problem.AddVariableBlock(block);
+      problem.AddSharedComputation(kinematics, {id});
+      auto constraint =
+          std::make_shared<CollisionAvoidanceConstraint>("avoid", model, shapes, pairs, options);
+      ASSERT_TRUE(constraint->has_hessian());
+      problem.AddConstraint(constraint, {id});
+      Eigen::VectorXd g(constraint->num_rows());
+      kinematics->UpdateFromConfiguration(q);
+      constraint->EvaluateAt(*kinematics, g);
+      if (g.isZero(0.0)) continue;  // nothing in the influence zone: nothing to check
+      DerivativeCheckOptions check;
+      check.check_hessian = true;
+      const DerivativeCheckResult result = CheckProblemDerivatives(problem, q, check);
+      EXPECT_TRUE(result.passed) << "seed " << seed << "\n" << result.Report();
+      EXPECT_TRUE(result.hessian_checked);
+      ++checked;
+    }
+    EXPECT_GE(checked, 4) << "too few postures with smooth pairs in the influence zone";
   }
 }
 
