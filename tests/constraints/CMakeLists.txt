@@ -12,6 +12,8 @@ wbp_add_test(builtin_constraint_values_test SOURCES builtin_constraint_values_te
   LIBS wbp_constraints_test_support)
 wbp_add_test(builtin_constraint_spec_errors_test SOURCES builtin_constraint_spec_errors_test.cc
   LIBS wbp_constraints_test_support)
+wbp_add_test(shared_instance_test SOURCES shared_instance_test.cc
+  LIBS wbp_constraints_test_support)
 
 # Collision avoidance: hulls, FCL shapes, the constraint and its spec entry.
 wbp_add_test(test_collision_convex_hull SOURCES test_collision_convex_hull.cc LIBS wbp_constraints)
