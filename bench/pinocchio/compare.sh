@@ -53,10 +53,15 @@ flags="--benchmark_repetitions=5 --benchmark_min_time=$min_time --benchmark_form
 flags="$flags --benchmark_filter=$filter"
 i=1
 while [ "$i" -le "$rounds" ]; do
+  # Each program's stderr goes to a log, printed if it fails (set -e would otherwise exit 1
+  # without a word).
   # shellcheck disable=SC2086
-  "$wbp_bench" $flags > "$work/results/wbp_$i.json" 2>/dev/null
+  "$wbp_bench" $flags > "$work/results/wbp_$i.json" 2> "$work/results/wbp_$i.log" ||
+    { echo "compare.sh: $wbp_bench failed:" >&2; cat "$work/results/wbp_$i.log" >&2; exit 1; }
   # shellcheck disable=SC2086
-  "$work/pinocchio_bench" "$work"/configurations/*.txt $flags > "$work/results/pinocchio_$i.json" 2>/dev/null
+  "$work/pinocchio_bench" "$work"/configurations/*.txt $flags > "$work/results/pinocchio_$i.json" \
+    2> "$work/results/pinocchio_$i.log" ||
+    { echo "compare.sh: pinocchio_bench failed:" >&2; cat "$work/results/pinocchio_$i.log" >&2; exit 1; }
   i=$((i + 1))
 done
 uptime >&2

@@ -49,10 +49,14 @@ std::unique_ptr<Case> ReadCase(const std::string& path) {
   bool floating = false;
   in >> key >> c->label >> key >> urdf >> key >> floating >> key >> jacobian_frame;
   if (!in) Fail(path, "header (label, urdf, floating, jacobian_frame) unreadable");
+  // Mimic joints as Pinocchio's JointModelMimic (no coordinate of their own), as wbp models
+  // them; Pinocchio's default would make each an independent coordinate (panda's second finger:
+  // nv 9 against wbp's 8).
+  const bool verbose = false, mimic = true;
   if (floating) {
-    pinocchio::urdf::buildModel(urdf, pinocchio::JointModelFreeFlyer(), c->model);
+    pinocchio::urdf::buildModel(urdf, pinocchio::JointModelFreeFlyer(), c->model, verbose, mimic);
   } else {
-    pinocchio::urdf::buildModel(urdf, c->model);
+    pinocchio::urdf::buildModel(urdf, c->model, verbose, mimic);
   }
   pinocchio::Model& model = c->model;
   int user_frames = 0;
