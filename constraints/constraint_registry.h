@@ -113,7 +113,7 @@ constexpr const char* kPluginRegistrationSymbol = "wbp_register_constraints";
 
 /// The version of the plugin interface (ConstraintFactory, KnotSet, Problem, the term base
 /// classes). Raised whenever a change breaks plugins built against an earlier one.
-constexpr int kPluginInterfaceVersion = 2;
+constexpr int kPluginInterfaceVersion = 3;
 
 /// What a plugin was compiled against: the plugin interface and the compiler's C++ ABI
 /// (std::string, std::map, std::function and YAML::Node cross the boundary).
@@ -133,7 +133,7 @@ struct PluginAbi {
 #endif
     return abi;
   }
-  /// "interface 2, GCC C++ ABI 1017, libstdc++ CXX11 string ABI 1".
+  /// "interface 3, GCC C++ ABI 1017, libstdc++ CXX11 string ABI 1".
   std::string ToString() const;
 };
 constexpr const char* kPluginAbiSymbol = "wbp_plugin_abi";
