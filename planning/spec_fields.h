@@ -138,8 +138,10 @@ class SpecFields {
         const std::string name = item.first.Scalar();
         const auto body = model.FindJoint(name);
         if (!body) {
-          throw Error(item.first, field + ".joints." + name,
-                      "model '" + model.name + "' has no joint of that name");
+          const std::string mimic = model.MimicJointMessage(name);
+          throw Error(
+              item.first, field + ".joints." + name,
+              !mimic.empty() ? mimic : "model '" + model.name + "' has no joint of that name");
         }
         q[model.bodies[*body].idx_q] = Double(item.second, field + ".joints." + name);
       }

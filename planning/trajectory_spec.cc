@@ -391,8 +391,10 @@ TrajectorySpec ParseTrajectorySpec(const std::string& yaml_text, const std::stri
       const std::string name = item.first.Scalar();
       const auto body = model.FindJoint(name);
       if (!body) {
-        throw f.Error(item.first, "cost.posture.joint_weights." + name,
-                      "model '" + model.name + "' has no joint of that name");
+        const std::string mimic = model.MimicJointMessage(name);
+        throw f.Error(
+            item.first, "cost.posture.joint_weights." + name,
+            !mimic.empty() ? mimic : "model '" + model.name + "' has no joint of that name");
       }
       w.q_weights[model.bodies[*body].idx_q] =
           f.NonNegative(item.second, "cost.posture.joint_weights." + name);
