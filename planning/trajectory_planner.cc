@@ -41,13 +41,22 @@ PlanResult PlanTrajectory(const TrajectorySpec& spec, const ConstraintRegistry& 
   if (HasFreeContact(spec)) stages = spec.complementarity_eps;
 
   PlanResult result;
+  auto since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
   Eigen::VectorXd x;
   for (std::size_t s = 0; s < stages.size(); ++s) {
+    auto phase = Clock::now();
     TrajectoryProblemOptions build;
     if (HasFreeContact(spec)) build.complementarity_eps = stages[s];
+    // The IK postures only seed the first solve of a cold start: a warm start or a later
+    // homotopy stage overwrites them.
+    build.ik_guess = s == 0 && options.warm_start == nullptr;
     TrajectoryProblem trajectory(spec, registry, build);
     Problem& problem = trajectory.problem();
     problem.Finalize();
+    result.timings.guess += trajectory.guess_seconds();
+    result.timings.build += since(phase) - trajectory.guess_seconds();
     if (x.size() == 0) {
       x = options.warm_start ? trajectory.GuessFromPlan(*options.warm_start) : problem.x_initial();
     }
@@ -62,27 +71,33 @@ PlanResult PlanTrajectory(const TrajectorySpec& spec, const ConstraintRegistry& 
     std::unique_ptr<Solver> solver = MakeSolver(solver_name, stage_options);
     WarmStart warm;
     warm.x = x;
+    phase = Clock::now();
     result.solve = solver->Solve(problem, warm, limits);
+    result.timings.solve += since(phase);
+    phase = Clock::now();
     result.total_iterations += result.solve.iterations;
     result.num_variables = problem.num_variables();
     result.num_constraints = problem.num_constraints();
     if (result.solve.x.size() == problem.num_variables()) x = result.solve.x;
     result.plan = trajectory.ToPlan(x);
     result.violations = MakeViolationReport(problem, x, common.feasibility_tolerance, 3, 10);
+    result.timings.report += since(phase);
     if (!result.solve.ok()) break;
   }
-  result.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
 
   const Model& model = *spec.model;
   result.plan.tolerances.feasibility = common.feasibility_tolerance;
   result.plan.solver.backend = solver_name;
   result.plan.solver.status = ToString(result.solve.status);
   result.plan.solver.iterations = result.total_iterations;
-  result.plan.solver.time_seconds = result.total_seconds;
   result.plan.solver.worst_violation = result.solve.max_violation;
   PlanCheckOptions check;
   check.tolerance = common.feasibility_tolerance;
+  const auto check_start = Clock::now();
   result.check = CheckPlan(result.plan, model, check);
+  result.timings.check = since(check_start);
+  result.total_seconds = since(start);
+  result.plan.solver.time_seconds = result.total_seconds;
   result.solved = result.solve.ok() && result.check.ok();
   result.plan.solver.solved = result.solved;
   if (!result.solved) {

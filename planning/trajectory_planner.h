@@ -35,6 +35,15 @@ struct PlannerOptions {
   std::function<bool(const PlanProgress&)> progress;
 };
 
+/// Where the wall time of PlanTrajectory went (s; summed over homotopy stages).
+struct PlanTimings {
+  double guess = 0.0;   ///< IK postures of the initial guess (planning/trajectory_guess.h)
+  double build = 0.0;   ///< the rest of building the problem (terms, bounds, costs, Finalize)
+  double solve = 0.0;   ///< the solver (its own time and our evaluation callbacks)
+  double report = 0.0;  ///< the plan of the final point and the planner's violation report
+  double check = 0.0;   ///< the independent check (planning/plan_check.h)
+};
+
 /// The outcome of PlanTrajectory.
 struct PlanResult {
   Plan plan;                   ///< the final point (always filled when a problem was built)
@@ -46,6 +55,7 @@ struct PlanResult {
   int num_constraints = 0;
   int total_iterations = 0;
   double total_seconds = 0.0;
+  PlanTimings timings;
   /// Why it is not solved ("" if solved): the solver's status and the worst rows.
   std::string failure;
 };

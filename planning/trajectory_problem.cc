@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -129,7 +130,10 @@ TrajectoryProblem::TrajectoryProblem(const TrajectorySpec& spec, const Constrain
   }
   blocks_ = AddTrajectoryBlocks(problem_, spec_->model, layout);
   if (options.ik_guess) {
+    const auto guess_start = std::chrono::steady_clock::now();
     guess_postures_ = GuessPostures(*spec_, registry, times_);
+    guess_seconds_ =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - guess_start).count();
   } else {
     for (double t : times_) guess_postures_.push_back(spec_->NominalAt(t));
   }

@@ -60,6 +60,10 @@ class TrajectoryProblem {
   /// @throws std::invalid_argument if its coordinates do not match the model.
   Eigen::VectorXd GuessFromPlan(const Plan& plan) const;
 
+  /// Wall time (s) the constructor spent on the IK postures of the initial guess (0 without
+  /// options.ik_guess).
+  double guess_seconds() const { return guess_seconds_; }
+
   /// The plan of point x (knot times from the h blocks, t[0] = 0).
   Plan ToPlan(const Eigen::VectorXd& x) const;
 
@@ -72,6 +76,7 @@ class TrajectoryProblem {
   TrajectoryBlocks blocks_;
   std::vector<double> times_;
   std::vector<Eigen::VectorXd> guess_postures_;
+  double guess_seconds_ = 0.0;
 };
 
 }  // namespace wbp

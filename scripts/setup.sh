@@ -13,7 +13,7 @@ packages=(
   libeigen3-dev libnlopt-cxx-dev libceres-dev liburdfdom-dev libtinyxml2-dev libfcl-dev
   libassimp-dev liblcm-dev liblcm-bin libglib2.0-dev libyaml-cpp-dev coinor-libipopt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev clang-format
-  python3 iproute2
+  python3 python3-yaml iproute2
 )
 
 if [[ "${WBP_SKIP_APT:-0}" != 1 ]]; then

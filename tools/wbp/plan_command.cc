@@ -89,6 +89,10 @@ void Run(const PlanArguments& arguments) {
          << std::setprecision(6) << result.solve.cost << ", worst row " << std::scientific
          << std::setprecision(2) << result.violations.max_violation << std::defaultfloat << "\n";
   if (!result.solve.message.empty()) report << "  " << result.solve.message << "\n";
+  const PlanTimings& t = result.timings;
+  report << "  time (s): IK guess " << std::fixed << std::setprecision(3) << t.guess << ", build "
+         << t.build << ", solve " << t.solve << ", report " << t.report << ", check " << t.check
+         << std::defaultfloat << "\n";
   const ResidualCategory* worst = result.check.worst();
   report << "  independent check (tolerance " << result.check.tolerance
          << "): " << (result.check.ok() ? "passed" : "FAILED");
