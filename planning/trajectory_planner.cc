@@ -71,6 +71,8 @@ PlanResult PlanTrajectory(const TrajectorySpec& spec, const ConstraintRegistry& 
     std::unique_ptr<Solver> solver = MakeSolver(solver_name, stage_options);
     WarmStart warm;
     warm.x = x;
+    // A re-plan from an earlier plan starts near its answer (IPOPT: a small barrier parameter).
+    warm.near_solution = s == 0 && options.warm_start != nullptr;
     phase = Clock::now();
     result.solve = solver->Solve(problem, warm, limits);
     result.timings.solve += since(phase);

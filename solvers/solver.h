@@ -95,6 +95,10 @@ struct WarmStart {
   Eigen::VectorXd lower_bound_multipliers;  ///< Size num_variables, or empty.
   Eigen::VectorXd upper_bound_multipliers;  ///< Size num_variables, or empty.
   Eigen::VectorXd quaternion_multipliers;   ///< Size of unit_quaternion_offsets(), or empty.
+  /// True if x is (near) the answer of a nearby problem, e.g. the plan being re-planned after
+  /// a small change of its goal. A backend may then start less conservatively (IPOPT starts
+  /// with a small barrier parameter: IpoptOptions::primal_warm_start_mu_init). A hint only.
+  bool near_solution = false;
 
   /// x and every multiplier of `result` (to re-solve after a small change of the problem).
   static WarmStart FromResult(const SolveResult& result);

@@ -8,7 +8,7 @@ loading, IK guess, build, solve, report, independent check) and prints Markdown 
    iterations, wall time and process CPU time (medians of --repeat runs), time per iteration,
    the independent check's worst residual;
 2. the walking trot at N = 11, 21, 41, 81 knots (same duration; the stance spans scaled with
-   N, exact for these N): solve time per iteration;
+   N, exact for these N; budget --max-seconds, one run for N > 41): solve time per iteration;
 3. re-planning the walking trot after moving the goal 10 % (velocity 0.4 -> 0.44 m/s, stride
    0.125 -> 0.1375 m): cold (IK guess) against warm (--warm-start from the first plan).
 
@@ -104,13 +104,14 @@ def part_knots(args, directory):
     print("| N | variables | rows | iterations | wall s | CPU s | solve s | solve ms/it "
           "| ms/it/knot | ok |")
     print("|---|---|---|---|---|---|---|---|---|---|")
-    for n in (11, 21, 41, 81):
+    for n in [int(k) for k in args.knots.split(",")]:
         def change(spec, n=n):
             spec["knots"] = n
             for c in spec["contacts"]:
                 c["schedule"] = [[a * (n - 1) // 20, b * (n - 1) // 20] for a, b in c["schedule"]]
         spec = write_spec(base, directory, f"trot_n{n}", change)
-        r = median_run(args.wbp, spec, "ipopt", args.repeat)
+        repeat = args.repeat if n <= 41 else 1
+        r = median_run(args.wbp, spec, "ipopt", repeat, ["--max-seconds", str(args.max_seconds)])
         per = 1000 * r["solve"] / max(r["iterations"], 1)
         print(f"| {n} | {r['variables']} | {r['rows']} | {r['iterations']:g} | {r['wall']:.2f} "
               f"| {r['cpu']:.2f} | {r['solve']:.2f} | {per:.1f} | {per / n:.2f} | "
@@ -142,6 +143,9 @@ def main():
     parser.add_argument("--wbp", default=os.path.join(SOURCE, "build/tools/wbp/wbp"))
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--parts", default="examples,knots,replan")
+    parser.add_argument("--knots", default="11,21,41,81", help="N of the knots part")
+    parser.add_argument("--max-seconds", type=float, default=600.0,
+                        help="wall-clock budget of each knots-part run (the spec's is 60 s)")
     args = parser.parse_args()
     parts = args.parts.split(",")
     with tempfile.TemporaryDirectory() as directory:

@@ -361,6 +361,8 @@ bool IpoptOptions::Validate(std::string* error) const {
     return fail("warm_start_mult_bound_push must be positive and finite");
   if (!(warm_start_mu_init > 0.0) || !std::isfinite(warm_start_mu_init))
     return fail("warm_start_mu_init must be positive and finite");
+  if (!(primal_warm_start_mu_init >= 0.0) || !std::isfinite(primal_warm_start_mu_init))
+    return fail("primal_warm_start_mu_init must be non-negative and finite");
   return true;
 }
 
@@ -436,6 +438,8 @@ SolveResult IpoptSolver::DoSolve(Problem& problem, const WarmStart& warm_start,
     options_ok &=
         opts->SetNumericValue("warm_start_mult_bound_push", options_.warm_start_mult_bound_push);
     options_ok &= opts->SetNumericValue("mu_init", options_.warm_start_mu_init);
+  } else if (start.near_solution && options_.primal_warm_start_mu_init > 0.0) {
+    options_ok &= opts->SetNumericValue("mu_init", options_.primal_warm_start_mu_init);
   }
   if (!options_ok)
     return run.Finish(result, SolveStatus::kInvalidProblem, "IPOPT rejected an option");
@@ -476,6 +480,8 @@ SolveResult IpoptSolver::DoSolve(Problem& problem, const WarmStart& warm_start,
   message << IpoptStatusName(status) << " after " << result.iterations << " iterations";
   if (run.stop() != SolveRun::Stop::kNone) message << ")";
   if (dual_warm_start) message << " from a primal-dual warm start";
+  if (!dual_warm_start && start.near_solution && options_.primal_warm_start_mu_init > 0.0)
+    message << " from a primal warm start (mu_init " << options_.primal_warm_start_mu_init << ")";
   if (!tnlp->error().empty()) message << "; " << tnlp->error();
   if (!evaluated) message << "; " << error;
   if (!tnlp->non_finite().empty() && (status == Ipopt::Invalid_Number_Detected || !feasible))

@@ -33,6 +33,12 @@ struct IpoptOptions : CommonSolverOptions {
   double warm_start_bound_push = 1e-6;
   double warm_start_mult_bound_push = 1e-6;
   double warm_start_mu_init = 1e-6;
+  /// IPOPT's mu_init for a primal-only start that is near a solution (WarmStart::near_solution
+  /// without multipliers), e.g. `wbp plan --warm-start`. IPOPT's default 0.1 first pulls such a
+  /// start back into the interior; 1e-3 halves the iterations of re-planning the walking trot
+  /// after a 10 % change of its goal (65 -> 36, docs/benchmarks.md). A cold start keeps 0.1
+  /// (smaller values cost iterations there). 0: IPOPT's default also for near starts.
+  double primal_warm_start_mu_init = 1e-3;
 
   /// Fills `error` and returns false if an option (common or IPOPT's) is out of range.
   bool Validate(std::string* error) const;

@@ -135,6 +135,33 @@ TEST(IpoptSolverTest, WrongInitialSizeIsInvalid) {
   EXPECT_NE(result.message.find("size 3"), std::string::npos) << result.message;
 }
 
+// A primal start at the answer flagged near_solution starts with the small barrier parameter:
+// IPOPT then needs fewer iterations than from the same point with its default mu_init, and
+// reaches the same optimum.
+TEST(IpoptSolverTest, NearSolutionPrimalStartUsesSmallBarrierParameter) {
+  Problem problem = solvers_testing::MakeHs71Problem(true);
+  IpoptSolver solver;
+  const SolveResult first = solver.Solve(problem);
+  ASSERT_EQ(first.status, SolveStatus::kSolved) << first.message;
+  WarmStart start;
+  start.x = first.x;
+  const SolveResult plain = solver.Solve(problem, start);
+  start.near_solution = true;
+  const SolveResult near = solver.Solve(problem, start);
+  ASSERT_EQ(plain.status, SolveStatus::kSolved) << plain.message;
+  ASSERT_EQ(near.status, SolveStatus::kSolved) << near.message;
+  EXPECT_NE(near.message.find("primal warm start (mu_init 0.001)"), std::string::npos)
+      << near.message;
+  EXPECT_EQ(plain.message.find("primal warm start"), std::string::npos) << plain.message;
+  EXPECT_NEAR(near.cost, kHs71Optimum, 1e-6);
+  EXPECT_LT(near.iterations, plain.iterations);
+  // 0 turns it off: the same iterations as without the flag.
+  IpoptOptions off;
+  off.primal_warm_start_mu_init = 0.0;
+  const SolveResult near_off = IpoptSolver(off).Solve(problem, start);
+  EXPECT_EQ(near_off.iterations, plain.iterations);
+}
+
 TEST(IpoptSolverTest, OptionsValidate) {
   std::string error;
   IpoptOptions options;
@@ -145,6 +172,10 @@ TEST(IpoptSolverTest, OptionsValidate) {
   options = IpoptOptions();
   options.print_level = 13;
   EXPECT_FALSE(options.Validate(&error));
+  options = IpoptOptions();
+  options.primal_warm_start_mu_init = -1e-3;
+  EXPECT_FALSE(options.Validate(&error));
+  EXPECT_NE(error.find("primal_warm_start_mu_init"), std::string::npos);
   options = IpoptOptions();
   options.max_iterations = 0;
   EXPECT_FALSE(options.Validate(&error));
