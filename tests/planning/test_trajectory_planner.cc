@@ -1,6 +1,7 @@
 // The trajectory planner end to end on the bundled quadruped (planning/trajectory_planner.h):
 // a ballistic flight is planned and passes the independent check; an infeasible request is
-// reported unsolved with the violated rows named; a warm start from the solved plan re-solves.
+// reported unsolved with the violated rows named; a warm start from the solved plan re-solves
+// (without an IK guess, IPOPT told the start is near an answer); the phase timings add up.
 
 #include <gtest/gtest.h>
 
@@ -42,12 +43,22 @@ TEST(TrajectoryPlanner, PlansABallisticFlight) {
   }
   EXPECT_TRUE(result.plan.solver.solved);
   EXPECT_GT(result.total_iterations, 0);
+  // Where the time went: every phase measured, together within the total.
+  const PlanTimings& t = result.timings;
+  EXPECT_GT(t.guess, 0.0);
+  EXPECT_GT(t.solve, 0.0);
+  EXPECT_LE(t.guess + t.build + t.solve + t.report + t.check, result.total_seconds);
+  EXPECT_EQ(result.plan.solver.time_seconds, result.total_seconds);
 
   // Re-planning from the solved plan (same and different knot counts) converges again.
   PlannerOptions warm;
   warm.warm_start = &result.plan;
   const PlanResult again = PlanTrajectory(spec, Registry(), warm);
   EXPECT_TRUE(again.solved) << again.failure;
+  // A warm start computes no IK guess, and IPOPT starts near the answer (small mu_init).
+  EXPECT_EQ(again.timings.guess, 0.0);
+  EXPECT_NE(again.solve.message.find("from a primal warm start"), std::string::npos)
+      << again.solve.message;
   const TrajectorySpec finer = ParseTrajectorySpec(
       FlightSpec().replace(FlightSpec().find("knots: 6"), 8, "knots: 9"), "flight9.yaml", ".");
   const PlanResult resampled = PlanTrajectory(finer, Registry(), warm);
