@@ -430,7 +430,9 @@ TrajectorySpec ParseTrajectorySpec(const std::string& yaml_text, const std::stri
       spec.solver_name = f.String(solver, "solver");
     } else {
       if (!solver.IsMap()) throw f.Error(solver, "solver", "expected a name or {name: ..., ...}");
-      f.CheckKeys(solver, {"name", "max_iterations", "max_seconds", "tolerance"}, "solver");
+      f.CheckKeys(solver,
+                  {"name", "max_iterations", "max_seconds", "tolerance", "optimality_tolerance"},
+                  "solver");
       if (solver["name"]) spec.solver_name = f.String(solver["name"], "solver.name");
       CommonSolverOptions& o = spec.solver_options;
       if (solver["max_iterations"])
@@ -439,6 +441,10 @@ TrajectorySpec ParseTrajectorySpec(const std::string& yaml_text, const std::stri
         o.max_seconds = f.Double(solver["max_seconds"], "solver.max_seconds");
       if (solver["tolerance"])
         o.feasibility_tolerance = f.Double(solver["tolerance"], "solver.tolerance");
+      if (solver["optimality_tolerance"]) {
+        o.optimality_tolerance =
+            f.Double(solver["optimality_tolerance"], "solver.optimality_tolerance");
+      }
       std::string error;
       if (!o.Validate(&error)) throw f.Error(solver, "solver", error);
     }
