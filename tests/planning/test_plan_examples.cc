@@ -120,5 +120,34 @@ TEST_F(PlanExamples, DISABLED_LongHyqWalkingTrot) {
   ExpectSolvedAndChecked(Example("hyq_walking_trot"));
 }
 
+// Ctrl-C (SIGINT) during a solve: the solve stops at the next iteration, the best point is
+// written marked unsolved, and the exit code is 2 with one error line saying so.
+TEST_F(PlanExamples, InterruptWritesTheBestPointMarkedUnsolved) {
+  const fs::path plan = dir_ / "interrupted.json";
+  const fs::path out = dir_ / "out", err = dir_ / "err", script = dir_ / "interrupt.sh";
+  {
+    std::ofstream sh(script);
+    sh << "'" << WBP_EXE << "' plan '" << Example("quadruped_bound").string() << "' -o '"
+       << plan.string() << "' --solver ipopt --progress > '" << out.string() << "' 2> '"
+       << err.string() << "' &\n"
+       << "pid=$!\n"
+       << "for i in $(seq 1 1200); do grep -q ' iteration ' '" << err.string()
+       << "' 2>/dev/null && break; sleep 0.05; done\n"
+       << "kill -INT $pid\n"
+       << "wait $pid\n";
+  }
+  const int status = std::system(("sh '" + script.string() + "'").c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2) << ReadAll(out) << ReadAll(err);
+  EXPECT_NE(ReadAll(err).find("wbp: error: planning failed (interrupted)"), std::string::npos)
+      << ReadAll(err);
+  EXPECT_NE(ReadAll(out).find("(marked unsolved)"), std::string::npos) << ReadAll(out);
+  ASSERT_TRUE(fs::is_regular_file(plan));
+  std::ifstream file(plan);
+  const nlohmann::json doc = nlohmann::json::parse(file);
+  EXPECT_FALSE(doc["solver"]["solved"].get<bool>());
+  EXPECT_EQ(doc["knots"].size(), 41u);
+}
+
 }  // namespace
 }  // namespace wbp

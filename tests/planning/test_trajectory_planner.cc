@@ -86,5 +86,32 @@ TEST(TrajectoryPlanner, AnInfeasibleRequestIsReportedWithItsRows) {
   EXPECT_NE(result.failure.find("worst rows"), std::string::npos) << result.failure;
 }
 
+// Free schedules: the contact sequence is decided by complementarity, through the homotopy of
+// warm-started solves over eps (the spec's default 1e-2, 1e-4, 1e-6 N m).
+TEST(TrajectoryPlanner, FreeSchedulesThroughTheComplementarityHomotopy) {
+  std::string contacts = "contacts:\n";
+  for (const char* foot : {"front_left", "front_right", "hind_left", "hind_right"}) {
+    contacts += std::string("  - {name: ") + foot + ", frame: " + foot +
+                "_foot_contact, surface: {type: plane}, friction: {cone: linear}, "
+                "schedule: free}\n";
+  }
+  const std::string yaml = "model: " + kModels + "/quadruped.urdf\nnominal: " + kModels +
+                           "/nominal_state.json\nknots: 5\nduration: 0.2\n" + contacts +
+                           "solver: {name: ipopt, max_seconds: 60}\n";
+  const TrajectorySpec spec = ParseTrajectorySpec(yaml, "free.yaml", ".");
+  ASSERT_EQ(spec.complementarity_eps.size(), 3u);
+  const PlanResult result = PlanTrajectory(spec, Registry());
+  ASSERT_TRUE(result.solved) << result.failure;
+  EXPECT_GT(result.check.at("complementarity").rows, 0);
+  EXPECT_TRUE(result.check.ok());
+  // Standing: the loaded feet carry the weight (m (r''_z - g_z) = sum F_z at every knot).
+  const double m = spec.model->total_mass;
+  for (const PlanKnot& knot : result.plan.knots) {
+    double fz = 0.0;
+    for (const PlanContactState& c : knot.contacts) fz += c.force_W.z();
+    EXPECT_NEAR(fz, m * (knot.com_acceleration.z() - spec.model->gravity_W.z()), 1e-4);
+  }
+}
+
 }  // namespace
 }  // namespace wbp
