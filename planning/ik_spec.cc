@@ -25,25 +25,14 @@ SpecContext IkSpec::context() const {
 }
 
 IkSpec LoadIkSpec(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open IK spec file");
-  std::stringstream text;
-  text << in.rdbuf();
-  fs::path directory = fs::path(path).parent_path();
-  if (directory.empty()) directory = ".";
-  return ParseIkSpec(text.str(), path, directory.string());
+  const SpecFileText file = ReadSpecFile(path, "IK spec");
+  return ParseIkSpec(file.text, path, file.directory);
 }
 
 IkSpec ParseIkSpec(const std::string& yaml_text, const std::string& file,
                    const std::string& directory) {
   const SpecFields f(file, directory);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw SpecError(file, e.mark.line + 1, "", "malformed YAML: " + e.msg);
-  }
-  if (!root.IsMap()) throw SpecError(file, 1, "", "an IK spec must be a YAML map");
+  YAML::Node root = ParseSpecRoot(yaml_text, file, "an IK spec");
   f.CheckKeys(root,
               {"model", "frames", "fixed_base", "plugins", "nominal", "seed", "cost",
                "joint_limits", "constraints", "solver", "samples"},
@@ -64,12 +53,7 @@ IkSpec ParseIkSpec(const std::string& yaml_text, const std::string& file,
   }
   const Model& model = *spec.model;
 
-  if (const YAML::Node plugins = root["plugins"]) {
-    if (!plugins.IsSequence()) throw f.Error(plugins, "plugins", "expected a list of paths");
-    for (std::size_t i = 0; i < plugins.size(); ++i) {
-      spec.plugins.push_back(f.Path(plugins[i], "plugins[" + std::to_string(i) + "]"));
-    }
-  }
+  if (root["plugins"]) spec.plugins = f.Plugins(root["plugins"]);
 
   spec.q_nominal = root["nominal"] ? f.Posture(root["nominal"], "nominal", model, nullptr)
                                    : model.NeutralConfiguration();
@@ -156,17 +140,7 @@ IkSpec ParseIkSpec(const std::string& yaml_text, const std::string& file,
       std::string error;
       if (!o.Validate(&error)) throw f.Error(solver, "solver", error);
     }
-    const auto available = AvailableSolvers();
-    bool known = false;
-    std::string list;
-    for (const std::string& name : available) {
-      known = known || name == spec.solver_name;
-      list += (list.empty() ? "" : ", ") + name;
-    }
-    if (!known) {
-      throw f.Error(solver.IsMap() && solver["name"] ? solver["name"] : solver, "solver.name",
-                    "unknown solver '" + spec.solver_name + "'; available: " + list);
-    }
+    f.CheckSolverName(solver, spec.solver_name);
   }
 
   if (const YAML::Node samples = root["samples"]) {

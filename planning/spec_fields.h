@@ -16,6 +16,7 @@
 #include "constraints/spec_error.h"
 #include "core/model/model.h"
 #include "core/model/robot_state.h"
+#include "solvers/solver.h"
 
 namespace wbp {
 
@@ -149,9 +150,64 @@ class SpecFields {
     return q;
   }
 
+  /// The `plugins` list: paths resolved against the spec's folder (each must exist).
+  std::vector<std::string> Plugins(const YAML::Node& node) const {
+    if (!node.IsSequence()) throw Error(node, "plugins", "expected a list of paths");
+    std::vector<std::string> paths;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      paths.push_back(Path(node[i], "plugins[" + std::to_string(i) + "]"));
+    }
+    return paths;
+  }
+
+  /// Throws unless `name` is a backend of this build (AvailableSolvers), naming them all;
+  /// `solver` is the spec's `solver` node (a name, or a map with `name`).
+  void CheckSolverName(const YAML::Node& solver, const std::string& name) const {
+    std::string list;
+    bool known = false;
+    for (const std::string& available : AvailableSolvers()) {
+      known = known || available == name;
+      list += (list.empty() ? "" : ", ") + available;
+    }
+    if (!known) {
+      throw Error(solver.IsMap() && solver["name"] ? solver["name"] : solver, "solver.name",
+                  "unknown solver '" + name + "'; available: " + list);
+    }
+  }
+
  private:
   std::string file_;
   std::string directory_;
 };
+
+/// A spec file's text and folder ("." for a bare file name).
+struct SpecFileText {
+  std::string text;
+  std::string directory;
+};
+/// Reads a spec file. @throws std::runtime_error "<path>: cannot open <what> file".
+inline SpecFileText ReadSpecFile(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open " + what + " file");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::filesystem::path directory = std::filesystem::path(path).parent_path();
+  if (directory.empty()) directory = ".";
+  return {text.str(), directory.string()};
+}
+
+/// Parses a spec's YAML text, which must be a map. @throws SpecError (malformed YAML with its
+/// line; "<what> must be a YAML map").
+inline YAML::Node ParseSpecRoot(const std::string& yaml_text, const std::string& file,
+                                const std::string& what) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw SpecError(file, e.mark.line + 1, "", "malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw SpecError(file, 1, "", what + " must be a YAML map");
+  return root;
+}
 
 }  // namespace wbp

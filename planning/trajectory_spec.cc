@@ -221,25 +221,14 @@ Eigen::VectorXd TrajectorySpec::NominalAt(double t) const {
 }
 
 TrajectorySpec LoadTrajectorySpec(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open trajectory spec file");
-  std::stringstream text;
-  text << in.rdbuf();
-  fs::path directory = fs::path(path).parent_path();
-  if (directory.empty()) directory = ".";
-  return ParseTrajectorySpec(text.str(), path, directory.string());
+  const SpecFileText file = ReadSpecFile(path, "trajectory spec");
+  return ParseTrajectorySpec(file.text, path, file.directory);
 }
 
 TrajectorySpec ParseTrajectorySpec(const std::string& yaml_text, const std::string& file,
                                    const std::string& directory) {
   const SpecFields f(file, directory);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw SpecError(file, e.mark.line + 1, "", "malformed YAML: " + e.msg);
-  }
-  if (!root.IsMap()) throw SpecError(file, 1, "", "a trajectory spec must be a YAML map");
+  YAML::Node root = ParseSpecRoot(yaml_text, file, "a trajectory spec");
   f.CheckKeys(root,
               {"model", "frames", "plugins", "nominal", "knots", "duration", "duration_tolerance",
                "time_step", "velocity", "contacts", "periodic", "cost", "constraints", "solver",
@@ -266,12 +255,7 @@ TrajectorySpec ParseTrajectorySpec(const std::string& yaml_text, const std::stri
   if (!model.floating_base) {
     throw f.Error(root["model"], "model", "trajectory planning needs a floating-base model");
   }
-  if (const YAML::Node plugins = root["plugins"]) {
-    if (!plugins.IsSequence()) throw f.Error(plugins, "plugins", "expected a list of paths");
-    for (std::size_t i = 0; i < plugins.size(); ++i) {
-      spec.plugins.push_back(f.Path(plugins[i], Index("plugins", i)));
-    }
-  }
+  if (root["plugins"]) spec.plugins = f.Plugins(root["plugins"]);
   spec.q_nominal = root["nominal"] ? f.Posture(root["nominal"], "nominal", model, nullptr)
                                    : model.NeutralConfiguration();
 
@@ -448,16 +432,7 @@ TrajectorySpec ParseTrajectorySpec(const std::string& yaml_text, const std::stri
       std::string error;
       if (!o.Validate(&error)) throw f.Error(solver, "solver", error);
     }
-    std::string list;
-    bool known = false;
-    for (const std::string& name : AvailableSolvers()) {
-      known = known || name == spec.solver_name;
-      list += (list.empty() ? "" : ", ") + name;
-    }
-    if (!known) {
-      throw f.Error(solver.IsMap() && solver["name"] ? solver["name"] : solver, "solver.name",
-                    "unknown solver '" + spec.solver_name + "'; available: " + list);
-    }
+    f.CheckSolverName(solver, spec.solver_name);
   }
   return spec;
 }
