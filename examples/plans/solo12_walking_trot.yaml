@@ -37,4 +37,8 @@ cost:
   velocity: 0.01
   com_acceleration: 0.001
   force: 0.01
-solver: {name: ceres+ipopt, max_seconds: 120, tolerance: 1e-6}
+# IPOPT alone (as recommended for the N = 21 trots, docs/plan_spec.md "Solving and reporting"):
+# with ceres+ipopt IPOPT reaches the iteration limit on this robot with the rows already at
+# 1e-7 (dual infeasibility does not converge; the cause is not found yet, README "Trajectory
+# planning"); from the nominal guess it ends at its acceptable level after about 600 iterations.
+solver: {name: ipopt, max_seconds: 120, tolerance: 1e-6}

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "tests/common/cli_test.h"
@@ -25,14 +26,24 @@ const fs::path kSource = WBP_SOURCE_DIR;
 class PlanExamples : public testing::CliTest {
  protected:
   // Plans `spec` (relative to the source folder) into the scratch folder; expects exit 0, a
-  // plan marked solved, and `wbp check` on it exiting 0.
-  void ExpectSolvedAndChecked(const fs::path& spec, const std::string& extra = "") {
+  // plan marked solved, and `wbp check` on it exiting 0. Nothing on stderr, except, with
+  // `loader_warnings`, lines that are all "wbp: warning: ..." (the third-party URDFs of
+  // ../shared/models have tiny masses and mesh paths the loader reports).
+  void ExpectSolvedAndChecked(const fs::path& spec, const std::string& extra = "",
+                              bool loader_warnings = false) {
     const fs::path plan = dir_ / (spec.stem().string() + ".json");
     const Result r = Run("plan '" + spec.string() + "' -o '" + plan.string() + "'" + extra);
     ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
     EXPECT_NE(r.out.find("independent check (tolerance 1e-06): passed"), std::string::npos)
         << r.out;
-    EXPECT_TRUE(r.err.empty()) << r.err;
+    if (loader_warnings) {
+      std::istringstream lines(r.err);
+      for (std::string line; std::getline(lines, line);) {
+        EXPECT_EQ(line.rfind("wbp: warning: ", 0), 0u) << line;
+      }
+    } else {
+      EXPECT_TRUE(r.err.empty()) << r.err;
+    }
     ASSERT_TRUE(fs::is_regular_file(plan));
     std::ifstream file(plan);
     const nlohmann::json doc = nlohmann::json::parse(file);
@@ -103,21 +114,21 @@ TEST_F(PlanExamples, LongRotaryGallop) {
   ExpectSolvedAndChecked(Example("quadruped_rotary_gallop"));
 }
 
-// Not solved yet (docs/plan_spec.md "Other robots"): disabled until they are; run them with
-// --gtest_also_run_disabled_tests.
-TEST_F(PlanExamples, DISABLED_LongSolo12WalkingTrot) {
+// The robots of ../shared/models (docs/plan_spec.md "Other robots"); they skip where that folder
+// is absent (e.g. in a git worktree elsewhere).
+TEST_F(PlanExamples, LongSolo12WalkingTrot) {
   if (SharedModels().empty()) {
     GTEST_SKIP() << "../shared/models (the Solo 12 URDF) is not beside the source folder "
                  << kSource;
   }
-  ExpectSolvedAndChecked(Example("solo12_walking_trot"));
+  ExpectSolvedAndChecked(Example("solo12_walking_trot"), "", /*loader_warnings=*/true);
 }
 
-TEST_F(PlanExamples, DISABLED_LongHyqWalkingTrot) {
+TEST_F(PlanExamples, LongHyqWalkingTrot) {
   if (SharedModels().empty()) {
     GTEST_SKIP() << "../shared/models (the HyQ URDF) is not beside the source folder " << kSource;
   }
-  ExpectSolvedAndChecked(Example("hyq_walking_trot"));
+  ExpectSolvedAndChecked(Example("hyq_walking_trot"), "", /*loader_warnings=*/true);
 }
 
 // Ctrl-C (SIGINT) during a solve: the solve stops at the next iteration, the best point is
