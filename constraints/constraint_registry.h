@@ -113,7 +113,7 @@ constexpr const char* kPluginRegistrationSymbol = "wbp_register_constraints";
 
 /// The version of the plugin interface (ConstraintFactory, KnotSet, Problem, the term base
 /// classes). Raised whenever a change breaks plugins built against an earlier one.
-constexpr int kPluginInterfaceVersion = 3;
+constexpr int kPluginInterfaceVersion = 4;
 
 /// What a plugin was compiled against: the plugin interface and the compiler's C++ ABI
 /// (std::string, std::map, std::function and YAML::Node cross the boundary).

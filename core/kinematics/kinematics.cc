@@ -224,8 +224,8 @@ void FrameJacobian(const Model& model, const KinematicsData& data, int frame_ind
       }
     }
   }
-  if (!HasMimicDofs(model, data)) return;
-  for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
+  if (!data.mimic_in_chain[f.body]) return;
+  for (int b = f.body; b >= 0; b = model.bodies[b].parent) {
     if (!model.bodies[b].is_mimic()) continue;
     const int i = data.body_dof_begin[b];
     const auto S = data.S_W.col(i);
@@ -258,8 +258,8 @@ void PointJacobian(const Model& model, const KinematicsData& data, int frame_ind
       J.col(k) = PointVelocity(data.S_W.col(k), p_WP);
     }
   }
-  if (!HasMimicDofs(model, data)) return;
-  for (int b = model.frames[frame_index].body; b >= 0; b = model.bodies[b].parent) {
+  if (!data.mimic_in_chain[f.body]) return;
+  for (int b = f.body; b >= 0; b = model.bodies[b].parent) {
     if (!model.bodies[b].is_mimic()) continue;
     const int i = data.body_dof_begin[b];
     J.col(data.dof_coordinate[i]) += data.dof_scale[i] * PointVelocity(data.S_W.col(i), p_WP);

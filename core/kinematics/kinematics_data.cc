@@ -43,6 +43,12 @@ KinematicsData::KinematicsData(const Model& model) {
     body_dof_begin[b] = dof;
     body_dof_end[b] = dof + 1;
   }
+  mimic_in_chain.assign(n, 0);
+  for (int b = 0; b < n; ++b) {
+    for (int j = b; j >= 0; j = model.bodies[j].parent) {
+      if (model.bodies[j].is_mimic()) mimic_in_chain[b] = 1;
+    }
+  }
   is_ancestor_or_self.assign(n, std::vector<bool>(n, false));
   for (int b = 0; b < n; ++b) {
     for (int j = b; j >= 0; j = model.bodies[j].parent) is_ancestor_or_self[b][j] = true;

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <vector>
 
 #include "core/model/model.h"
@@ -85,6 +86,9 @@ struct KinematicsData {
   /// For each body: its joint's dofs are [body_dof_begin[b], body_dof_end[b]) (empty if fixed).
   std::vector<int> body_dof_begin;
   std::vector<int> body_dof_end;
+  /// For each body: 1 if b or one of its ancestors is moved by a mimic joint (so a Jacobian of a
+  /// frame on b has mimic contributions), else 0; derived from the model at construction.
+  std::vector<std::uint8_t> mimic_in_chain;
   /// For each body: true for body j if j is b or one of its ancestors (row b, column j),
   /// derived from the model at construction.
   std::vector<std::vector<bool>> is_ancestor_or_self;
