@@ -129,6 +129,7 @@ TrajectoryProblem::TrajectoryProblem(const TrajectorySpec& spec, const Constrain
     layout.contacts.push_back(std::move(contact));
   }
   blocks_ = AddTrajectoryBlocks(problem_, spec_->model, layout);
+  if (spec_->variable_scaling) ScaleForceVariables();
   if (options.ik_guess) {
     const auto guess_start = std::chrono::steady_clock::now();
     guess_postures_ = GuessPostures(*spec_, registry, times_);
@@ -154,6 +155,25 @@ TrajectoryProblem::TrajectoryProblem(const TrajectorySpec& spec, const Constrain
     problem_.SetInitialValues(id, x0.segment(problem_.block_offset(id), block.size())
                                       .cwiseMax(block.lower)
                                       .cwiseMin(block.upper));
+  }
+}
+
+void TrajectoryProblem::ScaleForceVariables() {
+  // The rows of these quantities are divided by W_g (docs/trajectory.md "Row scaling"); their
+  // variables get W_g (in N, N m, kg m^2/s) as typical magnitude, so that a solver's step in
+  // them is in the same units as the rows (a 150 kg robot's forces are O(1) in W_g, O(1e3) in
+  // N).
+  const double weight = Weight(*spec_->model);
+  auto scale = [&](BlockId id) {
+    problem_.SetVariableScales(id, Eigen::VectorXd::Constant(problem_.block(id).size(), weight));
+  };
+  for (const Knot& knot : blocks_.knots.knots) {
+    scale(knot.Get(roles::kAngularMomentum));
+    scale(knot.Get(roles::kAngularMomentumRate));
+    for (const ContactModel& c : spec_->contacts) {
+      if (const auto force = knot.Find(roles::ContactForce(c.name))) scale(*force);
+      if (const auto torque = knot.Find(roles::ContactTorque(c.name))) scale(*torque);
+    }
   }
 }
 

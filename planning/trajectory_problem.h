@@ -68,6 +68,7 @@ class TrajectoryProblem {
   Plan ToPlan(const Eigen::VectorXd& x) const;
 
  private:
+  void ScaleForceVariables();
   void AddBounds();
   void AddCosts();
 

@@ -415,7 +415,8 @@ TrajectorySpec ParseTrajectorySpec(const std::string& yaml_text, const std::stri
     } else {
       if (!solver.IsMap()) throw f.Error(solver, "solver", "expected a name or {name: ..., ...}");
       f.CheckKeys(solver,
-                  {"name", "max_iterations", "max_seconds", "tolerance", "optimality_tolerance"},
+                  {"name", "max_iterations", "max_seconds", "tolerance", "optimality_tolerance",
+                   "variable_scaling"},
                   "solver");
       if (solver["name"]) spec.solver_name = f.String(solver["name"], "solver.name");
       CommonSolverOptions& o = spec.solver_options;
@@ -428,6 +429,9 @@ TrajectorySpec ParseTrajectorySpec(const std::string& yaml_text, const std::stri
       if (solver["optimality_tolerance"]) {
         o.optimality_tolerance =
             f.Double(solver["optimality_tolerance"], "solver.optimality_tolerance");
+      }
+      if (solver["variable_scaling"]) {
+        spec.variable_scaling = f.Bool(solver["variable_scaling"], "solver.variable_scaling");
       }
       std::string error;
       if (!o.Validate(&error)) throw f.Error(solver, "solver", error);

@@ -24,7 +24,8 @@
 /// cost: {posture: {base_position: 1, base_orientation: 1, joints: 1}, velocity: 0.01,
 ///        com_acceleration: 0.001, force: 0.01, torque: 0.01}
 /// constraints: [ {type: ..., knots: [a, b], ...} ]   # any registry entry
-/// solver: {name: ceres+ipopt, max_iterations: 1000, max_seconds: 60, tolerance: 1e-6}
+/// solver: {name: ceres+ipopt, max_iterations: 1000, max_seconds: 60, tolerance: 1e-6,
+///          variable_scaling: true}
 /// ```
 
 #include <yaml-cpp/yaml.h>
@@ -86,6 +87,11 @@ struct TrajectorySpec {
   YAML::Node constraints;  ///< the user's registry entries (built after plugins)
   std::string solver_name = "ceres+ipopt";
   CommonSolverOptions solver_options;
+  /// `solver.variable_scaling`: give the force-like variables (contact forces and torques,
+  /// angular momentum and its rate) the weight W_g = m |g| as their typical magnitude
+  /// (Problem::SetVariableScales; IPOPT then works on them in units of W_g, as their rows are
+  /// written: docs/trajectory.md "Row scaling"). Default true.
+  bool variable_scaling = true;
   /// Complementarity homotopy (free schedules): the eps values (N m) of the successive solves.
   std::vector<double> complementarity_eps;
 

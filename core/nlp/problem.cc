@@ -88,7 +88,7 @@ struct Problem::Impl {
   // The x of the last EvaluateConstraints call (size num_variables after Finalize).
   Eigen::VectorXd last_constraint_point;
   bool has_constraint_point = false;
-  Eigen::VectorXd x_lower, x_upper, x_initial, g_lower, g_upper;
+  Eigen::VectorXd x_lower, x_upper, x_initial, x_scale, g_lower, g_upper;
   std::vector<int> quaternion_offsets;
   std::vector<int> jacobian_rows, jacobian_cols;
   std::vector<int> hessian_rows, hessian_cols;
@@ -316,6 +316,15 @@ BlockId Problem::AddVariableBlock(VariableBlock block) {
     if (block.lower[i] > block.upper[i])
       throw std::invalid_argument(entry + ": lower bound " + std::to_string(block.lower[i]) +
                                   " > upper bound " + std::to_string(block.upper[i]));
+  }
+  if (block.scale.size() != 0 && block.scale.size() != n)
+    throw std::invalid_argument(context + ": scale (" + std::to_string(block.scale.size()) +
+                                ") must be empty or have the size of initial (" +
+                                std::to_string(n) + ")");
+  for (int i = 0; i < block.scale.size(); ++i) {
+    if (!(std::isfinite(block.scale[i]) && block.scale[i] > 0.0))
+      throw std::invalid_argument(context + " entry " + std::to_string(i) +
+                                  ": scale must be finite and positive");
   }
   std::vector<int> sorted = block.unit_quaternions;
   std::sort(sorted.begin(), sorted.end());
@@ -563,6 +572,22 @@ void Problem::SetInitialValues(BlockId id, const Eigen::VectorXd& initial) {
   if (d.finalized) d.x_initial.segment(d.block_offsets[id], block.size()) = initial;
 }
 
+void Problem::SetVariableScales(BlockId id, const Eigen::VectorXd& scale) {
+  Impl& d = *impl_;
+  d.CheckBlockId(id, "Problem::SetVariableScales");
+  VariableBlock& block = d.blocks[id];
+  if (scale.size() != block.size())
+    throw std::invalid_argument("variable block " + Quote(block.name) + ": scales must have size " +
+                                std::to_string(block.size()));
+  for (int i = 0; i < block.size(); ++i) {
+    if (!(std::isfinite(scale[i]) && scale[i] > 0.0))
+      throw std::invalid_argument("variable block " + Quote(block.name) + " entry " +
+                                  std::to_string(i) + ": scale must be finite and positive");
+  }
+  block.scale = scale;
+  if (d.finalized) d.x_scale.segment(d.block_offsets[id], block.size()) = scale;
+}
+
 void Problem::ReplaceConstraint(ConstraintId id,
                                 std::shared_ptr<const ConstraintBlock> constraint) {
   Impl& d = *impl_;
@@ -616,6 +641,7 @@ void Problem::Finalize() {
   d.x_lower.resize(n);
   d.x_upper.resize(n);
   d.x_initial.resize(n);
+  d.x_scale.resize(n);
   d.quaternion_offsets.clear();
   for (size_t b = 0; b < d.blocks.size(); ++b) {
     const VariableBlock& block = d.blocks[b];
@@ -623,6 +649,11 @@ void Problem::Finalize() {
     d.x_lower.segment(offset, block.size()) = block.lower;
     d.x_upper.segment(offset, block.size()) = block.upper;
     d.x_initial.segment(offset, block.size()) = block.initial;
+    if (block.scale.size() == block.size()) {
+      d.x_scale.segment(offset, block.size()) = block.scale;
+    } else {
+      d.x_scale.segment(offset, block.size()).setOnes();
+    }
     std::vector<int> sorted = block.unit_quaternions;
     std::sort(sorted.begin(), sorted.end());
     for (int q : sorted) d.quaternion_offsets.push_back(offset + q);
@@ -727,6 +758,7 @@ int Problem::num_constraints() const { return impl_->num_constraints; }
 const Eigen::VectorXd& Problem::x_lower() const { return impl_->x_lower; }
 const Eigen::VectorXd& Problem::x_upper() const { return impl_->x_upper; }
 const Eigen::VectorXd& Problem::x_initial() const { return impl_->x_initial; }
+const Eigen::VectorXd& Problem::x_scale() const { return impl_->x_scale; }
 const Eigen::VectorXd& Problem::g_lower() const { return impl_->g_lower; }
 const Eigen::VectorXd& Problem::g_upper() const { return impl_->g_upper; }
 const std::vector<int>& Problem::unit_quaternion_offsets() const {

@@ -80,6 +80,9 @@ class Problem {
   void SetVariableBounds(BlockId id, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
   /// New initial values of a variable block (must be finite).
   void SetInitialValues(BlockId id, const Eigen::VectorXd& initial);
+  /// Typical magnitudes of a variable block's entries (VariableBlock::scale; finite, > 0).
+  /// @throws std::invalid_argument on a size mismatch or a value that is not finite and > 0.
+  void SetVariableScales(BlockId id, const Eigen::VectorXd& scale);
   /// Replaces the evaluator of a constraint binding by one with the same structure (block
   /// sizes, rows, Jacobian and Hessian patterns, shared inputs): e.g. a new target. Takes the
   /// new evaluator's bounds and creates a new workspace. @throws std::invalid_argument naming
@@ -98,6 +101,8 @@ class Problem {
   const Eigen::VectorXd& x_lower() const;
   const Eigen::VectorXd& x_upper() const;
   const Eigen::VectorXd& x_initial() const;
+  /// Typical magnitude of every variable (VariableBlock::scale stacked; 1 where unset).
+  const Eigen::VectorXd& x_scale() const;
   const Eigen::VectorXd& g_lower() const;
   const Eigen::VectorXd& g_upper() const;
   /// Global x offsets of unit quaternions (w, x, y, z).

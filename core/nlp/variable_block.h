@@ -21,6 +21,12 @@ struct VariableBlock {
   Eigen::VectorXd upper;
   Eigen::VectorXd initial;
   std::vector<int> unit_quaternions;
+  /// Typical magnitude of each variable, in its own unit (e.g. N for a force of a 150 kg
+  /// robot: its weight); empty means 1 for every entry. Solvers that support it work on
+  /// x / scale (IPOPT's user variable scaling), which makes a problem's steps and
+  /// regularisation independent of the unit chosen for a variable. Values, bounds, rows and
+  /// tolerances are unaffected.
+  Eigen::VectorXd scale;
 
   int size() const { return static_cast<int>(initial.size()); }
 

@@ -93,6 +93,18 @@ class ProblemTnlp : public Ipopt::TNLP {
     return true;
   }
 
+  // Called only with nlp_scaling_method user-scaling (Solve sets it when some variable has a
+  // scale): IPOPT then works on x / scale; the rows are scaled by the problem itself
+  // (docs/trajectory.md "Row scaling"), so no row and no cost scaling here.
+  bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index n, Number* x_scaling,
+                              bool& use_g_scaling, Index m, Number* g_scaling) override {
+    obj_scaling = 1.0;
+    use_x_scaling = true;
+    for (Index i = 0; i < n; ++i) x_scaling[i] = 1.0 / problem_.x_scale()[i];
+    use_g_scaling = false;
+    return true;
+  }
+
   bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U,
                           Index m, bool init_lambda, Number* lambda) override {
     // A dual start is asked for only with warm_start_init_point, which Solve sets only when
@@ -424,6 +436,12 @@ SolveResult IpoptSolver::DoSolve(Problem& problem, const WarmStart& warm_start,
       opts->SetIntegerValue("limited_memory_max_history", options_.limited_memory_history);
   options_ok &= opts->SetNumericValue("nlp_lower_bound_inf", -options_.infinite_bound);
   options_ok &= opts->SetNumericValue("nlp_upper_bound_inf", options_.infinite_bound);
+  // Variables with a typical magnitude other than 1 (Problem::x_scale, e.g. forces in N of a
+  // heavy robot): IPOPT's user scaling of x (get_scaling_parameters). Otherwise IPOPT's
+  // default gradient-based row scaling, as before.
+  if ((problem.x_scale().array() != 1.0).any()) {
+    options_ok &= opts->SetStringValue("nlp_scaling_method", "user-scaling");
+  }
   const bool dual_warm_start = start.has_multipliers();
   if (dual_warm_start) {
     // Start from the given primal-dual point, pushed only slightly into the interior, with a

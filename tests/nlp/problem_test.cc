@@ -77,8 +77,30 @@ TEST(ProblemValidation, VariableBlocks) {
   EXPECT_INVALID(VariableBlock::Bounded("mixed", Eigen::Vector2d::Zero(), Eigen::Vector3d::Ones(),
                                         Eigen::Vector2d::Zero()),
                  "'mixed'");
+  VariableBlock scaled = VariableBlock::Free("scaled", 2);
+  scaled.scale = Eigen::Vector3d::Ones();
+  EXPECT_INVALID(problem.AddVariableBlock(scaled), "'scaled': scale (3)");
+  scaled.scale = Eigen::Vector2d(1.0, 0.0);
+  EXPECT_INVALID(problem.AddVariableBlock(scaled), "'scaled' entry 1: scale must be finite");
+  EXPECT_INVALID(problem.SetVariableScales(0, Eigen::Vector2d(1.0, kNaN)),
+                 "'x' entry 1: scale must be finite");
+  EXPECT_INVALID(problem.SetVariableScales(0, Eigen::Vector3d::Ones()), "'x': scales must have");
   EXPECT_EQ(problem.GetBlockId("x"), 0);
   EXPECT_EQ(problem.num_blocks(), 1);
+}
+
+TEST(Problem, VariableScalesStackWithOnesWhereUnset) {
+  Problem problem = testing::MakeHandProblem();
+  problem.SetVariableScales(1, Eigen::Vector3d(10.0, 20.0, 30.0));
+  problem.Finalize();
+  ASSERT_EQ(problem.x_scale().size(), 5);
+  EXPECT_EQ(problem.x_scale()[0], 1.0);
+  EXPECT_EQ(problem.x_scale()[1], 1.0);
+  EXPECT_EQ(problem.x_scale()[2], 10.0);
+  EXPECT_EQ(problem.x_scale()[4], 30.0);
+  // After Finalize the stacked vector follows.
+  problem.SetVariableScales(0, Eigen::Vector2d(2.0, 3.0));
+  EXPECT_EQ(problem.x_scale()[1], 3.0);
 }
 
 TEST(ProblemValidation, ConstraintBindings) {

@@ -70,6 +70,19 @@ TEST_F(PlanExamples, RunningTrot) { ExpectSolvedAndChecked(Example("quadruped_ru
 
 TEST_F(PlanExamples, JumpOntoAStep) { ExpectSolvedAndChecked(Example("quadruped_jump_step")); }
 
+// The bundled humanoid (150 kg, 37 coordinates, 8 sole-corner contacts): the two-step walk and
+// the jump (issue 10).
+TEST_F(PlanExamples, HumanoidWalk) { ExpectSolvedAndChecked(Example("humanoid_walk")); }
+
+TEST_F(PlanExamples, HumanoidJump) { ExpectSolvedAndChecked(Example("humanoid_jump")); }
+
+// The same walk on a second humanoid with another tree, written for the tests
+// (tests/data/mini_biped: waist base, legs first, other hip order and knee axis, smaller feet,
+// no head camera, 39.6 kg), by changing only the spec: nothing robot-specific in the planner.
+TEST_F(PlanExamples, SecondHumanoidWalk) {
+  ExpectSolvedAndChecked(kSource / "tests" / "data" / "mini_biped" / "walk.yaml");
+}
+
 TEST_F(PlanExamples, BadSpecExits1WithOneErrorLine) {
   const fs::path spec = kSource / "tests" / "planning" / "specs" / "plan_bad_field.yaml";
   const Result r = Run("plan '" + spec.string() + "' -o '" + (dir_ / "bad.json").string() + "'");

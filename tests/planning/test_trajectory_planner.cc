@@ -9,6 +9,7 @@
 
 #include "constraints/constraint_registry.h"
 #include "planning/trajectory_planner.h"
+#include "planning/trajectory_problem.h"
 #include "planning/trajectory_spec.h"
 
 namespace wbp {
@@ -64,6 +65,35 @@ TEST(TrajectoryPlanner, PlansABallisticFlight) {
   const PlanResult resampled = PlanTrajectory(finer, Registry(), warm);
   EXPECT_TRUE(resampled.solved) << resampled.failure;
   EXPECT_EQ(resampled.plan.num_knots(), 9);
+}
+
+// The force-like blocks get the weight m |g| as their typical magnitude (docs/trajectory.md
+// "Row scaling"); every other block keeps 1; `solver.variable_scaling: false` leaves all at 1.
+TEST(TrajectoryPlanner, ForceLikeVariablesAreScaledByTheWeight) {
+  const std::string contact =
+      "contacts:\n  - {name: fl, frame: front_left_foot_contact, surface: {type: plane},\n"
+      "     schedule: [[0, 2]]}\n";
+  for (const bool scaled : {true, false}) {
+    TrajectorySpec spec = ParseTrajectorySpec(FlightSpec(contact), "scales.yaml", ".");
+    spec.variable_scaling = scaled;
+    TrajectoryProblemOptions options;
+    options.ik_guess = false;
+    TrajectoryProblem trajectory(spec, Registry(), options);
+    Problem& problem = trajectory.problem();
+    problem.Finalize();
+    const double weight = spec.model->total_mass * spec.model->gravity_W.norm();
+    int scaled_entries = 0;
+    for (int i = 0; i < problem.num_variables(); ++i) {
+      const std::string name = problem.variable_name(i);
+      const bool force_like =
+          name.rfind("contact/fl/force@", 0) == 0 || name.rfind("angular_momentum", 0) == 0;
+      const double expected = scaled && force_like ? weight : 1.0;
+      EXPECT_EQ(problem.x_scale()[i], expected) << name;
+      if (problem.x_scale()[i] != 1.0) ++scaled_entries;
+    }
+    // Forces at knots 0-2 (3 x 3) and L, L' at 6 knots (6 x 6).
+    EXPECT_EQ(scaled_entries, scaled ? 9 + 36 : 0);
+  }
 }
 
 TEST(TrajectoryPlanner, AnInfeasibleRequestIsReportedWithItsRows) {

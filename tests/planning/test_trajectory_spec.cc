@@ -61,6 +61,18 @@ TEST(TrajectorySpec, DefaultsAndFreeSchedules) {
   EXPECT_DOUBLE_EQ(spec.h_min, 0.4 / 10);
   EXPECT_DOUBLE_EQ(spec.duration_min, 0.4);
   EXPECT_EQ(spec.complementarity_eps.size(), 3u);
+  EXPECT_TRUE(spec.variable_scaling);
+}
+
+TEST(TrajectorySpec, VariableScalingCanBeTurnedOff) {
+  EXPECT_FALSE(
+      ParseTrajectorySpec(Minimal("solver: {variable_scaling: false}
+"), "t.yaml", kDir)
+          .variable_scaling);
+  EXPECT_NE(ErrorOf(Minimal("solver: {variable_scaling: maybe}
+"))
+                .find("trot.yaml:4: solver.variable_scaling: expected true or false"),
+            std::string::npos);
 }
 
 TEST(TrajectorySpec, BadFieldsNameFileLineAndField) {

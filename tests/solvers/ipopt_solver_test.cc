@@ -7,6 +7,7 @@
 
 #include "solvers/ipopt/mumps_guard.h"
 #include "tests/solvers/concurrent_ipopt_solves.h"
+#include "tests/solvers/lambda_terms.h"
 #include "tests/solvers/solver_test_problems.h"
 
 namespace wbp {
@@ -62,6 +63,84 @@ TEST(IpoptSolverTest, ExactHessianNeedsFewerIterationsThanLimitedMemory) {
   // A clear difference, not a close call: at least twice as many quasi-Newton iterations.
   EXPECT_LT(2 * exact.iterations, lbfgs.iterations)
       << "exact " << exact.iterations << " vs limited-memory " << lbfgs.iterations;
+}
+
+// The constrained Rosenbrock problem of solver_test_problems.h (n = 6) written in the variable
+// y = unit * x: cost f(y / unit), row sum(y) / unit = n - 1, bounds and start times unit. With
+// `scaled`, the block's scale is `unit` (Problem::SetVariableScales).
+Problem MakeRosenbrockInUnits(double unit, bool scaled) {
+  const int n = 6;
+  Problem problem;
+  const BlockId y = problem.AddVariableBlock(VariableBlock::Bounded(
+      "y", Eigen::VectorXd::Constant(n, -2.0 * unit), Eigen::VectorXd::Constant(n, 2.0 * unit),
+      Eigen::VectorXd::Constant(n, -1.2 * unit)));
+  if (scaled) problem.SetVariableScales(y, Eigen::VectorXd::Constant(n, unit));
+  problem.AddCost(std::make_shared<solvers_testing::LambdaCost>(
+                      "rosenbrock", n,
+                      [unit](const Eigen::VectorXd& yv, Eigen::VectorXd* grad) {
+                        const Eigen::VectorXd v = yv / unit;
+                        double f = 0.0;
+                        if (grad) grad->setZero();
+                        for (int i = 0; i + 1 < n; ++i) {
+                          const double a = v[i + 1] - v[i] * v[i];
+                          const double b = 1.0 - v[i];
+                          f += 100.0 * a * a + b * b;
+                          if (grad) {
+                            (*grad)[i] += (-400.0 * a * v[i] - 2.0 * b) / unit;
+                            (*grad)[i + 1] += 200.0 * a / unit;
+                          }
+                        }
+                        return f;
+                      },
+                      [unit](const Eigen::VectorXd& yv, Eigen::MatrixXd* H) {
+                        const Eigen::VectorXd v = yv / unit;
+                        H->setZero();
+                        for (int i = 0; i + 1 < n; ++i) {
+                          (*H)(i, i) += 1200.0 * v[i] * v[i] - 400.0 * v[i + 1] + 2.0;
+                          (*H)(i, i + 1) += -400.0 * v[i];
+                          (*H)(i + 1, i) += -400.0 * v[i];
+                          (*H)(i + 1, i + 1) += 200.0;
+                        }
+                        *H /= unit * unit;
+                      }),
+                  {y});
+  Eigen::VectorXd target(1);
+  target[0] = n - 1.0;
+  problem.AddConstraint(
+      std::make_shared<solvers_testing::LambdaConstraint>(
+          "sum", n, target, target,
+          [unit](const Eigen::VectorXd& yv, Eigen::VectorXd* g, Eigen::MatrixXd* J) {
+            (*g)[0] = yv.sum() / unit;
+            if (J) J->setConstant(1.0 / unit);
+          },
+          [](const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::MatrixXd* H) { H->setZero(); }),
+      {y});
+  return problem;
+}
+
+TEST(IpoptSolverTest, VariableScalesMakeTheSolveIndependentOfTheUnit) {
+  IpoptOptions options;
+  options.hessian = "exact";
+  // The same problem in a unit 1e6 times larger and 1e3 times smaller than x's: with the
+  // scales set, IPOPT works on y / unit = x in both and takes the same steps.
+  Problem large = MakeRosenbrockInUnits(1e3, true);
+  Problem small = MakeRosenbrockInUnits(1e-3, true);
+  const SolveResult a = IpoptSolver(options).Solve(large);
+  const SolveResult b = IpoptSolver(options).Solve(small);
+  ASSERT_EQ(a.status, SolveStatus::kSolved) << a.message;
+  ASSERT_EQ(b.status, SolveStatus::kSolved) << b.message;
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_NEAR(a.cost, b.cost, 1e-9);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(a.x[i] / 1e3, b.x[i] / 1e-3, 1e-7) << i;
+  EXPECT_EQ(large.x_scale()[0], 1e3);
+  // Without the scales IPOPT sees two different problems: not the same iterations.
+  Problem large_unscaled = MakeRosenbrockInUnits(1e3, false);
+  Problem small_unscaled = MakeRosenbrockInUnits(1e-3, false);
+  const SolveResult c = IpoptSolver(options).Solve(large_unscaled);
+  const SolveResult d = IpoptSolver(options).Solve(small_unscaled);
+  EXPECT_FALSE(c.status == d.status && c.iterations == d.iterations)
+      << "unscaled: " << c.iterations << " and " << d.iterations << " iterations";
+  EXPECT_EQ(large_unscaled.x_scale()[0], 1.0);
 }
 
 TEST(IpoptSolverTest, UnitQuaternionStaysUnit) {
