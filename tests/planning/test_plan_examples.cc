@@ -71,10 +71,11 @@ TEST_F(PlanExamples, RunningTrot) { ExpectSolvedAndChecked(Example("quadruped_ru
 TEST_F(PlanExamples, JumpOntoAStep) { ExpectSolvedAndChecked(Example("quadruped_jump_step")); }
 
 // The bundled humanoid (150 kg, 37 coordinates, 8 sole-corner contacts): the two-step walk and
-// the jump (issue 10).
-TEST_F(PlanExamples, HumanoidWalk) { ExpectSolvedAndChecked(Example("humanoid_walk")); }
+// the jump (issue 10). Labelled `long`: 14 s CPU for the walk, but 45-50 s wall on the shared
+// machine (docs/benchmarks.md "Humanoid motions").
+TEST_F(PlanExamples, LongHumanoidWalk) { ExpectSolvedAndChecked(Example("humanoid_walk")); }
 
-TEST_F(PlanExamples, HumanoidJump) { ExpectSolvedAndChecked(Example("humanoid_jump")); }
+TEST_F(PlanExamples, LongHumanoidJump) { ExpectSolvedAndChecked(Example("humanoid_jump")); }
 
 // The same walk on a second humanoid with another tree, written for the tests
 // (tests/data/mini_biped: waist base, legs first, other hip order and knee axis, smaller feet,

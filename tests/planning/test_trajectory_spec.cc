@@ -65,12 +65,9 @@ TEST(TrajectorySpec, DefaultsAndFreeSchedules) {
 }
 
 TEST(TrajectorySpec, VariableScalingCanBeTurnedOff) {
-  EXPECT_FALSE(
-      ParseTrajectorySpec(Minimal("solver: {variable_scaling: false}
-"), "t.yaml", kDir)
-          .variable_scaling);
-  EXPECT_NE(ErrorOf(Minimal("solver: {variable_scaling: maybe}
-"))
+  EXPECT_FALSE(ParseTrajectorySpec(Minimal("solver: {variable_scaling: false}\n"), "t.yaml", kDir)
+                   .variable_scaling);
+  EXPECT_NE(ErrorOf(Minimal("solver: {variable_scaling: maybe}\n"))
                 .find("trot.yaml:4: solver.variable_scaling: expected true or false"),
             std::string::npos);
 }
