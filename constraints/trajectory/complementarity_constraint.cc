@@ -99,9 +99,14 @@ knots: [1, 2]
           {*at.force});
       if (!contact.Consecutive(i)) continue;
       const ContactAtKnot& prev = contact.knots[i - 1];
-      const BlockId load = problem.AddVariableBlock(
+      VariableBlock load_block =
           VariableBlock::Bounded(AtKnot(entry + "/slip_load", at.knot), Eigen::VectorXd::Zero(1),
-                                 Eigen::VectorXd::Constant(1, kInf), Eigen::VectorXd::Zero(1)));
+                                 Eigen::VectorXd::Constant(1, kInf), Eigen::VectorXd::Zero(1));
+      // A load (N): the same typical magnitude as the contact's force (Problem's variable
+      // scales, docs/trajectory.md "Row scaling").
+      const Eigen::VectorXd& force_scale = problem.block(*at.force).scale;
+      if (force_scale.size() > 0) load_block.scale = Eigen::VectorXd::Constant(1, force_scale[2]);
+      const BlockId load = problem.AddVariableBlock(std::move(load_block));
       KnotRowsLayout between;
       between.block_sizes = {1, 3, 3};
       between.entries = {{0, 0}};

@@ -118,9 +118,14 @@ center_of_pressure: true
             MakeKnotRows(AtKnot(entry + ".cone", at.knot), std::move(layout), rows), {*at.force});
       }
       if (!center_of_pressure || !at.torque) continue;
-      const BlockId shares = problem.AddVariableBlock(VariableBlock::Bounded(
+      VariableBlock shares_block = VariableBlock::Bounded(
           AtKnot(entry + "/normal_force_shares", at.knot), Eigen::VectorXd::Zero(m),
-          Eigen::VectorXd::Constant(m, kInf), Eigen::VectorXd::Zero(m)));
+          Eigen::VectorXd::Constant(m, kInf), Eigen::VectorXd::Zero(m));
+      // Forces (N): the same typical magnitude as the contact's force (Problem's variable
+      // scales, docs/trajectory.md "Row scaling").
+      const Eigen::VectorXd& force_scale = problem.block(*at.force).scale;
+      if (force_scale.size() > 0) shares_block.scale = Eigen::VectorXd::Constant(m, force_scale[2]);
+      const BlockId shares = problem.AddVariableBlock(std::move(shares_block));
       KnotRowsLayout cop;
       cop.block_sizes = {m, 3 * m, 3, 3};
       for (int i = 0; i < m; ++i) cop.entries.push_back({0, i});

@@ -41,4 +41,5 @@ cost:
   velocity: 0.01
   com_acceleration: 0.001
   force: 0.01
-solver: {name: ceres+ipopt, max_seconds: 60, tolerance: 1e-6}
+# max_seconds is wall clock: generous, as on the shared 2-core machine wall was 3-8x CPU.
+solver: {name: ceres+ipopt, max_seconds: 600, tolerance: 1e-6}
