@@ -41,6 +41,7 @@ void RegisterBuiltinConstraints(ConstraintRegistry& registry) {
   registry.Register(FixedOrientationConstraintType());
   registry.Register(FramePoseConstraintType());
   registry.Register(CollisionAvoidanceConstraintType());
+  registry.Register(CollisionAvoidanceBetweenKnotsConstraintType());
   // Trajectory types (need the blocks of constraints/trajectory/trajectory_knots.h).
   registry.Register(CentroidalDynamicsConstraintType());
   registry.Register(MomentumConstraintType());

@@ -79,11 +79,13 @@ struct PlanKnot {
 };
 
 /// Two collision geometries of the model (CollisionGeometry::name) that must stay at least
-/// `min_distance` (m) apart at every knot.
+/// `min_distance` (m) apart at every knot and, for each fraction alpha in `between_knots`
+/// (each in (0, 1)), at the posture q[k-1] (+) alpha h[k] v[k] of every step k >= 1.
 struct PlanCollisionPair {
   std::string geometry_a;
   std::string geometry_b;
   double min_distance = 0.0;
+  std::vector<double> between_knots;
 };
 
 /// A whole plan (docs/plan_format.md).

@@ -42,6 +42,7 @@ enum Category {
   kJointLimits,
   kQuaternionNorm,
   kCollision,
+  kCollisionBetweenKnots,
   kNumCategories
 };
 
@@ -85,6 +86,8 @@ constexpr CategoryInfo kCategories[kNumCategories] = {
     {"quaternion_norm", "-", false, "-", "| |base quaternion| - 1 |"},
     {"collision", "m", false, "m",
      "collision pairs: min_distance - FCL distance (overlap counts as distance 0)"},
+    {"collision_between_knots", "m", false, "m",
+     "collision pairs with between_knots: as collision, at q[k-1] (+) alpha h[k] v[k]"},
 };
 
 class Accumulator {
@@ -216,6 +219,8 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
   const CollisionDistances collisions(model, pair_names, "collision_pairs");
   KinematicsData data(model);
   Eigen::VectorXd q_pred(model.nq), dq(model.nv);
+  KinematicsData data_between(model);
+  Eigen::VectorXd q_between(model.nq);
   const int iq = model.bodies[0].idx_q;
 
   for (int k = 0; k < plan.num_knots(); ++k) {
@@ -371,6 +376,20 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
       const double d = collisions.Distance(data, static_cast<int>(i));
       acc.Add(kCollision, std::max(0.0, pair.min_distance - std::max(d, 0.0)), k, "",
               pair.geometry_a + " / " + pair.geometry_b + (d < 0.0 ? " overlapping" : ""));
+    }
+    // Between knots k-1 and k: the postures q[k-1] (+) alpha h[k] v[k] (Integrate).
+    for (std::size_t i = 0; k > 0 && i < plan.collision_pairs.size(); ++i) {
+      const PlanCollisionPair& pair = plan.collision_pairs[i];
+      if (!collisions.supported(static_cast<int>(i))) continue;
+      for (const double alpha : pair.between_knots) {
+        Integrate(model, plan.knots[k - 1].q, knot.v, alpha * knot.h, q_between);
+        ForwardKinematics(model, data_between, q_between);
+        const double d = collisions.Distance(data_between, static_cast<int>(i));
+        acc.Add(kCollisionBetweenKnots, std::max(0.0, pair.min_distance - std::max(d, 0.0)), k,
+                "",
+                pair.geometry_a + " / " + pair.geometry_b + " at alpha " +
+                    std::to_string(alpha).substr(0, 4) + (d < 0.0 ? " overlapping" : ""));
+      }
     }
   }
   const PlanTimeBounds& b = plan.time_bounds;

@@ -548,11 +548,22 @@ Plan ParsePlanJson(const std::string& json_text, const std::string& source_name)
     for (std::size_t i = 0; i < pairs.size(); ++i) {
       const std::string p = At("collision_pairs", i);
       r.Object(pairs[i], p);
-      r.Keys(pairs[i], p, {"a", "b", "min_distance"});
+      r.Keys(pairs[i], p, {"a", "b", "min_distance", "between_knots"});
       PlanCollisionPair pair;
       pair.geometry_a = r.String(pairs[i]["a"], Join(p, "a"));
       pair.geometry_b = r.String(pairs[i]["b"], Join(p, "b"));
       pair.min_distance = r.NonNegative(pairs[i]["min_distance"], Join(p, "min_distance"));
+      if (pairs[i].contains("between_knots")) {
+        const std::string f = Join(p, "between_knots");
+        const json& fractions = r.Array(pairs[i]["between_knots"], f);
+        for (std::size_t j = 0; j < fractions.size(); ++j) {
+          const double alpha = r.NonNegative(fractions[j], At(f, j));
+          if (!(alpha > 0.0 && alpha < 1.0)) {
+            r.Fail(At(f, j), "is " + std::to_string(alpha) + "; expected a fraction in (0, 1)");
+          }
+          pair.between_knots.push_back(alpha);
+        }
+      }
       plan.collision_pairs.push_back(pair);
     }
   }
@@ -636,8 +647,10 @@ std::string PlanToJson(const Plan& plan) {
   for (const ContactModel& c : plan.contacts) doc["contacts"].push_back(ContactToJson(c));
   doc["collision_pairs"] = ordered_json::array();
   for (const PlanCollisionPair& pair : plan.collision_pairs) {
-    doc["collision_pairs"].push_back(
-        {{"a", pair.geometry_a}, {"b", pair.geometry_b}, {"min_distance", pair.min_distance}});
+    ordered_json out = {
+        {"a", pair.geometry_a}, {"b", pair.geometry_b}, {"min_distance", pair.min_distance}};
+    if (!pair.between_knots.empty()) out["between_knots"] = pair.between_knots;
+    doc["collision_pairs"].push_back(out);
   }
   doc["knots"] = ordered_json::array();
   for (std::size_t k = 0; k < plan.knots.size(); ++k) {

@@ -7,6 +7,8 @@
 #include "constraints/collision/collision_shapes.h"
 #include "constraints/factory_support.h"
 #include "constraints/spec_reader.h"
+#include "constraints/trajectory/interpolated_posture_constraint.h"
+#include "constraints/trajectory/trajectory_entry.h"
 #include "core/model/rpy.h"
 
 namespace wbp {
@@ -87,8 +89,10 @@ CollisionGeometry ReadEnvironmentShape(const YAML::Node& node, const SpecContext
   return geometry;
 }
 
+// `collision_avoidance` (at the knots' postures) or, with `between_knots`,
+// `collision_avoidance_between_knots` (at q[k-1] (+) alpha h[k] v[k] for each fraction alpha).
 void BuildCollisionAvoidance(const YAML::Node& node, const SpecContext& context,
-                             const KnotSet& knots, Problem& problem) {
+                             const KnotSet& knots, Problem& problem, bool between_knots) {
   SpecReader reader(node, context);
   const Model& model = reader.model();
   const std::string name = reader.entry_name();
@@ -140,6 +144,27 @@ void BuildCollisionAvoidance(const YAML::Node& node, const SpecContext& context,
           ReadEnvironmentShape(env[i], context, "environment[" + std::to_string(i) + "]"));
     }
   }
+  std::vector<double> fractions;
+  if (between_knots) {
+    RequireTrajectoryKnots(reader, knots, {"q", "v"});
+    const YAML::Node list = reader.Get("fractions");
+    if (!list.IsDefined() || list.IsNull()) {
+      fractions = {0.5};
+    } else {
+      if (!list.IsSequence() || list.size() == 0) {
+        throw reader.Error(list, "fractions", "expected a list of numbers in (0, 1), e.g. [0.5]");
+      }
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const std::string field = "fractions[" + std::to_string(i) + "]";
+        const double alpha = reader.ReadDouble(list[i], field);
+        if (!(alpha > 0.0 && alpha < 1.0)) {
+          throw reader.Error(list[i], field,
+                             "must be in (0, 1) (the knots themselves: collision_avoidance)");
+        }
+        fractions.push_back(alpha);
+      }
+    }
+  }
   reader.CheckNoUnknownFields();
 
   std::shared_ptr<const CollisionShapes> shapes;
@@ -155,10 +180,35 @@ void BuildCollisionAvoidance(const YAML::Node& node, const SpecContext& context,
                            std::to_string(shapes->num_model_shapes()) +
                            " collision shapes; the others were excluded or adjacent)");
   }
-  AddForEachPosture(name, knots, problem, [&](const std::string& posture_name) {
-    return std::make_shared<const CollisionAvoidanceConstraint>(posture_name, context.model, shapes,
-                                                                pairs, options);
-  });
+  if (!between_knots) {
+    AddForEachPosture(name, knots, problem, [&](const std::string& posture_name) {
+      return std::make_shared<const CollisionAvoidanceConstraint>(posture_name, context.model,
+                                                                  shapes, pairs, options);
+    });
+    return;
+  }
+  // One inner instance serves every binding (per-binding scratch lives in the data).
+  const auto inner = std::make_shared<const CollisionAvoidanceConstraint>(name, context.model,
+                                                                          shapes, pairs, options);
+  int added = 0;
+  for (int i = 1; i < knots.size(); ++i) {
+    const Knot& previous = knots[i - 1];
+    const Knot& knot = knots[i];
+    if (previous.index + 1 != knot.index) continue;
+    for (const double alpha : fractions) {
+      std::string block_name = name + "@" + std::to_string(knot.index);
+      if (fractions.size() > 1) block_name += "/" + std::to_string(alpha).substr(0, 6);
+      problem.AddConstraint(std::make_shared<const InterpolatedPostureConstraint>(
+                                block_name, context.model, inner, alpha),
+                            {previous.q(), knot.Get("v"), knot.Get("h")});
+      ++added;
+    }
+  }
+  if (added == 0) {
+    throw reader.Error(node, "knots",
+                       "no two consecutive knots in the span: between-knot postures need "
+                       "a span of at least 2 knots");
+  }
 }
 
 }  // namespace
@@ -166,7 +216,10 @@ void BuildCollisionAvoidance(const YAML::Node& node, const SpecContext& context,
 ConstraintType CollisionAvoidanceConstraintType() {
   ConstraintType type;
   type.name = "collision_avoidance";
-  type.factory = BuildCollisionAvoidance;
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const KnotSet& knots,
+                    Problem& problem) {
+    BuildCollisionAvoidance(node, context, knots, problem, false);
+  };
   type.summary =
       "every checked pair of collision shapes (robot-robot, robot-environment) at least "
       "min_distance apart (smooth hinge penalty per pair, FCL signed distances)";
@@ -176,6 +229,30 @@ ConstraintType CollisionAvoidanceConstraintType() {
   type.example_yaml =
       "type: collision_avoidance\n"
       "name: keep_off_the_floor\n"
+      "self_collision: false\n"
+      "min_distance: 0.01\n"
+      "influence_distance: 2.5\n"
+      "environment:\n"
+      "  - {name: floor, box: [10, 10, 0.1], xyz: [0, 0, -2.2]}\n";
+  return type;
+}
+
+ConstraintType CollisionAvoidanceBetweenKnotsConstraintType() {
+  ConstraintType type;
+  type.name = "collision_avoidance_between_knots";
+  type.factory = [](const YAML::Node& node, const SpecContext& context, const KnotSet& knots,
+                    Problem& problem) {
+    BuildCollisionAvoidance(node, context, knots, problem, true);
+  };
+  type.summary =
+      "collision_avoidance at postures between consecutive knots, q[k-1] (+) alpha h[k] v[k] "
+      "for each fraction alpha (trajectories)";
+  // As collision_avoidance's example (active, separated environment pairs on random
+  // configurations), evaluated half-way through each time step.
+  type.example_yaml =
+      "type: collision_avoidance_between_knots\n"
+      "name: keep_off_the_floor_between_knots\n"
+      "fractions: [0.5]\n"
       "self_collision: false\n"
       "min_distance: 0.01\n"
       "influence_distance: 2.5\n"

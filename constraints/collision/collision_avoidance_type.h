@@ -26,4 +26,10 @@ namespace wbp {
 /// The registry entry of `collision_avoidance` (factory, summary, humanoid example).
 ConstraintType CollisionAvoidanceConstraintType();
 
+/// The registry entry of `collision_avoidance_between_knots`: the same fields, plus
+/// `fractions: [alpha, ...]` (each in (0, 1), default [0.5]); for every two consecutive knots
+/// k-1, k of the span the rows of `collision_avoidance` at q[k-1] (+) alpha h[k] v[k]
+/// (InterpolatedPostureConstraint on [q[k-1], v[k], h[k]]). Trajectory problems only.
+ConstraintType CollisionAvoidanceBetweenKnotsConstraintType();
+
 }  // namespace wbp

@@ -16,4 +16,5 @@ target_sources(wbp_constraints PRIVATE
   friction_cone_constraint.cc
   grasp_limits_constraint.cc
   complementarity_constraint.cc
-  periodic_constraint.cc)
+  periodic_constraint.cc
+  interpolated_posture_constraint.cc)

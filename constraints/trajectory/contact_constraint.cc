@@ -102,26 +102,33 @@ clearance: 0.02
       if (active || clearance) {
         for (int p = 0; p < m; ++p) {
           const std::string base = PointName(entry, m, p);
-          SurfacePointRows rows{surface, true, active && surface.num_region_rows() > 0};
-          const int num_rows = 1 + (rows.region ? surface.num_region_rows() : 0);
+          // Active on a bar's axis (radius 0): two linear rows across the axis, not the
+          // distance, whose square root has no derivative on the axis.
+          const bool axis = active && surface.is_axis();
+          SurfacePointRows rows{surface, true, active && surface.num_region_rows() > 0, axis};
+          const int num_gap = axis ? 2 : 1;
+          const int num_rows = num_gap + (rows.region ? surface.num_region_rows() : 0);
           KnotRowsLayout layout;
           layout.block_sizes.assign(1, 3 * m);
           layout.entries = PointEntries(0, p);
           layout.lower = Eigen::VectorXd::Zero(num_rows);
           layout.upper = Eigen::VectorXd::Zero(num_rows);
-          layout.linear = linear_gap;
-          if (active) {
+          layout.linear = linear_gap || axis;
+          if (axis) {
+            layout.row_names.push_back(AtKnot(base + ".axis[0]", at.knot));
+            layout.row_names.push_back(AtKnot(base + ".axis[1]", at.knot));
+          } else if (active) {
             layout.row_names.push_back(AtKnot(base + ".gap", at.knot));
           } else {
             layout.lower[0] = *clearance;
             layout.upper[0] = kInf;
             layout.row_names.push_back(AtKnot(base + ".clearance", at.knot));
           }
-          for (int j = 1; j < num_rows; ++j) {
+          for (int j = num_gap; j < num_rows; ++j) {
             layout.lower[j] = surface.RegionLower();
             layout.upper[j] = surface.RegionUpper();
             layout.row_names.push_back(
-                AtKnot(base + ".region[" + std::to_string(j - 1) + "]", at.knot));
+                AtKnot(base + ".region[" + std::to_string(j - num_gap) + "]", at.knot));
           }
           const std::string name = base + (active ? ".on_surface" : ".clearance");
           problem.AddConstraint(MakeKnotRows(AtKnot(name, at.knot), std::move(layout), rows),

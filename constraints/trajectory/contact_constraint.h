@@ -20,18 +20,25 @@ struct ContactPointRows {
   }
 };
 
-/// The surface rows of one point c (locals [c], m): optionally the gap phi(c) first, then
-/// optionally the region rows (SurfaceGeometry::RegionRow).
+/// The surface rows of one point c (locals [c], m): optionally the gap phi(c) first (or, with
+/// `axis`, for a bar of radius 0, the two offsets across its axis, SurfaceGeometry::AxisRow),
+/// then optionally the region rows (SurfaceGeometry::RegionRow).
 struct SurfacePointRows {
   static constexpr int kMaxLocals = 3;
   SurfaceGeometry surface;
   bool gap = true;
   bool region = false;
+  bool axis = false;
   template <typename T>
   void operator()(const T* y, T* out) const {
     const Vec3<T> c{y[0], y[1], y[2]};
     int r = 0;
-    if (gap) out[r++] = surface.Gap(c);
+    if (gap && axis) {
+      out[r++] = surface.AxisRow(0, c);
+      out[r++] = surface.AxisRow(1, c);
+    } else if (gap) {
+      out[r++] = surface.Gap(c);
+    }
     if (region) {
       for (int j = 0; j < surface.num_region_rows(); ++j) out[r++] = surface.RegionRow(j, c);
     }

@@ -4,6 +4,8 @@
 #include <limits>
 #include <set>
 
+#include "core/geometry/plane_tangent_basis.h"
+
 namespace wbp {
 
 double SurfaceGeometry::RegionLower() const {
@@ -105,6 +107,7 @@ SurfaceGeometry ReadSurfaceGeometry(SpecReader& reader, const std::string& key, 
       s.radius = reader.ReadDouble(node["radius"], key + ".radius");
     }
     if (s.radius < 0.0) throw reader.Error(node["radius"], key + ".radius", "must be >= 0");
+    PlaneTangentBasis((s.end_b - s.end_a).normalized(), s.axis_tangents[0], s.axis_tangents[1]);
     return s;
   }
   throw reader.Error(type, key + ".type", "expected 'plane' or 'bar', got '" + type.Scalar() + "'");

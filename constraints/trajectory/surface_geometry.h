@@ -34,6 +34,22 @@ struct SurfaceGeometry {
   }
   /// Length of the bar's axis (m).
   double bar_length() const { return (end_b - end_a).norm(); }
+  /// A bar of radius 0: its axis. A point is on it when its two offsets across the axis are
+  /// zero (AxisRow, linear), not when the distance |c - closest point| (a square root, not
+  /// differentiable where it is 0) is: a grasp frame held on a bar's axis.
+  bool is_axis() const { return type == Type::kBar && radius == 0.0; }
+  /// Number of rows that put a point on the surface: 2 for an axis (AxisRow), else 1 (Gap).
+  int num_on_surface_rows() const { return is_axis() ? 2 : 1; }
+
+  /// Offset j (0, 1) of c across the axis (m): (c - a) . t_j with [t_1, t_2] the
+  /// PlaneTangentBasis of the unit axis direction (b - a) / |b - a|. Both are 0 exactly on the
+  /// axis line; with the axial region row in [0, |b - a|], on the segment.
+  template <typename T>
+  T AxisRow(int j, const Vec3<T>& c) const {
+    return Dot(Constant3<T>(axis_tangents[j]), c - Constant3<T>(end_a));
+  }
+  /// The two directions across the bar's axis (set by ReadSurfaceGeometry for bars).
+  Eigen::Vector3d axis_tangents[2] = {Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
 
   /// Signed gap phi(c) (m): plane n . (c - p0); bar |c - closest point of [a, b]| - radius
   /// (which end or the interior is decided on the value; the gradient is undefined on the

@@ -82,7 +82,8 @@ const std::set<std::string> kTypesWithHessians = {"position",
 // must provide exact Hessians.
 const std::set<std::string> kTrajectoryTypes = {
     "centroidal_dynamics", "momentum",     "integration",     "duration", "contact",
-    "friction_cone",       "grasp_limits", "complementarity", "periodic"};
+    "friction_cone",       "grasp_limits", "complementarity", "periodic",
+    "collision_avoidance_between_knots"};
 
 // Builds `type` from its example with n postures; returns false (and the message) if the
 // entry rejects that many postures.

@@ -26,7 +26,8 @@ using testing::TestContext;
 // part of these types preallocates everything: what the test asserts for them is that repeated
 // evaluations at one point allocate the same number of times (nothing of ours grows or
 // accumulates), not what FCL does inside.
-const std::set<std::string> kTypesCallingFcl = {"collision_avoidance"};
+const std::set<std::string> kTypesCallingFcl = {"collision_avoidance",
+                                                 "collision_avoidance_between_knots"};
 
 TEST(ConstraintNoMalloc, EvaluationOfEveryTypeDoesNotAllocate) {
 #if !defined(WBP_HAVE_ALLOCATION_COUNTER)

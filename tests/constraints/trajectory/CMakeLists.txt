@@ -10,3 +10,6 @@ foreach(test trajectory_types_derivatives_test trajectory_types_values_test
   wbp_add_test(${test} SOURCES ${test}.cc
     LIBS wbp_trajectory_test_support wbp_constraints_test_support)
 endforeach()
+
+wbp_add_test(interpolated_posture_test SOURCES interpolated_posture_test.cc
+  LIBS wbp_trajectory_test_support wbp_constraints_test_support)

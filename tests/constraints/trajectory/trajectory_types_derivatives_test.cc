@@ -66,6 +66,14 @@ surface: {type: bar, end_a: [-0.3, 0, 0], end_b: [0.4, 0.1, 0], radius: 0.02}
 clearance: 0.05
 )",
                 R"(type: contact
+name: axis_contact
+contact: hind_right
+frame: hind_right_foot_contact
+points: [[0.01, 0.02, 0]]
+surface: {type: bar, end_a: [-0.3, 0, 0.1], end_b: [0.4, 0.1, 0.3], radius: 0}
+clearance: 0.05
+)",
+                R"(type: contact
 contact: hind_left
 frame: hind_left_foot_contact
 points: [[0, 0, 0]]

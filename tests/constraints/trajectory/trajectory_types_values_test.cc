@@ -185,6 +185,38 @@ surface: {type: bar, end_a: [0, 0, 1], end_b: [0, 2, 1], radius: 0.02}
   EXPECT_NEAR(rows.g[1], -0.3, 1e-12);
 }
 
+// A bar of radius 0 is its axis: an active point is on it by its two offsets across the axis
+// (linear rows, defined on the axis itself), plus the axial position.
+TEST(TrajectoryTypeValues, BarAxisOffsetsAndAxialPosition) {
+  REQUIRE_MODELS();
+  auto fixture = MakeFixture(Humanoid(), HumanoidLayout());
+  BuildEntry(*fixture, R"(type: contact
+name: bar
+contact: right_hand
+frame: r_hand_grasp
+points: [[0, 0, 0]]
+surface: {type: bar, end_a: [0, 0, 1], end_b: [0, 2, 1], radius: 0}
+)");
+  Eigen::VectorXd x = RandomTrajectoryPoint(*fixture, 3);
+  // Across the axis (world y): t1 = world x, t2 = y x x = -z (PlaneTangentBasis).
+  SetBlock(fixture->problem, "contact/right_hand/points@1", Eigen::Vector3d(0.01, 0.5, 1.02), x);
+  Rows rows = Evaluate(*fixture, "bar.on_surface@1", x);
+  ASSERT_EQ(rows.g.size(), 3);
+  EXPECT_NEAR(rows.g[0], 0.01, 1e-12);
+  EXPECT_NEAR(rows.g[1], -0.02, 1e-12);
+  EXPECT_NEAR(rows.g[2], 0.5, 1e-12);
+  EXPECT_EQ(rows.lower[0], 0.0);
+  EXPECT_EQ(rows.upper[0], 0.0);
+  EXPECT_EQ(rows.upper[1], 0.0);
+  EXPECT_NEAR(rows.upper[2], 2.0, 1e-15);
+  // On the axis: both offsets exactly 0 (where the distance row would have no derivative).
+  SetBlock(fixture->problem, "contact/right_hand/points@1", Eigen::Vector3d(0, 1.5, 1), x);
+  rows = Evaluate(*fixture, "bar.on_surface@1", x);
+  EXPECT_EQ(rows.g[0], 0.0);
+  EXPECT_EQ(rows.g[1], 0.0);
+  EXPECT_NEAR(rows.g[2], 1.5, 1e-12);
+}
+
 TEST(TrajectoryTypeValues, FrictionConeBoundary) {
   REQUIRE_MODELS();
   auto fixture = MakeFixture(Quadruped(), QuadrupedLayout());
