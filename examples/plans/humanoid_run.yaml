@@ -48,4 +48,4 @@ cost:
   velocity: 0.01
   com_acceleration: 0.001
   force: 0.01
-solver: {name: ceres+ipopt, max_seconds: 120, tolerance: 1e-6}
+solver: {name: ipopt, max_iterations: 1000, max_seconds: 600, tolerance: 1e-6}
