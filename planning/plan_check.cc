@@ -385,8 +385,7 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
         Integrate(model, plan.knots[k - 1].q, knot.v, alpha * knot.h, q_between);
         ForwardKinematics(model, data_between, q_between);
         const double d = collisions.Distance(data_between, static_cast<int>(i));
-        acc.Add(kCollisionBetweenKnots, std::max(0.0, pair.min_distance - std::max(d, 0.0)), k,
-                "",
+        acc.Add(kCollisionBetweenKnots, std::max(0.0, pair.min_distance - std::max(d, 0.0)), k, "",
                 pair.geometry_a + " / " + pair.geometry_b + " at alpha " +
                     std::to_string(alpha).substr(0, 4) + (d < 0.0 ? " overlapping" : ""));
       }

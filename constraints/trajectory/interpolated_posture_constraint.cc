@@ -96,7 +96,8 @@ InterpolatedPostureConstraint::InterpolatedPostureConstraint(
     if (p.block_a != 0 || p.block_b != 0) {
       throw std::invalid_argument(owner + ": unexpected Hessian pattern of the inner constraint");
     }
-    for (int i = 0; i < p.pattern.nnz(); ++i) inner_hessian_.Add(p.pattern.rows[i], p.pattern.cols[i]);
+    for (int i = 0; i < p.pattern.nnz(); ++i)
+      inner_hessian_.Add(p.pattern.rows[i], p.pattern.cols[i]);
   }
   if (hessian.size() > 1) {
     throw std::invalid_argument(owner + ": the inner Hessian must be one block pattern");
@@ -115,12 +116,9 @@ std::vector<SparsityPattern> InterpolatedPostureConstraint::jacobian_structure()
 
 std::vector<HessianBlockPattern> InterpolatedPostureConstraint::hessian_structure() const {
   const int nq = model_->nq, nv = model_->nv;
-  return {{0, 0, SparsityPattern::LowerTriangle(nq)},
-          {1, 0, SparsityPattern::Dense(nv, nq)},
-          {1, 1, SparsityPattern::LowerTriangle(nv)},
-          {2, 0, SparsityPattern::Dense(1, nq)},
-          {2, 1, SparsityPattern::Dense(1, nv)},
-          {2, 2, SparsityPattern::LowerTriangle(1)}};
+  return {{0, 0, SparsityPattern::LowerTriangle(nq)}, {1, 0, SparsityPattern::Dense(nv, nq)},
+          {1, 1, SparsityPattern::LowerTriangle(nv)}, {2, 0, SparsityPattern::Dense(1, nq)},
+          {2, 1, SparsityPattern::Dense(1, nv)},      {2, 2, SparsityPattern::LowerTriangle(1)}};
 }
 
 std::unique_ptr<TermData> InterpolatedPostureConstraint::CreateData() const {
@@ -166,8 +164,7 @@ void InterpolatedPostureConstraint::Interpolate(const Model& model,
   }
 }
 
-void InterpolatedPostureConstraint::Interpolate(const TermContext& x, Data& data,
-                                                int level) const {
+void InterpolatedPostureConstraint::Interpolate(const TermContext& x, Data& data, int level) const {
   const int nq = model_->nq, nv = model_->nv;
   const auto q = x[0];
   const auto v = x[1];

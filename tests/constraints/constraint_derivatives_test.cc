@@ -80,10 +80,16 @@ const std::set<std::string> kTypesWithHessians = {"position",
 
 // The trajectory types (constraints/trajectory/): they build only on trajectory knots and
 // must provide exact Hessians.
-const std::set<std::string> kTrajectoryTypes = {
-    "centroidal_dynamics", "momentum",     "integration",     "duration", "contact",
-    "friction_cone",       "grasp_limits", "complementarity", "periodic",
-    "collision_avoidance_between_knots"};
+const std::set<std::string> kTrajectoryTypes = {"centroidal_dynamics",
+                                                "momentum",
+                                                "integration",
+                                                "duration",
+                                                "contact",
+                                                "friction_cone",
+                                                "grasp_limits",
+                                                "complementarity",
+                                                "periodic",
+                                                "collision_avoidance_between_knots"};
 
 // Builds `type` from its example with n postures; returns false (and the message) if the
 // entry rejects that many postures.

@@ -27,7 +27,7 @@ using testing::TestContext;
 // evaluations at one point allocate the same number of times (nothing of ours grows or
 // accumulates), not what FCL does inside.
 const std::set<std::string> kTypesCallingFcl = {"collision_avoidance",
-                                                 "collision_avoidance_between_knots"};
+                                                "collision_avoidance_between_knots"};
 
 TEST(ConstraintNoMalloc, EvaluationOfEveryTypeDoesNotAllocate) {
 #if !defined(WBP_HAVE_ALLOCATION_COUNTER)

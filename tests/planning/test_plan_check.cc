@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
 #include "core/kinematics/kinematics_data.h"
 #include "core/model/urdf_loader.h"
@@ -324,6 +325,45 @@ TEST(PlanCheck, FreeScheduleComplementarity) {
   // Below the ground instead: penetration.
   s.plan.knots[3].contacts[j].points_W[0].z() -= 0.02;
   ExpectFails(Check(s), "penetration", 0.01, 3, "front_left");
+}
+
+// A pair with between_knots is also measured at q[k-1] (+) alpha h[k] v[k]: a fast swing of
+// the front left leg towards the hind one, clear at both knots, too close half-way.
+TEST(PlanCheck, CollisionPairsBetweenKnotsAreMeasuredAtTheInterpolatedPostures) {
+  SyntheticPlan s = StandingQuadruped();
+  const Model& model = *s.model;
+  int v_hip = -1;
+  for (const Body& body : model.bodies) {
+    if (body.joint_name == "front_left_hip_pitch") v_hip = body.idx_v;
+  }
+  ASSERT_GE(v_hip, 0);
+  auto distance = [&](const Eigen::VectorXd& q) {
+    KinematicsData data(model);
+    ForwardKinematics(model, data, q);
+    return (FramePose(model, data, model.GetFrame("front_left_foot")).translation() -
+            FramePose(model, data, model.GetFrame("hind_left_foot")).translation())
+               .norm() -
+           0.02;
+  };
+  const double at_knots = distance(s.plan.knots[0].q);
+  // Knot 2 swings the hip pitch (foot backwards) during its step and back: q[2] = q[1] is
+  // not what v[2] integrates to (integration_q fails; not what this test looks at).
+  s.plan.knots[2].v.setZero();
+  s.plan.knots[2].v[v_hip] = 4.0;
+  Eigen::VectorXd q_half(model.nq);
+  Integrate(model, s.plan.knots[1].q, s.plan.knots[2].v, 0.5 * s.plan.knots[2].h, q_half);
+  const double half_way = distance(q_half);
+  ASSERT_LT(half_way, at_knots - 0.01);
+  s.plan.collision_pairs.push_back(
+      {"front_left_foot_collision", "hind_left_foot_collision", half_way + 0.005, {}});
+  const PlanCheckReport knots_only = Check(s);
+  EXPECT_EQ(knots_only.at("collision").worst, 0.0);
+  EXPECT_EQ(knots_only.at("collision_between_knots").rows, 0);
+  s.plan.collision_pairs[0].between_knots = {0.5};
+  const PlanCheckReport between = Check(s);
+  EXPECT_EQ(between.at("collision").worst, 0.0);
+  EXPECT_EQ(between.at("collision_between_knots").rows, s.plan.num_knots() - 1);
+  ExpectFails(between, "collision_between_knots", 0.005, 2, "", 1e-9);
 }
 
 TEST(PlanCheck, CollisionPairsUseFclDistances) {

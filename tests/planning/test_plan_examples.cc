@@ -116,6 +116,12 @@ TEST_F(PlanExamples, LongRotaryGallop) {
 
 // The robots of ../shared/models (docs/plan_spec.md "Other robots"); they skip where that folder
 // is absent (e.g. in a git worktree elsewhere).
+// The bundled humanoid swinging from bar to bar (grasp contacts on bar axes, grasp force and
+// torque limits; 11 s CPU, 87 s wall on a loaded machine).
+TEST_F(PlanExamples, LongHumanoidMonkeyBars) {
+  ExpectSolvedAndChecked(Example("humanoid_monkey_bars"));
+}
+
 TEST_F(PlanExamples, LongSolo12WalkingTrot) {
   if (SharedModels().empty()) {
     GTEST_SKIP() << "../shared/models (the Solo 12 URDF) is not beside the source folder "

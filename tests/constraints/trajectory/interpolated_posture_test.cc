@@ -92,10 +92,10 @@ environment:
   ASSERT_NE(first, nullptr);
   EXPECT_EQ(first->name(), "between@1/0.3000");
   EXPECT_DOUBLE_EQ(first->alpha(), 0.3);
-  EXPECT_EQ(fixture->problem.constraints()[0].blocks,
-            (std::vector<BlockId>{fixture->problem.GetBlockId("q@0"),
-                                  fixture->problem.GetBlockId("v@1"),
-                                  fixture->problem.GetBlockId("h@1")}));
+  EXPECT_EQ(
+      fixture->problem.constraints()[0].blocks,
+      (std::vector<BlockId>{fixture->problem.GetBlockId("q@0"), fixture->problem.GetBlockId("v@1"),
+                            fixture->problem.GetBlockId("h@1")}));
   for (unsigned seed : {1u, 2u, 3u}) {
     const Eigen::VectorXd x = NearObstaclesPoint(*fixture, seed);
     // The pairs are active (inside the influence zone): non-zero rows to differentiate.
@@ -123,8 +123,8 @@ influence_distance: 1.5
 environment:
   - {name: floor, box: [10, 10, 0.1], xyz: [0, 0, -0.3]}
 )";
-  BuildEntry(*fixture, "type: collision_avoidance_between_knots\nname: between\nknots: [0, 1]\n" +
-                           fields);
+  BuildEntry(*fixture,
+             "type: collision_avoidance_between_knots\nname: between\nknots: [0, 1]\n" + fields);
   fixture->problem.Finalize();
   ASSERT_EQ(fixture->problem.constraints().size(), 1u);
   const Eigen::VectorXd x = NearObstaclesPoint(*fixture, 4);
@@ -137,8 +137,8 @@ environment:
   };
   Eigen::VectorXd q_half(model->nq);
   Integrate(*model, block("q@0"), block("v@1"), 0.5 * block("h@1")[0], q_half);
-  const auto* between = dynamic_cast<const InterpolatedPostureConstraint*>(
-      p.constraints()[0].constraint.get());
+  const auto* between =
+      dynamic_cast<const InterpolatedPostureConstraint*>(p.constraints()[0].constraint.get());
   ASSERT_NE(between, nullptr);
   const auto* inner = dynamic_cast<const CollisionAvoidanceConstraint*>(&between->inner());
   ASSERT_NE(inner, nullptr);
