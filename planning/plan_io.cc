@@ -548,7 +548,7 @@ Plan ParsePlanJson(const std::string& json_text, const std::string& source_name)
     for (std::size_t i = 0; i < pairs.size(); ++i) {
       const std::string p = At("collision_pairs", i);
       r.Object(pairs[i], p);
-      r.Keys(pairs[i], p, {"a", "b", "min_distance", "between_knots"});
+      r.Keys(pairs[i], p, {"a", "b", "min_distance"}, {"between_knots"});
       PlanCollisionPair pair;
       pair.geometry_a = r.String(pairs[i]["a"], Join(p, "a"));
       pair.geometry_b = r.String(pairs[i]["b"], Join(p, "b"));

@@ -378,7 +378,7 @@ TEST(PlanCheck, CollisionPairsUseFclDistances) {
           .norm() -
       0.02;
   s.plan.collision_pairs.push_back(
-      {"front_left_foot_collision", "hind_left_foot_collision", expected - 0.001});
+      {"front_left_foot_collision", "hind_left_foot_collision", expected - 0.001, {}});
   const PlanCheckReport apart = Check(s);
   EXPECT_TRUE(apart.ok()) << Describe(apart);
   EXPECT_EQ(apart.at("collision").rows, 5);

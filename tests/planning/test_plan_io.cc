@@ -84,6 +84,7 @@ void ExpectSamePlan(const Plan& a, const Plan& b) {
     EXPECT_EQ(a.collision_pairs[i].geometry_a, b.collision_pairs[i].geometry_a);
     EXPECT_EQ(a.collision_pairs[i].geometry_b, b.collision_pairs[i].geometry_b);
     EXPECT_EQ(a.collision_pairs[i].min_distance, b.collision_pairs[i].min_distance);
+    EXPECT_EQ(a.collision_pairs[i].between_knots, b.collision_pairs[i].between_knots);
   }
   ASSERT_EQ(a.knots.size(), b.knots.size());
   for (std::size_t k = 0; k < a.knots.size(); ++k) {
@@ -120,7 +121,8 @@ TEST_F(PlanIo, RoundTripKeepsEveryValue) {
     s.plan.solver.time_seconds = 0.123456789;
     s.plan.solver.worst_violation = 3.5e-8;
     s.plan.tolerances.feasibility = 2e-7;
-    s.plan.collision_pairs.push_back({"a_collision", "b_collision", 0.015});
+    s.plan.collision_pairs.push_back({"a_collision", "b_collision", 0.015, {}});
+    s.plan.collision_pairs.push_back({"a_collision", "c_collision", 0.03, {0.25, 0.5}});
     const std::string path = (dir_ / "plan.json").string();
     WritePlanFile(s.plan, path);
     const Plan back = ReadPlanFile(path);
