@@ -13,9 +13,10 @@
 
 namespace wbp {
 
-/// The plan file's format name and the version this code reads and writes.
+/// The plan file's format name and the version this code writes. It reads this version and
+/// every earlier one (version 1: no `multipliers`).
 inline constexpr const char* kPlanFormatName = "wbp-plan";
-inline constexpr int kPlanFormatVersion = 1;
+inline constexpr int kPlanFormatVersion = 2;
 
 /// Which robot model a plan was made for: the URDF path as the spec gave it, the absolute path
 /// it resolved to, and FNV-1a 64 hashes of the URDF and frames-file bytes (planning/file_hash.h)
@@ -86,6 +87,22 @@ struct PlanCollisionPair {
   double min_distance = 0.0;
 };
 
+/// The solver's multipliers at the plan's point, so that a re-plan of a problem with the same
+/// structure can start IPOPT from the whole primal-dual point (docs/plan_format.md,
+/// "multipliers"). They are indexed like the planner's NLP, which `structure` identifies: a
+/// hash of its variable and row names in order (TrajectoryProblem::StructureHash). Sign
+/// convention and units as SolveResult's (solvers/solver.h): per row of the scaled units of
+/// docs/trajectory.md "Row scaling", per variable of the cost's units per variable unit.
+/// Empty (`structure` "") if the plan has none (version 1 files, backends without them).
+struct PlanMultipliers {
+  std::string structure;         ///< "fnv1a64:<16 hex digits>", or "" for none
+  Eigen::VectorXd constraints;   ///< lambda, one per NLP row
+  Eigen::VectorXd quaternions;   ///< mu, one per unit-quaternion row |q|^2 = 1
+  Eigen::VectorXd lower_bounds;  ///< z_L >= 0, one per NLP variable
+  Eigen::VectorXd upper_bounds;  ///< z_U >= 0, one per NLP variable
+  bool empty() const { return structure.empty(); }
+};
+
 /// A whole plan (docs/plan_format.md).
 struct Plan {
   int version = kPlanFormatVersion;
@@ -99,6 +116,7 @@ struct Plan {
   std::vector<PlanCollisionPair> collision_pairs;
   std::vector<PlanKnot> knots;
   SolverStatistics solver;
+  PlanMultipliers multipliers;
 
   int num_knots() const { return static_cast<int>(knots.size()); }
   /// t[N-1] - t[0] (s); 0 for fewer than two knots.

@@ -159,6 +159,15 @@ class Reader {
   const std::string& source_;
 };
 
+// "fnv1a64:" followed by 16 lower-case hex digits.
+bool IsFnvHash(const std::string& hash) {
+  bool ok = hash.size() == 24 && hash.rfind("fnv1a64:", 0) == 0;
+  for (std::size_t i = 8; ok && i < hash.size(); ++i) {
+    ok = std::isxdigit(static_cast<unsigned char>(hash[i])) && !std::isupper(hash[i]);
+  }
+  return ok;
+}
+
 PlanModelInfo ReadModel(const Reader& r, const json& value, const std::string& path) {
   r.Object(value, path);
   r.Keys(value, path, {"path", "resolved_path", "hash"}, {"frames_path", "frames_hash"});
@@ -169,11 +178,7 @@ PlanModelInfo ReadModel(const Reader& r, const json& value, const std::string& p
   auto read_hash = [&](const char* key, bool allow_empty) {
     const std::string hash = r.String(value[key], Join(path, key));
     if (allow_empty && hash.empty()) return hash;
-    bool ok = hash.size() == 24 && hash.rfind("fnv1a64:", 0) == 0;
-    for (std::size_t i = 8; ok && i < hash.size(); ++i) {
-      ok = std::isxdigit(static_cast<unsigned char>(hash[i])) && !std::isupper(hash[i]);
-    }
-    if (!ok) {
+    if (!IsFnvHash(hash)) {
       r.Fail(Join(path, key),
              "is \"" + hash + "\"; expected \"fnv1a64:\" and 16 lower-case hex digits");
     }
@@ -475,6 +480,40 @@ ordered_json ContactToJson(const ContactModel& c) {
   return out;
 }
 
+// Reads the optional `multipliers` object (docs/plan_format.md).
+PlanMultipliers ReadMultipliers(const Reader& r, const json& value) {
+  const std::string path = "multipliers";
+  r.Object(value, path);
+  r.Keys(value, path, {"structure", "constraints", "quaternions", "lower_bounds", "upper_bounds"});
+  PlanMultipliers m;
+  m.structure = r.String(value["structure"], Join(path, "structure"));
+  if (!IsFnvHash(m.structure)) {
+    r.Fail(Join(path, "structure"),
+           "is \"" + m.structure + "\"; expected \"fnv1a64:\" and 16 lower-case hex digits");
+  }
+  auto vector = [&](const char* key) {
+    const std::string p = Join(path, key);
+    const json& a = r.Array(value[key], p);
+    return r.Vector(a, static_cast<int>(a.size()), p);
+  };
+  m.constraints = vector("constraints");
+  m.quaternions = vector("quaternions");
+  m.lower_bounds = vector("lower_bounds");
+  m.upper_bounds = vector("upper_bounds");
+  if (m.upper_bounds.size() != m.lower_bounds.size()) {
+    r.Fail(Join(path, "upper_bounds"), "expected " + std::to_string(m.lower_bounds.size()) +
+                                           " numbers (as lower_bounds), got " +
+                                           std::to_string(m.upper_bounds.size()));
+  }
+  for (const char* key : {"lower_bounds", "upper_bounds"}) {
+    const Eigen::VectorXd& z = key[0] == 'l' ? m.lower_bounds : m.upper_bounds;
+    for (int i = 0; i < z.size(); ++i) {
+      if (z[i] < 0.0) r.Fail(At(Join(path, key), i), "is " + Number(z[i]) + "; expected >= 0");
+    }
+  }
+  return m;
+}
+
 }  // namespace
 
 Plan ParsePlanJson(const std::string& json_text, const std::string& source_name) {
@@ -494,12 +533,17 @@ Plan ParsePlanJson(const std::string& json_text, const std::string& source_name)
   if (!doc.contains("version")) r.Fail("version", "missing");
   Plan plan;
   plan.version = r.Integer(doc["version"], "version");
-  if (plan.version != kPlanFormatVersion) {
+  if (plan.version < 1 || plan.version > kPlanFormatVersion) {
     r.Fail("version", "unknown version " + std::to_string(plan.version) +
-                          "; this wbp reads version " + std::to_string(kPlanFormatVersion));
+                          "; this wbp reads versions 1 to " + std::to_string(kPlanFormatVersion));
   }
-  r.Keys(doc, "", {"format", "version", "model", "q_names", "v_names", "contacts", "knots"},
-         {"spec", "time_bounds", "tolerances", "collision_pairs", "solver"});
+  if (plan.version >= 2) {
+    r.Keys(doc, "", {"format", "version", "model", "q_names", "v_names", "contacts", "knots"},
+           {"spec", "time_bounds", "tolerances", "collision_pairs", "solver", "multipliers"});
+  } else {
+    r.Keys(doc, "", {"format", "version", "model", "q_names", "v_names", "contacts", "knots"},
+           {"spec", "time_bounds", "tolerances", "collision_pairs", "solver"});
+  }
   plan.model = ReadModel(r, doc["model"], "model");
   if (doc.contains("spec")) plan.spec_yaml = r.String(doc["spec"], "spec");
   plan.q_names = r.Strings(doc["q_names"], "q_names");
@@ -580,6 +624,7 @@ Plan ParsePlanJson(const std::string& json_text, const std::string& source_name)
     plan.solver.time_seconds = r.NonNegative(s["time_seconds"], "solver.time_seconds");
     plan.solver.worst_violation = r.NonNegative(s["worst_violation"], "solver.worst_violation");
   }
+  if (doc.contains("multipliers")) plan.multipliers = ReadMultipliers(r, doc["multipliers"]);
   return plan;
 }
 
@@ -667,6 +712,14 @@ std::string PlanToJson(const Plan& plan) {
                    {"iterations", plan.solver.iterations},
                    {"time_seconds", plan.solver.time_seconds},
                    {"worst_violation", plan.solver.worst_violation}};
+  if (!plan.multipliers.empty()) {
+    const PlanMultipliers& m = plan.multipliers;
+    doc["multipliers"] = {{"structure", m.structure},
+                          {"constraints", ToJson(m.constraints)},
+                          {"quaternions", ToJson(m.quaternions)},
+                          {"lower_bounds", ToJson(m.lower_bounds)},
+                          {"upper_bounds", ToJson(m.upper_bounds)}};
+  }
   std::string text = doc.dump(1) + "\n";
   // What we write must read back: the same strict reader validates it (NaN becomes null and is
   // caught here, as are wrong sizes).

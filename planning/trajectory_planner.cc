@@ -79,8 +79,13 @@ PlanResult PlanTrajectory(const TrajectorySpec& spec, const ConstraintRegistry& 
     std::unique_ptr<Solver> solver = MakeSolver(solver_name, stage_options);
     WarmStart warm;
     warm.x = x;
-    // A re-plan from an earlier plan starts near its answer (IPOPT: a small barrier parameter).
+    // A re-plan from an earlier plan starts near its answer (IPOPT: a small barrier parameter;
+    // the Ceres stage of a pipeline is skipped), from its multipliers too if it has them for
+    // this problem's structure (IPOPT's primal-dual warm start).
     warm.near_solution = s == 0 && options.warm_start != nullptr;
+    if (warm.near_solution) {
+      result.dual_warm_start = trajectory.DualsFromPlan(*options.warm_start, &warm);
+    }
     phase = Clock::now();
     result.solve = solver->Solve(problem, warm, limits);
     result.timings.solve += since(phase);
@@ -90,6 +95,9 @@ PlanResult PlanTrajectory(const TrajectorySpec& spec, const ConstraintRegistry& 
     result.num_constraints = problem.num_constraints();
     if (result.solve.x.size() == problem.num_variables()) x = result.solve.x;
     result.plan = trajectory.ToPlan(x);
+    if (result.solve.x.size() == problem.num_variables()) {
+      result.plan.multipliers = trajectory.MultipliersOf(result.solve);
+    }
     result.violations = MakeViolationReport(problem, x, common.feasibility_tolerance, 3, 10);
     result.timings.report += since(phase);
     if (!result.solve.ok()) break;

@@ -30,10 +30,12 @@ struct PlanProgress {
 
 /// Options of PlanTrajectory (on top of the spec's).
 struct PlannerOptions {
-  std::string solver;                ///< backend name; "" = the spec's
-  double tolerance = 0.0;            ///< feasibility tolerance (scaled units); 0 = the spec's
-  double max_seconds = 0.0;          ///< wall-clock budget of all solves; 0 = the spec's
-  const Plan* warm_start = nullptr;  ///< seed from an earlier plan (resampled if N differs)
+  std::string solver;        ///< backend name; "" = the spec's
+  double tolerance = 0.0;    ///< feasibility tolerance (scaled units); 0 = the spec's
+  double max_seconds = 0.0;  ///< wall-clock budget of all solves; 0 = the spec's
+  /// Seed from an earlier plan: its point (resampled if N differs) and, if it stores
+  /// multipliers for the same problem structure (TrajectoryProblem::StructureHash), its duals.
+  const Plan* warm_start = nullptr;
   /// Called per iteration; return false to stop (the best point is kept, marked unsolved).
   std::function<bool(const PlanProgress&)> progress;
   /// Fill PlanProgress::worst_row (one extra constraint evaluation per iteration).
@@ -60,6 +62,9 @@ struct PlanResult {
   int num_constraints = 0;
   int total_iterations = 0;
   double total_seconds = 0.0;
+  /// True if the warm-start plan's multipliers matched this problem's structure and seeded
+  /// the solve (a primal-dual warm start); false for a cold or primal-only start.
+  bool dual_warm_start = false;
   PlanTimings timings;
   /// Why it is not solved ("" if solved): the solver's status and the worst rows.
   std::string failure;

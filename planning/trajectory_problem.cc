@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
+#include "planning/file_hash.h"
 #include "planning/ik_problem.h"
 #include "planning/plan_model.h"
 #include "planning/trajectory_cost.h"
@@ -314,6 +316,60 @@ Eigen::VectorXd TrajectoryProblem::GuessFromPlan(const Plan& plan) const {
     }
   }
   return out;
+}
+
+std::string TrajectoryProblem::StructureHash() const {
+  std::string text;
+  for (BlockId id = 0; id < problem_.num_blocks(); ++id) {
+    const VariableBlock& block = problem_.block(id);
+    text += "v " + block.name + " " + std::to_string(block.size()) + "\n";
+  }
+  for (int r = 0; r < problem_.num_constraints(); ++r) {
+    text += "g " + problem_.constraint_row_name(r) + "\n";
+  }
+  text += "quaternions " + std::to_string(problem_.unit_quaternion_offsets().size()) + "\n";
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(Fnv1a64(text)));
+  return std::string("fnv1a64:") + hex;
+}
+
+PlanMultipliers TrajectoryProblem::MultipliersOf(const SolveResult& result) const {
+  PlanMultipliers m;
+  const int n = problem_.num_variables();
+  const int q = static_cast<int>(problem_.unit_quaternion_offsets().size());
+  if (result.multiplier_source == MultiplierSource::kNone ||
+      result.constraint_multipliers.size() != problem_.num_constraints() ||
+      result.quaternion_multipliers.size() != q || result.lower_bound_multipliers.size() != n ||
+      result.upper_bound_multipliers.size() != n) {
+    return m;
+  }
+  const auto finite = [](const Eigen::VectorXd& v) { return v.allFinite(); };
+  if (!finite(result.constraint_multipliers) || !finite(result.quaternion_multipliers) ||
+      !finite(result.lower_bound_multipliers) || !finite(result.upper_bound_multipliers)) {
+    return m;
+  }
+  m.structure = StructureHash();
+  m.constraints = result.constraint_multipliers;
+  m.quaternions = result.quaternion_multipliers;
+  // IPOPT's bound multipliers are >= 0; clamp rounding below 0 of an estimate (SLSQP's).
+  m.lower_bounds = result.lower_bound_multipliers.cwiseMax(0.0);
+  m.upper_bounds = result.upper_bound_multipliers.cwiseMax(0.0);
+  return m;
+}
+
+bool TrajectoryProblem::DualsFromPlan(const Plan& plan, WarmStart* start) const {
+  const PlanMultipliers& m = plan.multipliers;
+  const int n = problem_.num_variables();
+  if (m.empty() || m.constraints.size() != problem_.num_constraints() ||
+      m.quaternions.size() != static_cast<int>(problem_.unit_quaternion_offsets().size()) ||
+      m.lower_bounds.size() != n || m.upper_bounds.size() != n || m.structure != StructureHash()) {
+    return false;
+  }
+  start->constraint_multipliers = m.constraints;
+  start->quaternion_multipliers = m.quaternions;
+  start->lower_bound_multipliers = m.lower_bounds;
+  start->upper_bound_multipliers = m.upper_bounds;
+  return true;
 }
 
 Plan TrajectoryProblem::ToPlan(const Eigen::VectorXd& x) const {

@@ -17,6 +17,7 @@
 #include "core/nlp/problem.h"
 #include "planning/plan.h"
 #include "planning/trajectory_spec.h"
+#include "solvers/solver.h"
 
 namespace wbp {
 
@@ -59,6 +60,19 @@ class TrajectoryProblem {
   /// the base orientation by normalised interpolation, if its knot count differs).
   /// @throws std::invalid_argument if its coordinates do not match the model.
   Eigen::VectorXd GuessFromPlan(const Plan& plan) const;
+
+  /// "fnv1a64:<16 hex digits>" of the NLP's structure: every variable block's name and size,
+  /// every constraint row's name and the number of unit quaternions, in order. Builds with the
+  /// same hash index x, the rows and hence the multipliers alike (the same N, contacts,
+  /// schedules and entries; bounds and targets may differ, e.g. a new stride).
+  std::string StructureHash() const;
+  /// The solver's multipliers in `result` as a plan's (PlanMultipliers), tagged with
+  /// StructureHash; empty if the result has none or their sizes do not match this problem.
+  PlanMultipliers MultipliersOf(const SolveResult& result) const;
+  /// Fills the dual part of `start` from `plan`'s multipliers and returns true if the plan has
+  /// them for this structure (same StructureHash and sizes); else leaves `start` as it is and
+  /// returns false (a primal-only start).
+  bool DualsFromPlan(const Plan& plan, WarmStart* start) const;
 
   /// Wall time (s) the constructor spent on the IK postures of the initial guess (0 without
   /// options.ik_guess).

@@ -51,6 +51,20 @@ SolveResult PipelineSolver::DoSolve(Problem& problem, const WarmStart& start,
 
   stage_results_.clear();
   stage_results_.reserve(2);  // `first` below must stay valid across the second push_back.
+  if (start.near_solution) {
+    // A start near an answer is feasible or nearly so already: a feasibility stage only moves
+    // it away from the optimum (and loses the multipliers' match), so the optimizer starts
+    // from it directly.
+    stage_results_.push_back(optimizer_->Solve(problem, start, shared));
+    const SolveResult& only = stage_results_.back();
+    SolveResult result = only;
+    result.solver = name();
+    result.message = name() + ": stage 1 (" + feasibility_->name() +
+                     ") skipped: the start is near a solution; stage 2: " + Describe(only) + ": " +
+                     only.message;
+    if (result.status == SolveStatus::kTimeLimit) result.message += "; " + time_limit_cause();
+    return result;
+  }
   WarmStart primal;
   primal.x = start.x;
   stage_results_.push_back(feasibility_->Solve(problem, primal, shared));

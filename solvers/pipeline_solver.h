@@ -18,6 +18,10 @@ namespace wbp {
 /// stage's status, iterations and time; stage_results() keeps both in full. Both stages share
 /// one deadline: the earlier of the caller's (SolveLimits) and the start + max_seconds, so the
 /// pipeline as a whole stays within max_seconds (each stage's own max_seconds still applies).
+/// A start marked WarmStart::near_solution (a re-solve after a small change) skips the
+/// feasibility stage: the optimizer alone runs from it, multipliers included (on the walking
+/// trot re-plan the Ceres stage doubled the iterations, docs/benchmarks.md); stage_results()
+/// then holds the optimizer's result only.
 class PipelineSolver : public Solver {
  public:
   /// @throws std::invalid_argument if either solver is null or max_seconds is not positive.

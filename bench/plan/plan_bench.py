@@ -10,13 +10,16 @@ loading, IK guess, build, solve, report, independent check) and prints Markdown 
 2. the walking trot at N = 11, 21, 41, 81 knots (same duration; the stance spans scaled with
    N, exact for these N; budget --max-seconds, one run for N > 41): solve time per iteration;
 3. re-planning the walking trot after moving the goal 10 % (velocity 0.4 -> 0.44 m/s, stride
-   0.125 -> 0.1375 m): cold (IK guess) against warm (--warm-start from the first plan).
+   0.125 -> 0.1375 m): cold (IK guess) against warm (--warm-start from the first plan), the
+   warm start once from the plan as written (primal-dual: it stores the multipliers) and once
+   from a copy without its `multipliers` (primal only).
 
 Wall times on a shared machine include waiting for a CPU; the CPU column (user + sys of the
 `wbp` process) does not. Usage:
   bench/plan/plan_bench.py [--wbp build/tools/wbp/wbp] [--repeat 3] [--parts examples,knots,replan]
 """
 import argparse
+import json
 import os
 import re
 import resource
@@ -131,7 +134,17 @@ def part_replan(args, directory):
     for backend in BACKENDS:
         plan = os.path.join(directory, f"first_{backend}.json")
         run_plan(args.wbp, first, backend, ["-o", plan])
-        for label, extra in (("cold (IK guess)", []), ("warm (--warm-start)", ["--warm-start", plan])):
+        # The same plan without its multipliers: a primal-only warm start.
+        primal = os.path.join(directory, f"first_{backend}_primal.json")
+        with open(plan) as f:
+            doc = json.load(f)
+        doc.pop("multipliers", None)
+        with open(primal, "w") as f:
+            json.dump(doc, f)
+        starts = (("cold (IK guess)", []),
+                  ("warm, primal only", ["--warm-start", primal]),
+                  ("warm, primal-dual", ["--warm-start", plan]))
+        for label, extra in starts:
             r = median_run(args.wbp, second, backend, args.repeat, extra)
             print(f"| {backend} | {label} | {r['iterations']:g} | {r['wall']:.2f} | "
                   f"{r['cpu']:.2f} | {r['solve']:.2f} | {'yes' if r['all_ok'] else 'NO'} |")

@@ -112,6 +112,22 @@ void ExpectSamePlan(const Plan& a, const Plan& b) {
   EXPECT_EQ(a.solver.iterations, b.solver.iterations);
   EXPECT_EQ(a.solver.time_seconds, b.solver.time_seconds);
   EXPECT_EQ(a.solver.worst_violation, b.solver.worst_violation);
+  EXPECT_EQ(a.multipliers.structure, b.multipliers.structure);
+  EXPECT_EQ(a.multipliers.constraints, b.multipliers.constraints);
+  EXPECT_EQ(a.multipliers.quaternions, b.multipliers.quaternions);
+  EXPECT_EQ(a.multipliers.lower_bounds, b.multipliers.lower_bounds);
+  EXPECT_EQ(a.multipliers.upper_bounds, b.multipliers.upper_bounds);
+}
+
+// Some multipliers of awkward magnitudes (they must round-trip bit for bit).
+PlanMultipliers SomeMultipliers() {
+  PlanMultipliers m;
+  m.structure = "fnv1a64:0123456789abcdef";
+  m.constraints = Eigen::VectorXd::LinSpaced(7, -3.25, 1e3) / 3.0;
+  m.quaternions = Eigen::VectorXd::Constant(1, -1.0 / 7.0);
+  m.lower_bounds = Eigen::VectorXd::LinSpaced(5, 0.0, 1e-9) / 3.0;
+  m.upper_bounds = Eigen::VectorXd::LinSpaced(5, 2.0, 1e-12);
+  return m;
 }
 
 TEST_F(PlanIo, RoundTripKeepsEveryValue) {
@@ -127,6 +143,20 @@ TEST_F(PlanIo, RoundTripKeepsEveryValue) {
     ExpectSamePlan(s.plan, back);
     EXPECT_EQ(PlanToJson(back), PlanToJson(s.plan));
   }
+  // Multipliers round-trip; a plan without them writes none.
+  testing::SyntheticPlan with = StandingQuadruped();
+  with.plan.multipliers = SomeMultipliers();
+  const Plan back = ParsePlanJson(PlanToJson(with.plan), "plan.json");
+  ExpectSamePlan(with.plan, back);
+  EXPECT_EQ(PlanToJson(back), PlanToJson(with.plan));
+  EXPECT_EQ(PlanToJson(StandingQuadruped().plan).find("multipliers"), std::string::npos);
+  // A version 1 plan (before multipliers) still reads.
+  ordered_json v1 = ordered_json::parse(PlanToJson(StandingQuadruped().plan));
+  v1["version"] = 1;
+  const Plan old = ParsePlanJson(v1.dump(), "old.json");
+  EXPECT_EQ(old.version, 1);
+  EXPECT_TRUE(old.multipliers.empty());
+  ExpectSamePlan(StandingQuadruped().plan, old);
   // A free schedule and unbounded time steps round-trip too.
   testing::SyntheticPlan s = StandingQuadruped();
   s.plan.contacts[1].free_schedule = true;
@@ -210,8 +240,51 @@ TEST(PlanRead, MalformedFieldsNameTheirPath) {
                   "knots[2].com_velocity: is 3; expected an array of 3 numbers");
   ExpectReadError([](J& d) { d["version"] = "1"; },
                   "version: is the string \"1\"; expected an integer");
-  ExpectReadError([](J& d) { d["version"] = 2; },
-                  "version: unknown version 2; this wbp reads version 1");
+  ExpectReadError([](J& d) { d["version"] = 3; },
+                  "version: unknown version 3; this wbp reads versions 1 to 2");
+  const auto with_multipliers = [](J& d) {
+    d["multipliers"] = {{"structure", "fnv1a64:0123456789abcdef"},
+                        {"constraints", {1.0, -2.0}},
+                        {"quaternions", {0.5}},
+                        {"lower_bounds", {0.0, 1e-3}},
+                        {"upper_bounds", {2.0, 0.0}}};
+  };
+  ExpectReadError(
+      [&](J& d) {
+        with_multipliers(d);
+        d["version"] = 1;
+      },
+      "plan.json: multipliers: unknown field");
+  ExpectReadError(
+      [&](J& d) {
+        with_multipliers(d);
+        d["multipliers"]["upper_bounds"].push_back(1.0);
+      },
+      "multipliers.upper_bounds: expected 2 numbers (as lower_bounds), got 3");
+  ExpectReadError(
+      [&](J& d) {
+        with_multipliers(d);
+        d["multipliers"]["lower_bounds"][1] = -1.0;
+      },
+      "multipliers.lower_bounds[1]: is -1; expected >= 0");
+  ExpectReadError(
+      [&](J& d) {
+        with_multipliers(d);
+        d["multipliers"]["structure"] = "abc";
+      },
+      "multipliers.structure: is \"abc\"; expected \"fnv1a64:\"");
+  ExpectReadError(
+      [&](J& d) {
+        with_multipliers(d);
+        d["multipliers"]["constraints"][0] = nullptr;
+      },
+      "multipliers.constraints[0]: is null; expected a number");
+  ExpectReadError(
+      [&](J& d) {
+        with_multipliers(d);
+        d["multipliers"].erase("quaternions");
+      },
+      "multipliers.quaternions: missing");
   ExpectReadError([](J& d) { d["format"] = "wbp-ik"; },
                   "format: is \"wbp-ik\"; expected \"wbp-plan\"");
   ExpectReadError([](J& d) { d.erase("format"); }, "format: missing");

@@ -1,7 +1,8 @@
 // The trajectory planner end to end on the bundled quadruped (planning/trajectory_planner.h):
 // a ballistic flight is planned and passes the independent check; an infeasible request is
 // reported unsolved with the violated rows named; a warm start from the solved plan re-solves
-// (without an IK guess, IPOPT told the start is near an answer); the phase timings add up.
+// (without an IK guess, from its multipliers when the structure matches, else primal only);
+// the phase timings add up.
 
 #include <gtest/gtest.h>
 
@@ -55,15 +56,38 @@ TEST(TrajectoryPlanner, PlansABallisticFlight) {
   warm.warm_start = &result.plan;
   const PlanResult again = PlanTrajectory(spec, Registry(), warm);
   EXPECT_TRUE(again.solved) << again.failure;
-  // A warm start computes no IK guess, and IPOPT starts near the answer (small mu_init).
+  // A warm start computes no IK guess. The plan stores IPOPT's multipliers for this problem's
+  // structure, so IPOPT starts from the whole primal-dual point; the Ceres stage is skipped.
   EXPECT_EQ(again.timings.guess, 0.0);
-  EXPECT_NE(again.solve.message.find("from a primal warm start"), std::string::npos)
+  ASSERT_FALSE(result.plan.multipliers.empty());
+  EXPECT_EQ(result.plan.multipliers.constraints.size(), result.num_constraints);
+  EXPECT_EQ(result.plan.multipliers.lower_bounds.size(), result.num_variables);
+  EXPECT_TRUE(again.dual_warm_start);
+  EXPECT_NE(again.solve.message.find("from a primal-dual warm start"), std::string::npos)
       << again.solve.message;
+  EXPECT_NE(again.solve.message.find("stage 1 (ceres) skipped"), std::string::npos)
+      << again.solve.message;
+  EXPECT_EQ(again.plan.multipliers.structure, result.plan.multipliers.structure);
+  // Without multipliers (a version 1 plan) the start is primal only, with a small mu_init.
+  Plan primal_only = result.plan;
+  primal_only.multipliers = PlanMultipliers{};
+  warm.warm_start = &primal_only;
+  const PlanResult primal = PlanTrajectory(spec, Registry(), warm);
+  EXPECT_TRUE(primal.solved) << primal.failure;
+  EXPECT_FALSE(primal.dual_warm_start);
+  EXPECT_NE(primal.solve.message.find("from a primal warm start"), std::string::npos)
+      << primal.solve.message;
+  // Another knot count is another structure: resampled primal start, the multipliers unused.
+  warm.warm_start = &result.plan;
   const TrajectorySpec finer = ParseTrajectorySpec(
       FlightSpec().replace(FlightSpec().find("knots: 6"), 8, "knots: 9"), "flight9.yaml", ".");
   const PlanResult resampled = PlanTrajectory(finer, Registry(), warm);
   EXPECT_TRUE(resampled.solved) << resampled.failure;
+  EXPECT_FALSE(resampled.dual_warm_start);
+  EXPECT_NE(resampled.solve.message.find("from a primal warm start"), std::string::npos)
+      << resampled.solve.message;
   EXPECT_EQ(resampled.plan.num_knots(), 9);
+  EXPECT_NE(resampled.plan.multipliers.structure, result.plan.multipliers.structure);
 }
 
 TEST(TrajectoryPlanner, AnInfeasibleRequestIsReportedWithItsRows) {

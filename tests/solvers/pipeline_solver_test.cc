@@ -39,6 +39,34 @@ TEST(PipelineSolverTest, CeresThenIpoptReportsBothStages) {
   EXPECT_NE(result.message.find("stage 2: ipopt"), std::string::npos) << result.message;
 }
 
+// A start near a solution skips the feasibility stage: only the optimizer runs, from that
+// start with its multipliers, and the message says why stage 1 did not run.
+TEST(PipelineSolverTest, NearSolutionStartSkipsTheFeasibilityStage) {
+  if (!Built("ceres+ipopt")) GTEST_SKIP() << "ceres or ipopt not built";
+  Problem problem = solvers_testing::MakeHs71Problem();
+  const SolveResult answer = MakeSolver("ipopt")->Solve(problem);
+  ASSERT_EQ(answer.status, SolveStatus::kSolved) << answer.message;
+  PipelineSolver solver(MakeSolver("ceres"), MakeSolver("ipopt"));
+  WarmStart start = WarmStart::FromResult(answer);
+  start.near_solution = true;
+  const SolveResult result = solver.Solve(problem, start);
+  ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
+  EXPECT_NEAR(result.cost, solvers_testing::kHs71Optimum, 1e-6);
+  ASSERT_EQ(solver.stage_results().size(), 1u);
+  EXPECT_EQ(solver.stage_results()[0].solver, "ipopt");
+  EXPECT_EQ(result.solver, "ceres+ipopt");
+  EXPECT_EQ(result.iterations, solver.stage_results()[0].iterations);
+  EXPECT_NE(result.message.find("stage 1 (ceres) skipped: the start is near a solution"),
+            std::string::npos)
+      << result.message;
+  EXPECT_NE(result.message.find("from a primal-dual warm start"), std::string::npos)
+      << result.message;
+  // Without the flag both stages run from the same start.
+  start.near_solution = false;
+  ASSERT_EQ(solver.Solve(problem, start).status, SolveStatus::kSolved);
+  EXPECT_EQ(solver.stage_results().size(), 2u);
+}
+
 TEST(PipelineSolverTest, CancelledFirstStageSkipsTheSecond) {
   if (!Built("ceres+ipopt")) GTEST_SKIP() << "ceres or ipopt not built";
   CommonSolverOptions common;
