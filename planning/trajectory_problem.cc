@@ -319,6 +319,9 @@ Eigen::VectorXd TrajectoryProblem::GuessFromPlan(const Plan& plan) const {
 }
 
 std::string TrajectoryProblem::StructureHash() const {
+  if (!problem_.finalized()) {
+    throw std::logic_error("TrajectoryProblem::StructureHash: the problem is not finalized");
+  }
   std::string text;
   for (BlockId id = 0; id < problem_.num_blocks(); ++id) {
     const VariableBlock& block = problem_.block(id);

@@ -65,13 +65,15 @@ class TrajectoryProblem {
   /// every constraint row's name and the number of unit quaternions, in order. Builds with the
   /// same hash index x, the rows and hence the multipliers alike (the same N, contacts,
   /// schedules and entries; bounds and targets may differ, e.g. a new stride).
+  /// @throws std::logic_error before problem().Finalize() (the rows are not numbered yet).
   std::string StructureHash() const;
   /// The solver's multipliers in `result` as a plan's (PlanMultipliers), tagged with
   /// StructureHash; empty if the result has none or their sizes do not match this problem.
   PlanMultipliers MultipliersOf(const SolveResult& result) const;
   /// Fills the dual part of `start` from `plan`'s multipliers and returns true if the plan has
   /// them for this structure (same StructureHash and sizes); else leaves `start` as it is and
-  /// returns false (a primal-only start).
+  /// returns false (a primal-only start). @pre problem().Finalize() was called (as for
+  /// MultipliersOf).
   bool DualsFromPlan(const Plan& plan, WarmStart* start) const;
 
   /// Wall time (s) the constructor spent on the IK postures of the initial guess (0 without

@@ -10,6 +10,7 @@
 
 #include "constraints/constraint_registry.h"
 #include "planning/trajectory_planner.h"
+#include "planning/trajectory_problem.h"
 #include "planning/trajectory_spec.h"
 
 namespace wbp {
@@ -88,6 +89,51 @@ TEST(TrajectoryPlanner, PlansABallisticFlight) {
       << resampled.solve.message;
   EXPECT_EQ(resampled.plan.num_knots(), 9);
   EXPECT_NE(resampled.plan.multipliers.structure, result.plan.multipliers.structure);
+}
+
+// The structure hash names what the multipliers are indexed by: a new goal (velocity) keeps
+// it, another knot count changes it; DualsFromPlan takes multipliers only for a matching hash.
+TEST(TrajectoryPlanner, StructureHashTellsWhichMultipliersFit) {
+  const TrajectorySpec spec = ParseTrajectorySpec(FlightSpec(), "flight.yaml", ".");
+  std::string faster_yaml = FlightSpec();
+  faster_yaml.replace(faster_yaml.find("velocity: [0.4"), 14, "velocity: [0.5");
+  const TrajectorySpec faster = ParseTrajectorySpec(faster_yaml, "faster.yaml", ".");
+  std::string finer_yaml = FlightSpec();
+  finer_yaml.replace(finer_yaml.find("knots: 6"), 8, "knots: 7");
+  const TrajectorySpec finer = ParseTrajectorySpec(finer_yaml, "finer.yaml", ".");
+  TrajectoryProblemOptions no_ik;
+  no_ik.ik_guess = false;
+  TrajectoryProblem a(spec, Registry(), no_ik), b(faster, Registry(), no_ik),
+      c(finer, Registry(), no_ik);
+  EXPECT_THROW(a.StructureHash(), std::logic_error);  // before Finalize
+  for (TrajectoryProblem* p : {&a, &b, &c}) p->problem().Finalize();
+  EXPECT_EQ(a.StructureHash().rfind("fnv1a64:", 0), 0u);
+  EXPECT_EQ(a.StructureHash().size(), 24u);
+  EXPECT_EQ(a.StructureHash(), b.StructureHash());
+  EXPECT_NE(a.StructureHash(), c.StructureHash());
+
+  Plan plan = a.ToPlan(a.problem().x_initial());
+  WarmStart start;
+  EXPECT_FALSE(a.DualsFromPlan(plan, &start));  // no multipliers
+  SolveResult solved;
+  solved.multiplier_source = MultiplierSource::kSolver;
+  solved.constraint_multipliers = Eigen::VectorXd::LinSpaced(a.problem().num_constraints(), -1, 1);
+  solved.quaternion_multipliers = Eigen::VectorXd::Constant(
+      static_cast<int>(a.problem().unit_quaternion_offsets().size()), 0.5);
+  solved.lower_bound_multipliers = Eigen::VectorXd::Constant(a.problem().num_variables(), 1e-3);
+  solved.upper_bound_multipliers = Eigen::VectorXd::Constant(a.problem().num_variables(), 2e-3);
+  plan.multipliers = a.MultipliersOf(solved);
+  ASSERT_FALSE(plan.multipliers.empty());
+  EXPECT_TRUE(b.DualsFromPlan(plan, &start));
+  EXPECT_EQ(start.constraint_multipliers, solved.constraint_multipliers);
+  EXPECT_EQ(start.upper_bound_multipliers, solved.upper_bound_multipliers);
+  WarmStart other;
+  EXPECT_FALSE(c.DualsFromPlan(plan, &other));
+  EXPECT_FALSE(other.has_multipliers());
+  plan.multipliers.structure = "fnv1a64:0000000000000000";  // same sizes, another structure
+  EXPECT_FALSE(b.DualsFromPlan(plan, &other));
+  // A result without multipliers gives none.
+  EXPECT_TRUE(a.MultipliersOf(SolveResult{}).empty());
 }
 
 TEST(TrajectoryPlanner, AnInfeasibleRequestIsReportedWithItsRows) {
