@@ -1,7 +1,8 @@
 // The trajectory planner end to end on the bundled quadruped (planning/trajectory_planner.h):
 // a ballistic flight is planned and passes the independent check; an infeasible request is
 // reported unsolved with the violated rows named; a warm start from the solved plan re-solves
-// (without an IK guess, IPOPT told the start is near an answer); the phase timings add up.
+// (without an IK guess, from its multipliers when the structure matches, else primal only);
+// the phase timings add up.
 
 #include <gtest/gtest.h>
 
@@ -56,15 +57,83 @@ TEST(TrajectoryPlanner, PlansABallisticFlight) {
   warm.warm_start = &result.plan;
   const PlanResult again = PlanTrajectory(spec, Registry(), warm);
   EXPECT_TRUE(again.solved) << again.failure;
-  // A warm start computes no IK guess, and IPOPT starts near the answer (small mu_init).
+  // A warm start computes no IK guess. The plan stores IPOPT's multipliers for this problem's
+  // structure, so IPOPT starts from the whole primal-dual point; the Ceres stage is skipped.
   EXPECT_EQ(again.timings.guess, 0.0);
-  EXPECT_NE(again.solve.message.find("from a primal warm start"), std::string::npos)
+  ASSERT_FALSE(result.plan.multipliers.empty());
+  EXPECT_EQ(result.plan.multipliers.constraints.size(), result.num_constraints);
+  EXPECT_EQ(result.plan.multipliers.lower_bounds.size(), result.num_variables);
+  EXPECT_TRUE(again.dual_warm_start);
+  EXPECT_NE(again.solve.message.find("from a primal-dual warm start"), std::string::npos)
       << again.solve.message;
+  EXPECT_NE(again.solve.message.find("stage 1 (ceres) skipped"), std::string::npos)
+      << again.solve.message;
+  EXPECT_EQ(again.plan.multipliers.structure, result.plan.multipliers.structure);
+  // Without multipliers (a version 1 plan) the start is primal only, with a small mu_init.
+  Plan primal_only = result.plan;
+  primal_only.multipliers = PlanMultipliers{};
+  warm.warm_start = &primal_only;
+  const PlanResult primal = PlanTrajectory(spec, Registry(), warm);
+  EXPECT_TRUE(primal.solved) << primal.failure;
+  EXPECT_FALSE(primal.dual_warm_start);
+  EXPECT_NE(primal.solve.message.find("from a primal warm start"), std::string::npos)
+      << primal.solve.message;
+  // Another knot count is another structure: resampled primal start, the multipliers unused.
+  warm.warm_start = &result.plan;
   const TrajectorySpec finer = ParseTrajectorySpec(
       FlightSpec().replace(FlightSpec().find("knots: 6"), 8, "knots: 9"), "flight9.yaml", ".");
   const PlanResult resampled = PlanTrajectory(finer, Registry(), warm);
   EXPECT_TRUE(resampled.solved) << resampled.failure;
+  EXPECT_FALSE(resampled.dual_warm_start);
+  EXPECT_NE(resampled.solve.message.find("from a primal warm start"), std::string::npos)
+      << resampled.solve.message;
   EXPECT_EQ(resampled.plan.num_knots(), 9);
+  EXPECT_NE(resampled.plan.multipliers.structure, result.plan.multipliers.structure);
+}
+
+// The structure hash names what the multipliers are indexed by: a new goal (velocity) keeps
+// it, another knot count changes it; DualsFromPlan takes multipliers only for a matching hash.
+TEST(TrajectoryPlanner, StructureHashTellsWhichMultipliersFit) {
+  const TrajectorySpec spec = ParseTrajectorySpec(FlightSpec(), "flight.yaml", ".");
+  std::string faster_yaml = FlightSpec();
+  faster_yaml.replace(faster_yaml.find("velocity: [0.4"), 14, "velocity: [0.5");
+  const TrajectorySpec faster = ParseTrajectorySpec(faster_yaml, "faster.yaml", ".");
+  std::string finer_yaml = FlightSpec();
+  finer_yaml.replace(finer_yaml.find("knots: 6"), 8, "knots: 7");
+  const TrajectorySpec finer = ParseTrajectorySpec(finer_yaml, "finer.yaml", ".");
+  TrajectoryProblemOptions no_ik;
+  no_ik.ik_guess = false;
+  TrajectoryProblem a(spec, Registry(), no_ik), b(faster, Registry(), no_ik),
+      c(finer, Registry(), no_ik);
+  EXPECT_THROW(a.StructureHash(), std::logic_error);  // before Finalize
+  for (TrajectoryProblem* p : {&a, &b, &c}) p->problem().Finalize();
+  EXPECT_EQ(a.StructureHash().rfind("fnv1a64:", 0), 0u);
+  EXPECT_EQ(a.StructureHash().size(), 24u);
+  EXPECT_EQ(a.StructureHash(), b.StructureHash());
+  EXPECT_NE(a.StructureHash(), c.StructureHash());
+
+  Plan plan = a.ToPlan(a.problem().x_initial());
+  WarmStart start;
+  EXPECT_FALSE(a.DualsFromPlan(plan, &start));  // no multipliers
+  SolveResult solved;
+  solved.multiplier_source = MultiplierSource::kSolver;
+  solved.constraint_multipliers = Eigen::VectorXd::LinSpaced(a.problem().num_constraints(), -1, 1);
+  solved.quaternion_multipliers = Eigen::VectorXd::Constant(
+      static_cast<int>(a.problem().unit_quaternion_offsets().size()), 0.5);
+  solved.lower_bound_multipliers = Eigen::VectorXd::Constant(a.problem().num_variables(), 1e-3);
+  solved.upper_bound_multipliers = Eigen::VectorXd::Constant(a.problem().num_variables(), 2e-3);
+  plan.multipliers = a.MultipliersOf(solved);
+  ASSERT_FALSE(plan.multipliers.empty());
+  EXPECT_TRUE(b.DualsFromPlan(plan, &start));
+  EXPECT_EQ(start.constraint_multipliers, solved.constraint_multipliers);
+  EXPECT_EQ(start.upper_bound_multipliers, solved.upper_bound_multipliers);
+  WarmStart other;
+  EXPECT_FALSE(c.DualsFromPlan(plan, &other));
+  EXPECT_FALSE(other.has_multipliers());
+  plan.multipliers.structure = "fnv1a64:0000000000000000";  // same sizes, another structure
+  EXPECT_FALSE(b.DualsFromPlan(plan, &other));
+  // A result without multipliers gives none.
+  EXPECT_TRUE(a.MultipliersOf(SolveResult{}).empty());
 }
 
 // The force-like blocks get the weight m |g| as their typical magnitude (docs/trajectory.md
