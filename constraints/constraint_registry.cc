@@ -1,6 +1,8 @@
 #include "constraints/constraint_registry.h"
 
 #include <dlfcn.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -135,9 +137,12 @@ std::string PluginAbi::ToString() const {
 }
 
 void ConstraintRegistry::LoadPlugin(const std::string& library_path) {
-  if (!std::ifstream(library_path).good()) {
+  // Checked without opening it: std::ifstream would block forever on a FIFO.
+  struct stat info {};
+  if (::stat(library_path.c_str(), &info) != 0 || !S_ISREG(info.st_mode) ||
+      ::access(library_path.c_str(), R_OK) != 0) {
     throw std::runtime_error("constraint plugin '" + library_path +
-                             "': file not found or not readable");
+                             "': file not found, not a regular file or not readable");
   }
   dlerror();
   // RTLD_LOCAL: plugins do not see each other's symbols. Never dlclose: constraints built by

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/util/file_io.h"
+
 namespace wbp {
 
 std::uint64_t Fnv1a64(const std::string& bytes) {
@@ -17,13 +19,9 @@ std::uint64_t Fnv1a64(const std::string& bytes) {
 }
 
 std::string HashFile(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw std::runtime_error(path + ": cannot read the file to hash it");
-  std::ostringstream bytes;
-  bytes << file.rdbuf();
   char digits[17];
   std::snprintf(digits, sizeof(digits), "%016llx",
-                static_cast<unsigned long long>(Fnv1a64(bytes.str())));
+                static_cast<unsigned long long>(Fnv1a64(ReadInputFile(path, "file to hash"))));
   return std::string("fnv1a64:") + digits;
 }
 

@@ -3,7 +3,10 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
 #include <stdexcept>
+
+#include "core/util/file_io.h"
 
 namespace wbp {
 namespace {
@@ -13,8 +16,7 @@ namespace fs = std::filesystem;
 // Writes one CSV: header, then one row per knot produced by `row` (values after t).
 std::string WriteCsv(const fs::path& path, const std::vector<std::string>& columns,
                      const Plan& plan, const std::function<void(int, std::ostream&)>& row) {
-  std::ofstream file(path);
-  if (!file) throw std::runtime_error(path.string() + ": cannot write the CSV file");
+  std::ostringstream file;
   file.precision(17);
   file << "t";
   for (const std::string& c : columns) file << "," << c;
@@ -24,8 +26,7 @@ std::string WriteCsv(const fs::path& path, const std::vector<std::string>& colum
     row(k, file);
     file << "\n";
   }
-  file.close();
-  if (!file) throw std::runtime_error(path.string() + ": error while writing the CSV file");
+  WriteFileAtomically(path.string(), file.str(), "CSV file");
   return path.string();
 }
 

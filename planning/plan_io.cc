@@ -1,9 +1,6 @@
 #include "planning/plan_io.h"
 
-#include <unistd.h>
-
 #include <Eigen/Geometry>
-#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/util/file_io.h"
 #include "planning/contact_geometry.h"
 
 namespace wbp {
@@ -584,28 +582,7 @@ Plan ParsePlanJson(const std::string& json_text, const std::string& source_name)
 }
 
 Plan ReadPlanFile(const std::string& path, const PlanReadOptions& options) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  const fs::file_status status = fs::status(path, error);
-  if (error || !fs::exists(status)) {
-    throw std::runtime_error(path + ": no such file; expected a plan file (JSON)");
-  }
-  if (!fs::is_regular_file(status)) {
-    throw std::runtime_error(path + ": not a regular file; expected a plan file (JSON)");
-  }
-  const std::uintmax_t size = fs::file_size(path, error);
-  if (error) throw std::runtime_error(path + ": cannot read its size: " + error.message());
-  if (size > options.max_bytes) {
-    throw std::runtime_error(path + ": is " + std::to_string(size) +
-                             " bytes; plans are limited to " + std::to_string(options.max_bytes) +
-                             " bytes (PlanReadOptions)");
-  }
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw std::runtime_error(path + ": cannot open the file for reading");
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (file.bad()) throw std::runtime_error(path + ": error while reading the file");
-  return ParsePlanJson(text.str(), path);
+  return ParsePlanJson(ReadInputFile(path, "plan file (JSON)", options.max_bytes), path);
 }
 
 std::string PlanToJson(const Plan& plan) {
@@ -667,7 +644,13 @@ std::string PlanToJson(const Plan& plan) {
                    {"iterations", plan.solver.iterations},
                    {"time_seconds", plan.solver.time_seconds},
                    {"worst_violation", plan.solver.worst_violation}};
-  std::string text = doc.dump(1) + "\n";
+  std::string text;
+  try {
+    text = doc.dump(1) + "\n";
+  } catch (const json::type_error& e) {  // 316: a name that is not UTF-8
+    throw std::runtime_error(std::string("plan to write: a name (model, frame, contact or ") +
+                             "constraint) is not valid UTF-8 (" + e.what() + ")");
+  }
   // What we write must read back: the same strict reader validates it (NaN becomes null and is
   // caught here, as are wrong sizes).
   ParsePlanJson(text, "plan to write");
@@ -675,24 +658,7 @@ std::string PlanToJson(const Plan& plan) {
 }
 
 void WritePlanFile(const Plan& plan, const std::string& path) {
-  const std::string text = PlanToJson(plan);
-  static std::atomic<unsigned> counter{0};
-  const std::string temporary =
-      path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    if (!file) throw std::runtime_error(path + ": cannot write (temporary file " + temporary + ")");
-    file << text;
-    file.close();
-    if (!file) {
-      std::remove(temporary.c_str());
-      throw std::runtime_error(path + ": error while writing the plan");
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw std::runtime_error(path + ": cannot move the written plan into place");
-  }
+  WriteFileAtomically(path, PlanToJson(plan), "plan file");
 }
 
 }  // namespace wbp

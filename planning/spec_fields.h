@@ -16,6 +16,7 @@
 #include "constraints/spec_error.h"
 #include "core/model/model.h"
 #include "core/model/robot_state.h"
+#include "core/util/file_io.h"
 #include "solvers/solver.h"
 
 namespace wbp {
@@ -103,11 +104,8 @@ class SpecFields {
     if (node.IsScalar()) {
       if (nominal && node.Scalar() == "nominal") return *nominal;
       const std::string path = Path(node, field);
-      std::ifstream in(path);
-      std::stringstream text;
-      text << in.rdbuf();
       try {
-        return ParseRobotStateJson(model, text.str(), path).q;
+        return ParseRobotStateJson(model, ReadInputFile(path, "state file (JSON)"), path).q;
       } catch (const std::exception& e) {
         throw Error(node, field, e.what());
       }
@@ -185,15 +183,13 @@ struct SpecFileText {
   std::string text;
   std::string directory;
 };
-/// Reads a spec file. @throws std::runtime_error "<path>: cannot open <what> file".
+/// Reads a spec file (a regular file, at most kMaxInputFileBytes). @throws std::runtime_error
+/// naming the path (ReadInputFile).
 inline SpecFileText ReadSpecFile(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open " + what + " file");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = ReadInputFile(path, what + " file (YAML)");
   std::filesystem::path directory = std::filesystem::path(path).parent_path();
   if (directory.empty()) directory = ".";
-  return {text.str(), directory.string()};
+  return {text, directory.string()};
 }
 
 /// Parses a spec's YAML text, which must be a map. @throws SpecError (malformed YAML with its

@@ -7,6 +7,8 @@
 #include <assimp/Importer.hpp>
 #include <stdexcept>
 
+#include "core/util/file_io.h"
+
 namespace wbp {
 namespace {
 
@@ -29,6 +31,8 @@ void CollectVertices(const aiScene& scene, const aiNode& node, const aiMatrix4x4
 
 std::vector<Eigen::Vector3d> LoadMeshVertices(const std::string& path,
                                               const Eigen::Vector3d& scale) {
+  // A FIFO or device would block or never end inside Assimp: regular files only, checked here.
+  RequireRegularFile(path, "collision mesh file");
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene =

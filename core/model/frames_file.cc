@@ -7,6 +7,8 @@
 
 #include "core/model/rpy.h"
 #include "core/model/urdf_loader.h"
+#include "core/util/file_io.h"
+#include "core/util/text.h"
 
 namespace wbp {
 namespace {
@@ -24,6 +26,9 @@ std::string ReadString(const std::string& path, const YAML::Node& entry, const s
   if (!node) throw FramesError(path, entry, field, "missing; expected a string");
   if (!node.IsScalar() || node.Scalar().empty()) {
     throw FramesError(path, node, field, "expected a non-empty string");
+  }
+  if (!IsValidUtf8(node.Scalar())) {
+    throw FramesError(path, node, field, "is not valid UTF-8; expected a UTF-8 string");
   }
   return node.Scalar();
 }
@@ -55,11 +60,15 @@ Eigen::Vector3d ReadVector3(const std::string& path, const YAML::Node& entry,
 }  // namespace
 
 void LoadFramesFile(const std::string& yaml_path, Model& model) {
+  // Read by us, not YAML::LoadFile: a FIFO or device is refused at once, the size is bounded,
+  // and yaml-cpp's LoadFile leaks when the path is a directory.
+  LoadFramesFromString(ReadInputFile(yaml_path, "frames file (YAML)"), yaml_path, model);
+}
+
+void LoadFramesFromString(const std::string& text, const std::string& yaml_path, Model& model) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(yaml_path + ": cannot open the frames file");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     const std::string line = e.mark.line >= 0 ? ":" + std::to_string(e.mark.line + 1) : "";
     throw std::runtime_error(yaml_path + line + ": malformed YAML: " + e.msg);

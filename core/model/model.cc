@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/util/edit_distance.h"
+#include "core/util/text.h"
 
 namespace wbp {
 
@@ -24,7 +25,9 @@ int Model::GetFrame(const std::string& frame_name) const {
   }
   std::sort(candidates.begin(), candidates.end());
   std::ostringstream message;
-  message << "model '" << name << "' has no frame or body named '" << frame_name << "'";
+  // The unknown name is echoed cut to 200 characters (escaped), so the hint stays visible.
+  message << "model '" << name << "' has no frame or body named '" << OneLine(frame_name, 200)
+          << "'";
   if (!candidates.empty()) {
     message << "; closest names:";
     for (size_t i = 0; i < std::min<size_t>(3, candidates.size()); ++i) {

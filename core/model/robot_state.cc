@@ -17,6 +17,9 @@ class StateReader {
  public:
   explicit StateReader(const std::string& source_name) : source_name_(source_name) {}
 
+  /// Largest accepted |value|: squares and products with masses stay far from overflow.
+  static constexpr double kMaxMagnitude = 1e100;
+
   std::runtime_error Error(const std::string& field, const std::string& what) const {
     return std::runtime_error(source_name_ + ": " + field + ": " + what);
   }
@@ -27,6 +30,11 @@ class StateReader {
     }
     const double number = value.get<double>();
     if (!std::isfinite(number)) throw Error(field, "expected a finite number");
+    if (std::abs(number) > kMaxMagnitude) {
+      throw Error(field, "is " + value.dump() +
+                             "; expected a magnitude below 1e100 (larger positions and "
+                             "velocities overflow the kinematics)");
+    }
     return number;
   }
 
@@ -280,7 +288,12 @@ std::string RobotStateToJson(const Model& model, const Eigen::VectorXd& q,
   }
   document["joints"] = joints;
   document["fixed_base"] = !model.floating_base;
-  return document.dump(2) + "\n";
+  try {
+    return document.dump(2) + "\n";
+  } catch (const json::type_error& e) {  // 316: a name that is not UTF-8
+    throw std::runtime_error("robot state of model '" + model.name +
+                             "': a joint or model name is not valid UTF-8 (" + e.what() + ")");
+  }
 }
 
 }  // namespace wbp

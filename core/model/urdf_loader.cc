@@ -17,6 +17,8 @@
 #include "core/model/urdf_dialect.h"
 #include "core/model/urdf_validation.h"
 #include "core/model/urdf_xml_reader.h"
+#include "core/util/file_io.h"
+#include "core/util/text.h"
 
 namespace wbp {
 namespace {
@@ -292,6 +294,20 @@ Model BuildModel(const std::string& xml, const std::string& source_name,
                              ": malformed XML: " + document.ErrorStr() +
                              "; expected a well-formed URDF document");
   }
+  // tinyxml2 keeps a DOCTYPE as an opaque node and expands no entities; urdfdom would then
+  // reject what we printed. Refuse an internal subset here, with its line.
+  for (const tinyxml2::XMLNode* node = document.FirstChild(); node != nullptr;
+       node = node->NextSibling()) {
+    const tinyxml2::XMLUnknown* unknown = node->ToUnknown();
+    if (unknown == nullptr || unknown->Value() == nullptr) continue;
+    const std::string text = unknown->Value();
+    if (text.rfind("DOCTYPE", 0) == 0 && text.find('[') != std::string::npos) {
+      throw std::runtime_error(source_name + ": line " + std::to_string(node->GetLineNum()) +
+                               ": <!DOCTYPE> with an internal subset (entity or element "
+                               "declarations) is not supported; expected a URDF without DTD "
+                               "declarations");
+    }
+  }
   tinyxml2::XMLElement* robot = document.RootElement();
   if (robot == nullptr) {
     throw std::runtime_error(source_name + ": no root element; expected <robot>");
@@ -320,7 +336,8 @@ void DeliverWarnings(const std::vector<std::string>& collected, std::vector<std:
     out->insert(out->end(), collected.begin(), collected.end());
     return;
   }
-  for (const std::string& warning : collected) std::cerr << "wbp: warning: " << warning << "\n";
+  for (const std::string& warning : collected)
+    std::cerr << "wbp: warning: " << OneLine(warning) << "\n";
 }
 
 }  // namespace
@@ -360,13 +377,7 @@ Model LoadUrdfModelFromString(const std::string& xml, const std::string& source_
 Model LoadUrdfModel(const std::string& urdf_path, const UrdfLoadOptions& options,
                     std::vector<std::string>* warnings) {
   std::error_code error;
-  if (!fs::is_regular_file(urdf_path, error)) {
-    throw std::runtime_error(urdf_path + ": no such file; expected a URDF file");
-  }
-  std::ifstream file(urdf_path, std::ios::binary);
-  if (!file.is_open()) throw std::runtime_error(urdf_path + ": cannot open the file for reading");
-  std::stringstream text;
-  text << file.rdbuf();
+  const std::string text = ReadInputFile(urdf_path, "URDF file");
   const fs::path path(urdf_path);
   UrdfLoadOptions load_options = options;
   if (load_options.load_frames_file && load_options.frames_file.empty()) {
@@ -375,7 +386,7 @@ Model LoadUrdfModel(const std::string& urdf_path, const UrdfLoadOptions& options
   }
   std::string directory = path.parent_path().string();
   if (directory.empty()) directory = ".";
-  return LoadUrdfModelFromString(text.str(), urdf_path, directory, load_options, warnings);
+  return LoadUrdfModelFromString(text, urdf_path, directory, load_options, warnings);
 }
 
 }  // namespace wbp

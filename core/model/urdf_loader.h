@@ -64,5 +64,8 @@ Model LoadUrdfModelFromString(const std::string& xml, const std::string& source_
 /// merged link or existing frame name, and xyz/rpy are in the parent frame.
 /// @throws std::runtime_error naming the file, the line and the field.
 void LoadFramesFile(const std::string& yaml_path, Model& model);
+/// Same from YAML text; `source_name` names it in messages.
+void LoadFramesFromString(const std::string& yaml_text, const std::string& source_name,
+                          Model& model);
 
 }  // namespace wbp

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/model/rpy.h"
+#include "core/util/text.h"
 
 namespace wbp {
 namespace {
@@ -67,6 +68,11 @@ std::string UrdfXmlReader::RequiredString(const tinyxml2::XMLElement& element,
   if (value == nullptr || value[0] == '\0') {
     throw Error(element,
                 std::string("missing attribute '") + attribute + "'; expected a non-empty string");
+  }
+  // Names end up in JSON output (states, plans, `wbp kinematics`), which must be UTF-8.
+  if (!IsValidUtf8(value)) {
+    throw Error(element, std::string("attribute '") + attribute +
+                             "' is not valid UTF-8; expected a UTF-8 string");
   }
   return value;
 }

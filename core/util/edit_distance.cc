@@ -6,6 +6,10 @@
 namespace wbp {
 
 int EditDistance(const std::string& a, const std::string& b) {
+  if (a == b) return 0;
+  if (a.size() > kMaxEditDistanceLength || b.size() > kMaxEditDistanceLength) {
+    return static_cast<int>(std::max(a.size(), b.size()));
+  }
   std::vector<int> row(b.size() + 1);
   for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
   for (size_t i = 1; i <= a.size(); ++i) {

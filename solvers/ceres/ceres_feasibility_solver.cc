@@ -1,12 +1,14 @@
 #include "solvers/ceres/ceres_feasibility_solver.h"
 
 #include <ceres/ceres.h>
+#include <glog/logging.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -19,6 +21,17 @@
 
 namespace wbp {
 namespace {
+
+// Ceres reports through glog (CHOLMOD factorisation failures, line-search warnings). A host
+// that never initialised glog would get those lines on stderr, prefixed by "WARNING: Logging
+// before InitGoogleLogging()", in the middle of our one-line errors; the solver's status and
+// message carry what matters. So unless the host configured glog itself, keep only FATAL.
+void QuietGlogUnlessConfigured() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (!google::IsGoogleLoggingInitialized()) FLAGS_minloglevel = google::GLOG_FATAL;
+  });
+}
 
 /// A Ceres parameter block: a contiguous piece of the stacked x. Every variable is its own
 /// block except unit quaternions, which are one 4-block on ceres::QuaternionManifold; so a
@@ -282,6 +295,7 @@ CeresFeasibilitySolver::CeresFeasibilitySolver(CeresFeasibilityOptions options)
 
 SolveResult CeresFeasibilitySolver::DoSolve(Problem& problem, const WarmStart& start,
                                             const SolveLimits& limits) {
+  QuietGlogUnlessConfigured();
   SolveRun run(name(), options_, limits);
   SolveResult result;
   std::string error;

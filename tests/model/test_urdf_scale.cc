@@ -4,6 +4,8 @@
 // naming the field, never a silently wrong model.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -45,6 +47,30 @@ TEST(UrdfScale, TenThousandLinkChainLoads) {
   EXPECT_EQ(model.bodies.back().name, "l9999");
   EXPECT_EQ(model.bodies.back().parent, 9998);
   EXPECT_NEAR(model.total_mass, 999.9, 1e-9);
+}
+
+// Linear time: 5,000 links load well under a second (quadratic tree validation took 8.4 s), and
+// 4x the links take about 4x the time, not 16x.
+TEST(UrdfScale, FiveThousandLinksLoadWellUnderASecond) {
+  const auto best_of_three = [](int links) {
+    const std::string xml = Chain(links, "revolute");
+    double best = 1e9;
+    for (int i = 0; i < 3; ++i) {
+      std::vector<std::string> warnings;
+      const auto start = std::chrono::steady_clock::now();
+      LoadUrdfModelFromString(xml, "chain.urdf", ".", {}, &warnings);
+      best = std::min(
+          best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    return best;
+  };
+  const double small = best_of_three(1250), large = best_of_three(5000);
+#if defined(WBP_SANITIZED) || !defined(NDEBUG)
+  GTEST_SKIP() << "timing not asserted in sanitized or debug builds (1,250 links " << small
+               << " s, 5,000 links " << large << " s)";
+#endif
+  EXPECT_LT(large, 0.5);
+  EXPECT_LT(large / std::max(small, 1e-4), 8.0) << small << " s, " << large << " s";
 }
 
 TEST(UrdfScale, TenThousandFixedLinksMergeIntoOneBody) {

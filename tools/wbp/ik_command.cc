@@ -14,6 +14,7 @@
 
 #include "constraints/constraint_registry.h"
 #include "core/model/robot_state.h"
+#include "core/util/file_io.h"
 #include "planning/ik_check.h"
 #include "planning/ik_sequence.h"
 #include "planning/ik_spec.h"
@@ -78,10 +79,7 @@ void WriteOutput(const IkSpec& spec, const std::vector<IkSolution>& solutions,
     }
     text = document.dump(2) + "\n";
   }
-  std::ofstream file(path);
-  if (!file) throw std::runtime_error(path + ": cannot write the posture file");
-  file << text;
-  if (!file) throw std::runtime_error(path + ": error while writing the posture file");
+  WriteFileAtomically(path, text, "posture file");
 }
 
 void Run(const IkArguments& arguments) {

@@ -10,6 +10,8 @@
 #include "core/kinematics/kinematics.h"
 #include "core/kinematics/kinematics_data.h"
 #include "core/model/robot_state.h"
+#include "core/util/file_io.h"
+#include "core/util/text.h"
 #include "tools/wbp/commands.h"
 #include "tools/wbp/model_arguments.h"
 
@@ -21,13 +23,7 @@ struct KinematicsArguments {
   std::string state_path;
 };
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file.is_open()) throw std::runtime_error(path + ": cannot open the state file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
+std::string ReadFile(const std::string& path) { return ReadInputFile(path, "state file (JSON)"); }
 
 // True if the state asks for a fixed base ("fixed_base": true); other problems with the file are
 // reported by ParseRobotStateJson.
@@ -61,6 +57,23 @@ void Run(const KinematicsArguments& arguments) {
   CentroidalMomentumDerivatives(model, data, state.v);
   const Eigen::Vector3d com_velocity = data.J_com * state.v;
 
+  // A state whose scale overflows (positions near 1e100 with a heavy model) must not print
+  // null CoM or momentum as if it were an answer: name what overflowed.
+  const auto require_finite = [&](const auto& value, const std::string& what) {
+    if (!value.allFinite()) {
+      throw std::runtime_error(arguments.state_path + ": the " + what +
+                               " overflows to infinity or NaN for this state; expected positions "
+                               "and velocities of a physical scale (m, rad, m/s, rad/s)");
+    }
+  };
+  require_finite(Eigen::Matrix<double, 1, 1>(model.total_mass), "total mass of the model");
+  require_finite(data.p_WCm, "centre of mass");
+  require_finite(com_velocity, "centre-of-mass velocity");
+  require_finite(data.h, "centroidal momentum");
+  for (int i = 0; i < model.num_frames(); ++i) {
+    const Eigen::Isometry3d X_WF = FramePose(model, data, i);
+    require_finite(X_WF.matrix(), "pose of frame '" + model.frames[i].name + "'");
+  }
   nlohmann::ordered_json out;
   out["model"] = model.name;
   out["mass"] = model.total_mass;
@@ -78,7 +91,8 @@ void Run(const KinematicsArguments& arguments) {
   out["frames"] = frames;
   std::cout << out.dump(2) << "\n";
   // Only after success: a failing command prints nothing but its one error line.
-  for (const std::string& warning : warnings) std::cerr << "wbp: warning: " << warning << "\n";
+  for (const std::string& warning : warnings)
+    std::cerr << "wbp: warning: " << OneLine(warning) << "\n";
 }
 
 }  // namespace

@@ -8,12 +8,14 @@
 //   2. declare it in tools/wbp/commands.h and call it below;
 //   3. add foo_command.cc to tools/wbp/CMakeLists.txt.
 // A callback reports failure by throwing (std::exception): main prints ONE line
-// "wbp: error: <what()>" on stderr and exits with 1. Results go to stdout; warnings to stderr as
+// "wbp: error: <what()>" on stderr (control characters escaped: always one line) and exits
+// with 1. Results go to stdout; warnings to stderr as
 // "wbp: warning: ...". Exit 0 on success.
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
 
+#include "core/util/text.h"
 #include "tools/wbp/commands.h"
 
 int main(int argc, char** argv) {
@@ -33,10 +35,12 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
-    std::cerr << "wbp: error: " << e.what() << " (see 'wbp --help')\n";
-    return e.get_exit_code();
+    // Every usage error exits 1 like any other failure (CLI11's own codes, 105 for a missing
+    // file, would collide with nothing documented and mean nothing to a caller).
+    std::cerr << "wbp: error: " << wbp::OneLine(e.what()) << " (see 'wbp --help')\n";
+    return 1;
   } catch (const std::exception& e) {
-    std::cerr << "wbp: error: " << e.what() << "\n";
+    std::cerr << "wbp: error: " << wbp::OneLine(e.what()) << "\n";
     return 1;
   }
   return 0;
