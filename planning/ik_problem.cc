@@ -145,6 +145,12 @@ void IkProblem::AddConstraints(const ConstraintRegistry& registry, const YAML::N
     for (const YAML::Node& entry : entries) build(entry, problem_);
     return;
   }
+  if (pruned_) {
+    throw std::logic_error(
+        "IkProblem::AddConstraints: called twice on a problem with fixed postures (the first "
+        "call removed the unused ones); add every entry in one call");
+  }
+  pruned_ = true;
   // Build into a scratch problem with the same blocks, then keep the terms that involve the
   // free posture or only auxiliary blocks (a factory's extra variables), and the auxiliary
   // blocks those terms use (renumbered in order).
@@ -160,22 +166,50 @@ void IkProblem::AddConstraints(const ConstraintRegistry& registry, const YAML::N
     }
     return !touches_fixed;
   };
+  // The problem keeps only the fixed postures that a kept term reads: a sequence's sample k
+  // would otherwise carry all k earlier postures as (bounded, constant) variables with their
+  // kinematics, and a dense solver (SLSQP) would pay O(k^3) per iteration for them.
+  std::vector<bool> used(scratch.num_blocks(), false);
+  used[q_block_] = true;
+  const auto mark = [&](const std::vector<BlockId>& blocks) {
+    if (!keep(blocks)) return;
+    for (BlockId id : blocks) used[id] = true;
+  };
+  for (const Problem::ConstraintBinding& binding : scratch.constraints()) mark(binding.blocks);
+  for (const Problem::CostBinding& binding : scratch.costs()) mark(binding.blocks);
+  for (const Problem::CostBinding& binding : problem_.costs()) mark(binding.blocks);
+  Problem compact;
   std::vector<BlockId> new_id(scratch.num_blocks(), -1);
-  for (BlockId id = 0; id < num_postures; ++id) new_id[id] = id;
+  for (BlockId id = 0; id < num_postures; ++id) {
+    if (used[id]) new_id[id] = compact.AddVariableBlock(problem_.block(id));
+  }
+  for (const Problem::SharedBinding& shared : problem_.shared_computations()) {
+    bool all_used = true;
+    for (BlockId id : shared.blocks) all_used = all_used && used[id];
+    if (!all_used) continue;
+    std::vector<BlockId> blocks;
+    for (BlockId id : shared.blocks) blocks.push_back(new_id[id]);
+    compact.AddSharedComputation(shared.computation, blocks);
+  }
   auto remap = [&](const std::vector<BlockId>& blocks) {
     std::vector<BlockId> out;
     for (BlockId id : blocks) {
-      if (new_id[id] < 0) new_id[id] = problem_.AddVariableBlock(scratch.block(id));
+      if (new_id[id] < 0) new_id[id] = compact.AddVariableBlock(scratch.block(id));
       out.push_back(new_id[id]);
     }
     return out;
   };
+  for (const Problem::CostBinding& binding : problem_.costs()) {
+    compact.AddCost(binding.cost, remap(binding.blocks));
+  }
   for (const Problem::ConstraintBinding& binding : scratch.constraints()) {
-    if (keep(binding.blocks)) problem_.AddConstraint(binding.constraint, remap(binding.blocks));
+    if (keep(binding.blocks)) compact.AddConstraint(binding.constraint, remap(binding.blocks));
   }
   for (const Problem::CostBinding& binding : scratch.costs()) {
-    if (keep(binding.blocks)) problem_.AddCost(binding.cost, remap(binding.blocks));
+    if (keep(binding.blocks)) compact.AddCost(binding.cost, remap(binding.blocks));
   }
+  problem_ = std::move(compact);
+  q_block_ = new_id[q_block_];
 }
 
 Eigen::VectorXd IkProblem::ExtractPosture(const Eigen::VectorXd& x) const {

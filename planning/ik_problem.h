@@ -75,7 +75,10 @@ class IkProblem {
   /// Adds the constraint entries (a YAML list of registry entries) for the postures in their
   /// spans. An entry whose span excludes the free posture is skipped; with fixed postures,
   /// only the constraint blocks that involve a free variable are kept (rows on fixed postures
-  /// alone are constants, already met when they were solved).
+  /// alone are constants, already met when they were solved), and only the fixed postures
+  /// that a kept block reads stay in problem() (so a sequence's k-th sample costs the same as
+  /// the first; postures() still lists every posture, with the block ids the entries saw).
+  /// With fixed postures, call it once (a second call throws std::logic_error).
   /// @throws SpecError for a bad entry.
   void AddConstraints(const ConstraintRegistry& registry, const YAML::Node& entries,
                       const SpecContext& context);
@@ -102,6 +105,7 @@ class IkProblem {
   std::vector<std::shared_ptr<PostureKinematics>> kinematics_;  // one per posture
   BlockId q_block_ = -1;
   int num_fixed_ = 0;
+  bool pruned_ = false;  // AddConstraints removed the fixed postures no term reads
 };
 
 }  // namespace wbp
