@@ -14,10 +14,16 @@ namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
 
-// A strictly positive finite number from `node`.
+// A strictly positive finite size (m) from `node`, at most kMaxCollisionShapeSize.
 double ReadPositive(const SpecReader& reader, const YAML::Node& node, const std::string& field) {
   const double value = reader.ReadDouble(node, field);
   if (!(value > 0.0)) throw reader.Error(node, field, "must be positive");
+  if (value > kMaxCollisionShapeSize) {
+    throw reader.Error(node, field,
+                       "is " + std::to_string(value) +
+                           " m; expected at most 1000 m (collision "
+                           "distances lose precision at larger scales)");
+  }
   return value;
 }
 
@@ -46,6 +52,11 @@ CollisionGeometry ReadEnvironmentShape(const YAML::Node& node, const SpecContext
     const Eigen::Vector3d size = reader.RequiredVector3("box");
     for (int k = 0; k < 3; ++k) {
       if (!(size[k] > 0.0)) throw reader.Error("box", "side lengths must be positive");
+      if (size[k] > kMaxCollisionShapeSize) {
+        throw reader.Error("box", "side length " + std::to_string(size[k]) +
+                                      " m; expected at most 1000 m (collision distances lose "
+                                      "precision at larger scales)");
+      }
     }
     geometry.type = CollisionGeometry::Type::kBox;
     geometry.box_size = size;

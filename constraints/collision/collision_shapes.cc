@@ -36,6 +36,17 @@ void RequirePositive(double value, const char* field, const std::string& where) 
   }
 }
 
+// Sizes beyond kMaxCollisionShapeSize are refused: FCL's distances lose precision with the
+// scale (a box 1e18 m tall reads 1e-2 m off), so such a shape would make the constraint and
+// the independent check disagree.
+void RequireBoundedSize(double value, const char* field, const std::string& where) {
+  if (!(value <= kMaxCollisionShapeSize)) {
+    throw std::runtime_error(where + ": " + field + " is " + std::to_string(value) +
+                             " m; expected at most " + std::to_string(kMaxCollisionShapeSize) +
+                             " m (collision distances lose precision at larger scales)");
+  }
+}
+
 }  // namespace
 
 struct CollisionShapes::Impl {
@@ -63,23 +74,32 @@ struct CollisionShapes::Impl {
     using Type = CollisionGeometry::Type;
     switch (g.type) {
       case Type::kBox:
-        for (int k = 0; k < 3; ++k) RequirePositive(g.box_size[k], "box size", where);
+        for (int k = 0; k < 3; ++k) {
+          RequirePositive(g.box_size[k], "box size", where);
+          RequireBoundedSize(g.box_size[k], "box size", where);
+        }
         info.bounding_radius = 0.5 * g.box_size.norm();
         info.half_extents_G = 0.5 * g.box_size;
         return std::make_shared<fcl::Boxd>(g.box_size);
       case Type::kSphere:
         RequirePositive(g.radius, "radius", where);
+        RequireBoundedSize(g.radius, "radius", where);
+        RequireBoundedSize(g.length, "length", where);
         info.bounding_radius = g.radius;
         info.half_extents_G.setConstant(g.radius);
         return std::make_shared<fcl::Sphered>(g.radius);
       case Type::kCylinder:
         RequirePositive(g.radius, "radius", where);
+        RequireBoundedSize(g.radius, "radius", where);
+        RequireBoundedSize(g.length, "length", where);
         RequirePositive(g.length, "length", where);
         info.bounding_radius = std::hypot(g.radius, 0.5 * g.length);
         info.half_extents_G = Eigen::Vector3d(g.radius, g.radius, 0.5 * g.length);
         return std::make_shared<fcl::Cylinderd>(g.radius, g.length);
       case Type::kCapsule:
         RequirePositive(g.radius, "radius", where);
+        RequireBoundedSize(g.radius, "radius", where);
+        RequireBoundedSize(g.length, "length", where);
         if (!(g.length >= 0.0) || !std::isfinite(g.length)) {
           throw std::runtime_error(where + ": capsule length must be >= 0 and finite");
         }
@@ -100,6 +120,7 @@ struct CollisionShapes::Impl {
     if (found == hulls.end()) found = hulls.emplace(key, BuildHull(g, where)).first;
     info.p_GC = found->second.p_GC;
     info.bounding_radius = found->second.radius;
+    RequireBoundedSize(info.bounding_radius + info.p_GC.norm(), "mesh extent (scaled)", where);
     info.half_extents_G = found->second.half_extents;
     return found->second.convex;
   }

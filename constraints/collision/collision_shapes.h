@@ -14,6 +14,11 @@
 
 namespace wbp {
 
+/// Largest accepted size (m) of a collision shape: box side, radius, length, or a mesh's scaled
+/// extent from its origin. FCL's distances lose precision with the scale (a box 1e18 m tall
+/// reads 1e-2 m off); 1 km keeps them far below the solver tolerances.
+inline constexpr double kMaxCollisionShapeSize = 1000.0;
+
 /// One collision shape G: on body `body` at X_BG, or (body == -1) fixed in world at X_WG.
 /// Its bounding sphere (centre p_GC in G, radius in m) and bounding box (centred at p_GC, half
 /// extents `half_extents_G` along G's axes) give cheap lower bounds on distances.
