@@ -11,6 +11,9 @@ option(WBP_CHECK_NO_MALLOC
        "Define EIGEN_RUNTIME_NO_MALLOC so tests can prove hot paths do not allocate" OFF)
 option(WBP_WERROR "Treat warnings in wbp's own code as errors" ON)
 option(BUILD_SHARED_LIBS "Build wbp's libraries as shared libraries (needed for plugins)" ON)
+set(WBP_SANITIZE "" CACHE STRING
+    "Sanitizers for every target, as for -fsanitize= (e.g. address,undefined); empty: none")
+option(WBP_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -47,6 +50,25 @@ if(WBP_WITH_IPOPT)
   pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 endif()
 
+# ---- Sanitizers (docs/reliability.md): every target, tests and plugins included ------------------
+if(WBP_SANITIZE)
+  # No recovery: the first report fails the test. Frame pointers for readable stacks.
+  set(WBP_SANITIZE_FLAGS -fsanitize=${WBP_SANITIZE} -fno-sanitize-recover=all
+      -fno-omit-frame-pointer)
+  add_compile_options(${WBP_SANITIZE_FLAGS})
+  add_link_options(${WBP_SANITIZE_FLAGS})
+  add_compile_definitions(WBP_SANITIZED)
+  # For the tests that build a project against the installed wbp (tests/install,
+  # examples/out_of_tree): they need the same runtime.
+  string(REPLACE ";" " " WBP_SANITIZE_FLAGS_STRING "${WBP_SANITIZE_FLAGS}")
+  message(STATUS "wbp: sanitizers on: ${WBP_SANITIZE_FLAGS_STRING}")
+endif()
+if(WBP_FUZZ)
+  # Coverage instrumentation for libFuzzer in every target; the fuzz executables link the
+  # fuzzer runtime (tests/fuzz). Use with WBP_SANITIZE=address,undefined.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # ---- Compile flags for wbp's own code -----------------------------------------------------------
 add_library(wbp_options INTERFACE)
 add_library(wbp::options ALIAS wbp_options)
@@ -73,6 +95,9 @@ if(WBP_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
   add_subdirectory(examples/plugin)
+endif()
+if(WBP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(WBP_BUILD_BENCH)
   find_package(benchmark REQUIRED CONFIG)

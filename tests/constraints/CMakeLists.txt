@@ -49,6 +49,7 @@ add_test(NAME constraints_out_of_tree_example
     -DEXAMPLE_SOURCE_DIR=${PROJECT_SOURCE_DIR}/examples/out_of_tree
     -DGENERATOR=${CMAKE_GENERATOR}
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    "-DSANITIZE_FLAGS=${WBP_SANITIZE_FLAGS_STRING}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_out_of_tree_test.cmake)
 set_tests_properties(constraints_out_of_tree_example PROPERTIES TIMEOUT 300)
 wbp_add_test(constraint_no_malloc_test SOURCES constraint_no_malloc_test.cc

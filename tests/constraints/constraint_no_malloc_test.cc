@@ -30,7 +30,7 @@ const std::set<std::string> kTypesCallingFcl = {"collision_avoidance"};
 
 TEST(ConstraintNoMalloc, EvaluationOfEveryTypeDoesNotAllocate) {
 #if !defined(WBP_HAVE_ALLOCATION_COUNTER)
-  GTEST_SKIP() << "allocation counter needs glibc";
+  GTEST_SKIP() << WBP_NO_ALLOCATION_COUNTER_REASON;
 #else
   auto model = Humanoid();
   if (!model) GTEST_SKIP() << "models/humanoid/humanoid.urdf is missing";
@@ -102,7 +102,7 @@ TEST(ConstraintNoMalloc, EvaluationOfEveryTypeDoesNotAllocate) {
 // types read the knots' dynamic blocks, posture types their q blocks.
 TEST(ConstraintNoMalloc, EvaluationOnTrajectoryKnotsDoesNotAllocate) {
 #if !defined(WBP_HAVE_ALLOCATION_COUNTER)
-  GTEST_SKIP() << "allocation counter needs glibc";
+  GTEST_SKIP() << WBP_NO_ALLOCATION_COUNTER_REASON;
 #else
   auto model = Humanoid();
   if (!model) GTEST_SKIP() << "models/humanoid/humanoid.urdf is missing";

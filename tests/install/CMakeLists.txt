@@ -8,5 +8,6 @@ add_test(NAME test_install_find_package
     -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DGENERATOR=${CMAKE_GENERATOR}
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    "-DSANITIZE_FLAGS=${WBP_SANITIZE_FLAGS_STRING}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake)
 set_tests_properties(test_install_find_package PROPERTIES TIMEOUT 300)

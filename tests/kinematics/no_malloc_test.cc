@@ -31,6 +31,9 @@ class MallocFence {
 };
 
 void RunAll(const Model& model) {
+#if defined(WBP_SANITIZED)
+  GTEST_SKIP() << WBP_NO_ALLOCATION_COUNTER_REASON;
+#endif
   KinematicsData data(model);
   const Eigen::VectorXd q = RandomConfiguration(model, 51);
   const Eigen::VectorXd v = testing::RandomVelocity(model, 52);

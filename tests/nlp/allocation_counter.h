@@ -7,7 +7,17 @@
 
 #include <cstddef>
 
-#if defined(__GLIBC__)
+// Under the sanitizers (WBP_SANITIZE) there is no counter: ASan replaces malloc itself, and a
+// second replacement aborts the test binary at start-up. The tests skip with this reason.
+#if defined(WBP_SANITIZED)
+#define WBP_NO_ALLOCATION_COUNTER_REASON                                                   \
+  "allocation counting is off in sanitizer builds (WBP_SANITIZE): its malloc replacement " \
+  "conflicts with AddressSanitizer's"
+#elif !defined(__GLIBC__)
+#define WBP_NO_ALLOCATION_COUNTER_REASON "allocation counting needs glibc"
+#endif
+
+#if defined(__GLIBC__) && !defined(WBP_SANITIZED)
 #define WBP_HAVE_ALLOCATION_COUNTER 1
 extern "C" {
 void* __libc_malloc(size_t size);

@@ -22,7 +22,7 @@ class CountingComputation : public SharedComputation {
 
 TEST(ProblemNoMalloc, EvaluationDoesNotAllocate) {
 #if !defined(WBP_HAVE_ALLOCATION_COUNTER)
-  GTEST_SKIP() << "allocation counting needs glibc";
+  GTEST_SKIP() << WBP_NO_ALLOCATION_COUNTER_REASON;
 #else
   Problem problem = testing::MakeHandProblem();
   auto shared = std::make_shared<CountingComputation>();
@@ -54,7 +54,7 @@ TEST(ProblemNoMalloc, EvaluationDoesNotAllocate) {
 
 TEST(ProblemNoMalloc, CounterSeesAllocations) {
 #if !defined(WBP_HAVE_ALLOCATION_COUNTER)
-  GTEST_SKIP() << "allocation counting needs glibc";
+  GTEST_SKIP() << WBP_NO_ALLOCATION_COUNTER_REASON;
 #else
   // The fence must be able to fail: a std::vector allocation inside it is counted.
   testing::AllocationFence fence;

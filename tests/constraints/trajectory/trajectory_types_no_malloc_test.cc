@@ -45,6 +45,8 @@ void ExpectNoAllocation(std::shared_ptr<const Model> model, const TrajectoryLayo
   EXPECT_TRUE(values.allFinite());
   EXPECT_TRUE(hessian.allFinite());
   EXPECT_GT(problem.num_constraints(), 0);
+#else
+  GTEST_SKIP() << WBP_NO_ALLOCATION_COUNTER_REASON;
 #endif
 }
 
