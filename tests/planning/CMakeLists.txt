@@ -3,6 +3,7 @@ wbp_add_test(test_ik_problem SOURCES test_ik_problem.cc LIBS wbp_planning)
 wbp_add_test(test_ik_spec SOURCES test_ik_spec.cc LIBS wbp_planning)
 wbp_add_test(test_ik_examples SOURCES test_ik_examples.cc LIBS wbp_planning fcl)
 wbp_add_test(test_ik_natural_feet SOURCES test_ik_natural_feet.cc LIBS wbp_planning)
+wbp_add_test(test_ik_sequence_scaling SOURCES test_ik_sequence_scaling.cc LIBS wbp_planning)
 
 # `wbp ik` end to end: exit codes 0 (solved, posture written), 1 (bad input, one error line),
 # 2 (failed solve, report printed).
@@ -70,3 +71,14 @@ set_tests_properties(test_plan_examples PROPERTIES TIMEOUT 300)
 set_property(TEST test_plan_examples PROPERTY ENVIRONMENT GTEST_FILTER=-*.Long*)
 add_test(NAME test_plan_examples_long COMMAND test_plan_examples --gtest_filter=*.Long*)
 set_tests_properties(test_plan_examples_long PROPERTIES LABELS long TIMEOUT 900)
+
+# Numerical faults through `wbp ik` / `wbp plan`: a plugin returning NaN/Inf at chosen points,
+# singular configurations.
+add_library(wbp_numerical_fault_plugin MODULE numerical_fault_plugin.cc)
+target_link_libraries(wbp_numerical_fault_plugin PRIVATE wbp_constraints wbp_options)
+wbp_add_test(test_numerical_faults SOURCES test_numerical_faults.cc
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_numerical_faults PRIVATE WBP_EXE="$<TARGET_FILE:wbp>"
+  WBP_FAULT_PLUGIN="$<TARGET_FILE:wbp_numerical_fault_plugin>")
+target_include_directories(test_numerical_faults PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_numerical_faults wbp wbp_numerical_fault_plugin)
