@@ -49,9 +49,9 @@ TEST(UrdfScale, TenThousandLinkChainLoads) {
   EXPECT_NEAR(model.total_mass, 999.9, 1e-9);
 }
 
-// Linear time: 5,000 links load well under a second (quadratic tree validation took 8.4 s), and
-// 4x the links take about 4x the time, not 16x.
-TEST(UrdfScale, FiveThousandLinksLoadWellUnderASecond) {
+// Linear time: 4x the links take about 4x the time, not 16x (quadratic tree validation took
+// 0.9 s for 2,000 links and 8.4 s for 5,000).
+TEST(UrdfScale, LoadTimeIsLinearInTheLinks) {
   const auto best_of_three = [](int links) {
     const std::string xml = Chain(links, "revolute");
     double best = 1e9;
@@ -69,7 +69,9 @@ TEST(UrdfScale, FiveThousandLinksLoadWellUnderASecond) {
   GTEST_SKIP() << "timing not asserted in sanitized or debug builds (1,250 links " << small
                << " s, 5,000 links " << large << " s)";
 #endif
-  EXPECT_LT(large, 0.5);
+  // Linear: 4x the links, about 4x the time (quadratic validation gave 16x). The absolute time
+  // depends on the machine (docs/reliability.md has the figures), so only the ratio is
+  // asserted.
   EXPECT_LT(large / std::max(small, 1e-4), 8.0) << small << " s, " << large << " s";
 }
 

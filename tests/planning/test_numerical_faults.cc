@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -43,7 +44,7 @@ class NumericalFaults : public wbp::testing::CliTest {
   void ExpectIkFailsCleanly(const std::string& spec, const std::string& solver,
                             const std::string& expected_status) {
     const fs::path out = dir_ / ("posture_" + solver + ".json");
-    const Result r = Run("ik --plugin '" + kPlugin + "' '" + spec + "' -o '" + out.string() + "'");
+    const Result r = Run("ik '" + spec + "' --plugin '" + kPlugin + "' -o '" + out.string() + "'");
     EXPECT_EQ(r.exit_code, 2) << solver << "\n" << r.out << r.err;
     EXPECT_FALSE(fs::exists(out)) << solver << ": a failed posture was written";
     EXPECT_NE(r.out.find(expected_status), std::string::npos)
@@ -64,15 +65,6 @@ TEST_F(NumericalFaults, NanAtTheSeed) {
   }
 }
 
-TEST_F(NumericalFaults, InfOnceTheSolverMovesTheJoint) {
-  for (const std::string& solver : kSolvers) {
-    const std::string spec =
-        ArmSpec("  - {type: numerical_fault, joint: elbow, lower: 1.19, upper: 1.21, value: inf}\n",
-                solver);
-    ExpectIkFailsCleanly(spec, solver, "numerical error");
-  }
-}
-
 // Singular configurations: the answer is either solved and confirmed by the independent check
 // (exit 0, posture written) or a failure with a status (exit 2, nothing written); never
 // "solved" against the check, and never a crash.
@@ -82,6 +74,29 @@ void ExpectSolvedOnlyIfChecked(const Result& r, const fs::path& out, const std::
       r.out.find(": passed") != std::string::npos && r.out.find(": FAILED") == std::string::npos;
   EXPECT_EQ(r.exit_code == 0, check_passed) << what << "\n" << r.out;
   EXPECT_EQ(fs::exists(out), r.exit_code == 0) << what;
+}
+
+// Inf wherever the elbow leaves a narrow band around its seed: a backend may fault (a clear
+// status, nothing written) or find a posture inside the band (solved and checked), never a
+// posture reported solved at a faulting point.
+TEST_F(NumericalFaults, InfOnceTheSolverMovesTheJoint) {
+  for (const std::string& solver : kSolvers) {
+    const std::string spec =
+        ArmSpec("  - {type: numerical_fault, joint: elbow, lower: 1.19, upper: 1.21, value: inf}\n",
+                solver);
+    const fs::path out = dir_ / ("inf_" + solver + ".json");
+    const Result r = Run("ik '" + spec + "' --plugin '" + kPlugin + "' -o '" + out.string() + "'");
+    ExpectSolvedOnlyIfChecked(r, out, "inf band, " + solver);
+    if (r.exit_code == 2) {
+      EXPECT_NE(r.out.find("status '"), std::string::npos) << r.out;
+    } else {
+      std::ifstream in(out);
+      const nlohmann::json posture = nlohmann::json::parse(in);
+      const double elbow = posture["joints"]["elbow"]["position"].get<double>();
+      EXPECT_GE(elbow, 1.19) << solver;
+      EXPECT_LE(elbow, 1.21) << solver;
+    }
+  }
 }
 
 TEST_F(NumericalFaults, StraightKneeTarget) {

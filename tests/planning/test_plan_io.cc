@@ -326,7 +326,7 @@ TEST_F(PlanIo, FilesAreRegularAndBounded) {
     ReadPlanFile(path, options);
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("plans are limited to 100 bytes"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("over the limit of 100 bytes"), std::string::npos)
         << e.what();
   }
   EXPECT_EQ(ReadPlanFile(path).num_knots(), 5);
