@@ -7,7 +7,9 @@ namespace wbp {
 namespace {
 
 double RowViolation(double value, double lower, double upper) {
-  if (std::isnan(value)) return std::numeric_limits<double>::infinity();
+  // A NaN or infinite value is never within its bounds: +Inf under an upper bound of +Inf
+  // would otherwise read as satisfied (max(0, -inf, inf - inf) = 0).
+  if (!std::isfinite(value)) return std::numeric_limits<double>::infinity();
   return std::max({0.0, lower - value, value - upper});
 }
 

@@ -1,6 +1,8 @@
 #include "planning/trajectory_planner.h"
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "planning/trajectory_problem.h"
@@ -100,7 +102,12 @@ PlanResult PlanTrajectory(const TrajectorySpec& spec, const ConstraintRegistry& 
   result.plan.solver.backend = solver_name;
   result.plan.solver.status = ToString(result.solve.status);
   result.plan.solver.iterations = result.total_iterations;
-  result.plan.solver.worst_violation = result.solve.max_violation;
+  // JSON has no NaN or infinity: a non-finite worst violation (a row that evaluated to NaN or
+  // Inf) is recorded as the largest double, so that the failed plan can still be written,
+  // marked unsolved.
+  result.plan.solver.worst_violation = std::isfinite(result.solve.max_violation)
+                                           ? result.solve.max_violation
+                                           : std::numeric_limits<double>::max();
   PlanCheckOptions check;
   check.tolerance = common.feasibility_tolerance;
   const auto check_start = Clock::now();

@@ -127,7 +127,7 @@ TEST_F(NumericalFaults, BaseOrientationHalfATurnFromTheSeed) {
                   "model: " + humanoid +
                       "\ncost: {joints: 1}\n"
                       "constraints:\n  - {type: orientation, name: turn, frame: " +
-                      "pelvis, quaternion_wxyz: [0, 0, 0, 1]}\n"
+                      "pelvis, quaternion_wxyz: [0, 0, 0, 1], tolerance_deg: 0}\n"
                       "solver: {name: " +
                       solver + ", feasibility_tolerance: 1.0e-6, max_seconds: 20}\n");
     const fs::path out = dir_ / ("turn_" + solver + ".json");
