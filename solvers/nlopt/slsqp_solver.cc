@@ -562,6 +562,13 @@ SolveResult SlsqpSolver::DoSolve(Problem& problem, const WarmStart& start,
     case nlopt::ROUNDOFF_LIMITED:
       if (feasible)
         return run.Finish(result, SolveStatus::kSolved, nlopt_name + ": converged" + counts);
+      // NLopt "converges" on NaN/Inf rows (it cannot tell them from a stall): that is a
+      // numerical error of the problem, not an infeasible one.
+      if (!std::isfinite(result.max_violation)) {
+        return run.Finish(result, SolveStatus::kNumericalError,
+                          nlopt_name + ": stopped where the problem does not evaluate" + counts +
+                              "; " + infeasibility());
+      }
       return run.Finish(
           result, SolveStatus::kInfeasible,
           nlopt_name + ": converged to an infeasible point" + counts + "; " + infeasibility());
