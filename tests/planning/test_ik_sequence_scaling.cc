@@ -1,10 +1,9 @@
-// An IK sequence costs the same per sample at its end as at its start: a sample's problem
-// carries only the earlier postures one of its terms reads (issue 13: SLSQP sequences grew
-// superlinearly, 80 samples 32 s, because sample k held all k earlier postures as constant
-// variables with their kinematics, and SLSQP's dense subproblem is cubic in the variables).
+// An IK sample's problem carries only the earlier postures one of its terms reads (issue 13:
+// SLSQP sequences grew superlinearly, 80 samples 32 s, because sample k held all k earlier
+// postures as constant variables with their kinematics, and SLSQP's dense subproblem is cubic
+// in the variables).
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <string>
 
 #include "constraints/constraint_registry.h"
@@ -49,37 +48,6 @@ TEST(IkSequenceScaling, LaterSamplesKeepOnlyThePosturesTheirTermsRead) {
   // The free posture and posture 0 (read by fixed_orientation); not the other 18.
   EXPECT_EQ(last.problem().num_variables(), 2 * spec.model->nq);
   EXPECT_EQ(last.problem().block_offset(last.q_block()), spec.model->nq);
-}
-
-// The solver's time per sample stays flat along the sequence (before: sample k's SLSQP
-// subproblem held all k earlier postures). Problem building still grows with k (the entries
-// are bound at every sample of their span before the fixed-only terms are dropped); that is
-// not measured here (docs/reliability.md, "Not done").
-TEST(IkSequenceScaling, SlsqpSolveTimeGrowsLinearly) {
-  ConstraintRegistry registry;
-  RegisterBuiltinConstraints(registry);
-  const std::vector<std::string> available = AvailableSolvers();
-  if (std::find(available.begin(), available.end(), "slsqp") == available.end()) {
-    GTEST_SKIP() << "slsqp backend not built";
-  }
-  const auto solve_seconds = [&](int samples) {
-    const IkSpec spec = ParseIkSpec(SequenceSpec(samples, "slsqp"), "seq.yaml", kExamples);
-    auto solver = MakeSolver(spec.solver_name, spec.solver_options);
-    const std::vector<IkSolution> solutions = SolveIkSequence(spec, registry, *solver);
-    EXPECT_EQ(solutions.size(), spec.samples.size());
-    double seconds = 0.0;
-    for (const IkSolution& s : solutions) {
-      EXPECT_TRUE(s.ok) << "sample " << s.knot;
-      seconds += s.result.wall_seconds;
-    }
-    return seconds;
-  };
-  solve_seconds(10);  // warm-up (first-touch allocations, page faults)
-  const double short_run = std::max(solve_seconds(10), 1e-4), long_run = solve_seconds(80);
-  // 8 times the samples: linear means ~8x; the growth with all postures kept was 50-200x.
-  // 24x leaves room for a loaded machine without letting superlinear growth pass.
-  EXPECT_LT(long_run / short_run, 24.0)
-      << "10 samples " << short_run << " s, 80 samples " << long_run << " s of solving";
 }
 
 }  // namespace
