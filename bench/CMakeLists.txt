@@ -8,7 +8,7 @@ function(wbp_add_bench name)
     WBP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" WBP_SHARED_DIR="${WBP_SHARED_DIR}")
 endfunction()
 
-foreach(area kinematics solvers ik nlp model)
+foreach(area kinematics solvers ik nlp model lcm)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

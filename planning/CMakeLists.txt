@@ -19,6 +19,7 @@ target_sources(wbp_planning PRIVATE
   contact_model.cc
   contact_geometry.cc
   file_hash.cc
+  model_cache.cc
   plan_io.cc
   plan_model.cc
   collision_distance.cc

@@ -30,7 +30,7 @@ IkSpec LoadIkSpec(const std::string& path) {
 }
 
 IkSpec ParseIkSpec(const std::string& yaml_text, const std::string& file,
-                   const std::string& directory) {
+                   const std::string& directory, const SpecModelLoader& load_model) {
   const SpecFields f(file, directory);
   YAML::Node root = ParseSpecRoot(yaml_text, file, "an IK spec");
   f.CheckKeys(root,
@@ -47,7 +47,7 @@ IkSpec ParseIkSpec(const std::string& yaml_text, const std::string& file,
   if (root["fixed_base"]) load.floating_base = !f.Bool(root["fixed_base"], "fixed_base");
   if (root["frames"]) load.frames_file = f.Path(root["frames"], "frames");
   try {
-    spec.model = std::make_shared<const Model>(LoadUrdfModel(spec.model_path, load));
+    spec.model = LoadSpecModel(load_model, spec.model_path, load);
   } catch (const std::exception& e) {
     throw f.Error(root["model"], "model", e.what());
   }

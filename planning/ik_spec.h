@@ -29,6 +29,7 @@
 
 #include "constraints/constraint_registry.h"
 #include "core/model/model.h"
+#include "planning/spec_model_loader.h"
 #include "solvers/solver.h"
 
 namespace wbp {
@@ -75,7 +76,8 @@ constexpr const char* kDefaultIkSolver = "ceres";
 /// the file for an unreadable file or a bad model/state file.
 IkSpec LoadIkSpec(const std::string& path);
 /// Same from YAML text; `file` names it in messages and `directory` anchors relative paths.
+/// `load_model` loads the URDF (default LoadUrdfModel; `wbp serve` passes its model cache).
 IkSpec ParseIkSpec(const std::string& yaml_text, const std::string& file,
-                   const std::string& directory);
+                   const std::string& directory, const SpecModelLoader& load_model = {});
 
 }  // namespace wbp

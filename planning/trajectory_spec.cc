@@ -226,7 +226,8 @@ TrajectorySpec LoadTrajectorySpec(const std::string& path) {
 }
 
 TrajectorySpec ParseTrajectorySpec(const std::string& yaml_text, const std::string& file,
-                                   const std::string& directory) {
+                                   const std::string& directory,
+                                   const SpecModelLoader& load_model) {
   const SpecFields f(file, directory);
   YAML::Node root = ParseSpecRoot(yaml_text, file, "a trajectory spec");
   f.CheckKeys(root,
@@ -247,7 +248,7 @@ TrajectorySpec ParseTrajectorySpec(const std::string& yaml_text, const std::stri
     load.frames_file = spec.frames_path;
   }
   try {
-    spec.model = std::make_shared<const Model>(LoadUrdfModel(spec.model_path, load));
+    spec.model = LoadSpecModel(load_model, spec.model_path, load);
   } catch (const std::exception& e) {
     throw f.Error(root["model"], "model", e.what());
   }

@@ -37,6 +37,7 @@
 #include "constraints/constraint_registry.h"
 #include "core/model/model.h"
 #include "planning/contact_model.h"
+#include "planning/spec_model_loader.h"
 #include "solvers/solver.h"
 
 namespace wbp {
@@ -104,7 +105,9 @@ constexpr const char* kDefaultPlanSolver = "ceres+ipopt";
 /// it cannot be read.
 TrajectorySpec LoadTrajectorySpec(const std::string& path);
 /// Same from YAML text; `file` names it in messages and `directory` anchors relative paths.
+/// `load_model` loads the URDF (default LoadUrdfModel; `wbp serve` passes its model cache).
 TrajectorySpec ParseTrajectorySpec(const std::string& yaml_text, const std::string& file,
-                                   const std::string& directory);
+                                   const std::string& directory,
+                                   const SpecModelLoader& load_model = {});
 
 }  // namespace wbp

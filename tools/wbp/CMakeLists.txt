@@ -9,4 +9,10 @@ add_executable(wbp
   export_command.cc
   plan_command.cc)
 target_link_libraries(wbp PRIVATE wbp_core wbp_planning wbp_options CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(WBP_WITH_LCM)
+  target_sources(wbp PRIVATE serve_command.cc request_command.cc publish_command.cc
+    listen_command.cc)
+  target_link_libraries(wbp PRIVATE wbp_messaging)
+  target_compile_definitions(wbp PRIVATE WBP_WITH_LCM)
+endif()
 install(TARGETS wbp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

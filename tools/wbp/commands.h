@@ -26,4 +26,13 @@ void AddExportCommand(CLI::App& app);
 /// `wbp plan SPEC -o PLAN.json`: plans a trajectory (tools/wbp/plan_command.cc).
 void AddPlanCommand(CLI::App& app);
 
+/// `wbp serve`: the planner process on LCM (tools/wbp/serve_command.cc, docs/lcm.md).
+void AddServeCommand(CLI::App& app);
+/// `wbp request SPEC.yaml`: sends a request to `wbp serve` and waits for the result.
+void AddRequestCommand(CLI::App& app);
+/// `wbp publish PLAN.json`: broadcasts a plan file on LCM.
+void AddPublishCommand(CLI::App& app);
+/// `wbp listen`: prints one line per wbp LCM message.
+void AddListenCommand(CLI::App& app);
+
 }  // namespace wbp::cli

@@ -25,6 +25,12 @@ int main(int argc, char** argv) {
   wbp::cli::AddCheckCommand(app);
   wbp::cli::AddExportCommand(app);
   wbp::cli::AddPlanCommand(app);
+#ifdef WBP_WITH_LCM
+  wbp::cli::AddServeCommand(app);
+  wbp::cli::AddRequestCommand(app);
+  wbp::cli::AddPublishCommand(app);
+  wbp::cli::AddListenCommand(app);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
