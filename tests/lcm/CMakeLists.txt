@@ -29,3 +29,9 @@ add_test(NAME lcm_python_client
     ${CMAKE_CURRENT_SOURCE_DIR}/run_python_client.sh $<TARGET_FILE:wbp> ${PROJECT_SOURCE_DIR}
     ${WBP_LCMTYPES_PYTHON_DIR})
 set_tests_properties(lcm_python_client PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS lcm)
+
+# `wbp publish` into `wbp listen`.
+add_test(NAME lcm_publish_listen
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_isolated.sh
+    ${CMAKE_CURRENT_SOURCE_DIR}/run_publish_listen.sh $<TARGET_FILE:wbp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(lcm_publish_listen PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS lcm)
