@@ -54,7 +54,7 @@ double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 enum CancelReason : int { kNotCancelled = 0, kByClient = 1, kByShutdown = 2, kByDeadline = 3 };
 
 // IPOPT's default linear solver (MUMPS) keeps global state: solves that use it run one at a
-// time (docs/lcm.md "Threads").
+// time (docs/lcm.md, `wbp serve`).
 std::mutex g_ipopt_mutex;
 
 // A request between its receipt and its answer.

@@ -15,7 +15,7 @@ target_compile_definitions(test_lcm_serve PRIVATE WBP_SOURCE_DIR="${PROJECT_SOUR
 target_include_directories(test_lcm_serve PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(test_lcm_serve wbp)
 foreach(name SolvesAnIkAndATrajectoryRequest AnswersBadMessagesAndCarriesOn
-    ACancelStopsALongSolve AFullQueueAnswersBusy SigtermAnswersEverything
+    ACancelStopsALongSolve ADeadlineTimesOut AFullQueueAnswersBusy SigtermAnswersEverything
     ALoggedSessionReplaysIntoListen)
   add_test(NAME lcm_${name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_isolated.sh $<TARGET_FILE:test_lcm_serve>

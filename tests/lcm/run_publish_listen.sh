@@ -7,9 +7,13 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 "$wbp" plan "$source/tests/lcm/specs/flight.yaml" -o "$dir/flight.json" > "$dir/plan.log" ||
   { cat "$dir/plan.log"; exit 1; }
-"$wbp" listen --count 1 --timeout 20 --channel WBP_PLAN > "$dir/listen.out" &
+"$wbp" listen --count 1 --timeout 30 --channel WBP_PLAN > "$dir/listen.out" 2> "$dir/listen.err" &
 listener=$!
-sleep 0.5
+# Publish once the listener is subscribed (it says so on stderr).
+tries=0
+until grep -q listening "$dir/listen.err" 2>/dev/null || [ $tries -ge 400 ]; do
+  sleep 0.05; tries=$((tries + 1))
+done
 "$wbp" publish "$dir/flight.json" || exit 1
 wait $listener
 cat "$dir/listen.out"

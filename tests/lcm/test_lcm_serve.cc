@@ -388,6 +388,25 @@ TEST_F(LcmServe, ACancelStopsALongSolve) {
   EXPECT_EQ(bus_.Result("ctrl-c")->status, lcmt_wbp_result::STATUS_CANCELLED);
 }
 
+// A deadline stops a long solve: TIMEOUT, and a request whose deadline passed in the queue is
+// not started.
+TEST_F(LcmServe, ADeadlineTimesOut) {
+  StartServer({"--workers", "1"});
+  lcmt_wbp_plan_request late = LongRequest("late");
+  late.deadline_seconds = 1.0;
+  lcmt_wbp_plan_request queued = Request("queued-late", kReach, lcmt_wbp_plan_request::KIND_IK);
+  queued.deadline_seconds = 0.5;
+  Send(late);
+  Send(queued);
+  ASSERT_TRUE(bus_.WaitForResult("late", 60));
+  ASSERT_TRUE(bus_.WaitForResult("queued-late", 10));
+  EXPECT_EQ(bus_.Result("late")->status, lcmt_wbp_result::STATUS_TIMEOUT)
+      << bus_.Result("late")->message;
+  EXPECT_LT(bus_.Result("late")->solve_seconds, 30.0);
+  EXPECT_EQ(bus_.Result("queued-late")->status, lcmt_wbp_result::STATUS_TIMEOUT);
+  EXPECT_NE(bus_.Result("queued-late")->message.find("while queued"), std::string::npos);
+}
+
 // With one worker and a queue of one, a third request is answered busy at once; a queued
 // request cancelled is answered cancelled.
 TEST_F(LcmServe, AFullQueueAnswersBusy) {
@@ -437,7 +456,8 @@ TEST_F(LcmServe, SigtermAnswersEverything) {
 TEST_F(LcmServe, ALoggedSessionReplaysIntoListen) {
   const std::string log = (dir_ / "session.lcmlog").string();
   Child logger({"/usr/bin/lcm-logger", "-f", "-q", log}, (dir_ / "logger.log").string());
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // lcm-logger says nothing when it is subscribed: give it a second.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
   StartServer();
   Send(Request("logged", kReach, lcmt_wbp_plan_request::KIND_IK));
   ASSERT_TRUE(bus_.WaitForResult("logged", 60));
@@ -452,7 +472,12 @@ TEST_F(LcmServe, ALoggedSessionReplaysIntoListen) {
 
   Child listen({kWbp, "listen", "--timeout", "15", "--channel", "WBP_(REQUEST|RESULT)"},
                (dir_ / "listen.log").string());
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // Replay only once the listener is subscribed (it says so on stderr).
+  const Clock::time_point ready_by = Clock::now() + std::chrono::seconds(20);
+  while (Clock::now() < ready_by && listen.Log().find("listening") == std::string::npos) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_NE(listen.Log().find("listening"), std::string::npos) << listen.Log();
   Child player({"/usr/bin/lcm-logplayer", "--speed=4", log}, (dir_ / "player.log").string());
   EXPECT_EQ(player.Wait(30), 0) << player.Log();
   // Stop the listener once it has printed the replayed result.

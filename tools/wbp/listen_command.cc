@@ -1,5 +1,6 @@
 // `wbp listen`: prints one line per LCM message of the wbp types that arrives (the type found
 // by its fingerprint, so any channel works), e.g. for watching a server or a replayed log.
+// Once subscribed it prints "wbp listen: listening" on stderr.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
@@ -119,6 +120,9 @@ void Run(const ListenArguments& a) {
   for (const std::string& channel : channels) {
     bus.subscribe(channel, &Printer::On, &printer)->setQueueCapacity(10000);
   }
+  // Subscribed: say so on stderr, so that scripts can wait for it before publishing.
+  std::fprintf(stderr, "wbp listen: listening\n");
+  std::fflush(stderr);
   const auto start = std::chrono::steady_clock::now();
   while (a.count <= 0 || printer.count < a.count) {
     if (a.timeout > 0 &&
