@@ -9,5 +9,6 @@ target_sources(wbp_core PRIVATE
   urdf_validation.cc
   urdf_dialect.cc
   urdf_loader.cc
+  urdf_visuals.cc
   frames_file.cc
   robot_state.cc)

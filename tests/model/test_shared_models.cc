@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/model/urdf_loader.h"
+#include "core/model/urdf_visuals.h"
 
 namespace wbp {
 namespace {
@@ -83,6 +84,23 @@ class SharedModelsTest : public ::testing::Test {
     EXPECT_GT(meshes, 0);
   }
 
+  // The visual model of a shared URDF: every visual mesh resolved, no warning.
+  void ExpectVisualMeshesResolved(const Model& model, const std::string& relative_path) {
+    std::vector<std::string> warnings;
+    const VisualModel visuals = LoadUrdfVisualModel(
+        model, (kShared / "models" / relative_path).string(), {package_root_.string()}, &warnings);
+    EXPECT_TRUE(warnings.empty()) << ::testing::PrintToString(warnings);
+    int meshes = 0;
+    for (const VisualGeometry& visual : visuals.geometries) {
+      EXPECT_GE(visual.body, 0);
+      EXPECT_LT(visual.body, model.num_bodies());
+      if (visual.shape.type != CollisionGeometry::Type::kMesh) continue;
+      ++meshes;
+      EXPECT_TRUE(fs::is_regular_file(visual.shape.mesh_path)) << visual.shape.mesh_path;
+    }
+    EXPECT_GT(meshes, 0);
+  }
+
   fs::path package_root_;
 };
 
@@ -92,6 +110,7 @@ TEST_F(SharedModelsTest, Solo12) {
   EXPECT_TRUE(warnings.empty()) << ::testing::PrintToString(warnings);
   CheckAgainstReference(model, "solo12");
   ExpectAllMeshesResolved(model);
+  ExpectVisualMeshesResolved(model, "solo12/robots/solo12.urdf");
   EXPECT_EQ(model.bodies[0].name, "base_link");
   EXPECT_EQ(model.frames[model.GetFrame("FL_FOOT")].kind, Frame::Kind::kMergedLink);
 }
@@ -112,6 +131,7 @@ TEST_F(SharedModelsTest, HyqWarnsAboutPlaceholderBodies) {
   const Model model = Load("hyq/robots/hyq_no_sensors.urdf", true, warnings);
   CheckAgainstReference(model, "hyq");
   ExpectAllMeshesResolved(model);
+  ExpectVisualMeshesResolved(model, "hyq/robots/hyq_no_sensors.urdf");
   bool base_link_warned = false;
   for (const std::string& warning : warnings) {
     if (warning.find("link 'base_link'") != std::string::npos) base_link_warned = true;
@@ -129,6 +149,7 @@ TEST_F(SharedModelsTest, PandaFixedBase) {
   EXPECT_EQ(model.bodies[0].name, "panda_link0");
   CheckAgainstReference(model, "panda");
   ExpectAllMeshesResolved(model);
+  ExpectVisualMeshesResolved(model, "panda/urdf/panda.urdf");
   bool mimic_warned = false;
   for (const std::string& warning : warnings) {
     if (warning.find("mimic") != std::string::npos) mimic_warned = true;
