@@ -66,6 +66,7 @@ add_subdirectory(core)
 add_subdirectory(constraints)
 add_subdirectory(solvers)
 add_subdirectory(planning)
+add_subdirectory(viewer)
 add_subdirectory(tools)
 
 if(WBP_BUILD_TESTS)

@@ -89,7 +89,8 @@ constexpr CategoryInfo kCategories[kNumCategories] = {
 
 class Accumulator {
  public:
-  Accumulator(double weight, double tolerance) : tolerance_(tolerance) {
+  Accumulator(double weight, double tolerance, int num_knots)
+      : tolerance_(tolerance), knot_worst_(num_knots, 0.0) {
     for (int c = 0; c < kNumCategories; ++c) {
       ResidualCategory& r = categories_[c];
       r.name = kCategories[c].name;
@@ -113,7 +114,12 @@ class Accumulator {
       r.detail = detail;
     }
     if (!(value / r.scale <= tolerance_)) ++r.violated;
+    if (knot < 0 || knot >= static_cast<int>(knot_worst_.size())) return;
+    double& knot_worst = knot_worst_[knot];
+    if (!std::isnan(knot_worst) && !(value / r.scale <= knot_worst)) knot_worst = value / r.scale;
   }
+
+  const std::vector<double>& knot_worst() const { return knot_worst_; }
 
   std::vector<ResidualCategory> Take() {
     return std::vector<ResidualCategory>(std::begin(categories_), std::end(categories_));
@@ -121,6 +127,7 @@ class Accumulator {
 
  private:
   double tolerance_;
+  std::vector<double> knot_worst_;
   ResidualCategory categories_[kNumCategories];
 };
 
@@ -208,7 +215,7 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
     throw std::runtime_error("model '" + model.name + "' has no weight (mass " +
                              std::to_string(mass) + " kg); cannot check dynamics");
   }
-  Accumulator acc(report.weight, options.tolerance);
+  Accumulator acc(report.weight, options.tolerance, plan.num_knots());
   std::vector<std::pair<std::string, std::string>> pair_names;
   for (const PlanCollisionPair& pair : plan.collision_pairs) {
     pair_names.emplace_back(pair.geometry_a, pair.geometry_b);
@@ -379,6 +386,7 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
           plan.num_knots() - 1);
 
   report.categories = acc.Take();
+  report.knot_worst = acc.knot_worst();
   if (plan.collision_pairs.empty()) {
     report.not_checked.push_back("collision distances: the plan lists no collision pairs");
   }

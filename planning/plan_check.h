@@ -41,6 +41,9 @@ struct PlanCheckReport {
   double tolerance = 1e-6;
   double weight = 0.0;  ///< m |g| (N)
   std::vector<ResidualCategory> categories;
+  /// Per knot, the largest residual of any category at that knot, in scaled units (the value
+  /// compared with the tolerance). The duration row counts at the last knot.
+  std::vector<double> knot_worst;
   /// What this checker does not verify for this plan (one line each).
   std::vector<std::string> not_checked;
   /// The category with the largest scaled value (nullptr if there are none).

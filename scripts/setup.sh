@@ -14,6 +14,7 @@ packages=(
   libassimp-dev liblcm-dev liblcm-bin libglib2.0-dev libyaml-cpp-dev coinor-libipopt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev clang-format
   python3 python3-yaml iproute2
+  chromium libjs-three
 )
 
 if [[ "${WBP_SKIP_APT:-0}" != 1 ]]; then

@@ -12,7 +12,7 @@ function(wbp_add_test name)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
-foreach(area model kinematics nlp solvers constraints planning tools models install)
+foreach(area model kinematics nlp solvers constraints planning viewer tools models install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,7 +1,7 @@
 # ctest script: fails if any C++ file of wbp's own folders differs from clang-format's output
 # (.clang-format: Google style, 100 columns). Run: cmake -DCLANG_FORMAT=... -DSOURCE_DIR=... -P
 set(files)
-foreach(folder core constraints solvers planning tools tests bench examples)
+foreach(folder core constraints solvers planning viewer tools tests bench examples)
   file(GLOB_RECURSE found "${SOURCE_DIR}/${folder}/*.h" "${SOURCE_DIR}/${folder}/*.cc")
   list(APPEND files ${found})
 endforeach()

@@ -105,6 +105,25 @@ TEST(PlanCheck, ForcePerturbationFailsNewtonAndEuler) {
   EXPECT_LE(report.at("friction_cone").scaled(), kTight);  // more normal force stays inside
 }
 
+TEST(PlanCheck, KnotWorstLocatesAPerturbation) {
+  SyntheticPlan s = StandingQuadruped();
+  const int j = Contact(s.plan, "front_left");
+  const PlanCheckReport clean = Check(s);
+  ASSERT_EQ(clean.knot_worst.size(), s.plan.knots.size());
+  s.plan.knots[2].contacts[j].force_W += Eigen::Vector3d(0.0, 0.0, 0.5);
+  const PlanCheckReport report = Check(s);
+  ASSERT_EQ(report.knot_worst.size(), s.plan.knots.size());
+  // Knot 2 holds the worst residual of the report; every other knot keeps its clean value.
+  EXPECT_DOUBLE_EQ(report.knot_worst[2], report.worst()->scaled());
+  EXPECT_GE(report.knot_worst[2], 0.5 / report.weight);
+  for (std::size_t k = 0; k < report.knot_worst.size(); ++k) {
+    EXPECT_LE(clean.knot_worst[k], kTight) << k;
+    if (k != 2) {
+      EXPECT_DOUBLE_EQ(report.knot_worst[k], clean.knot_worst[k]) << k;
+    }
+  }
+}
+
 TEST(PlanCheck, ConfigurationPerturbationFailsKinematicsAndIntegration) {
   SyntheticPlan s = StandingQuadruped();
   const int i = s.model->bodies[*s.model->FindJoint("front_left_knee")].idx_q;

@@ -7,6 +7,7 @@ add_executable(wbp
   ik_command.cc
   check_command.cc
   export_command.cc
-  plan_command.cc)
-target_link_libraries(wbp PRIVATE wbp_core wbp_planning wbp_options CLI11::CLI11 nlohmann_json::nlohmann_json)
+  plan_command.cc
+  view_command.cc)
+target_link_libraries(wbp PRIVATE wbp_core wbp_planning wbp_viewer wbp_options CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS wbp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

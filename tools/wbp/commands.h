@@ -25,5 +25,7 @@ void AddCheckCommand(CLI::App& app);
 void AddExportCommand(CLI::App& app);
 /// `wbp plan SPEC -o PLAN.json`: plans a trajectory (tools/wbp/plan_command.cc).
 void AddPlanCommand(CLI::App& app);
+/// `wbp view PLAN.json -o plan.html` (or a posture with --model): the HTML viewer page.
+void AddViewCommand(CLI::App& app);
 
 }  // namespace wbp::cli

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   wbp::cli::AddCheckCommand(app);
   wbp::cli::AddExportCommand(app);
   wbp::cli::AddPlanCommand(app);
+  wbp::cli::AddViewCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
