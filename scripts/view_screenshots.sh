@@ -5,7 +5,7 @@
 #   bash scripts/view_screenshots.sh [BUILD_DIR]      (default: build)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-build="${1:-$root/build}"
+build="$(cd "${1:-$root/build}" && pwd)"
 wbp="$build/tools/wbp/wbp"
 out="$build/view_screenshots"
 mkdir -p "$out" "$root/docs/images"
@@ -23,10 +23,13 @@ for spec in "$root"/examples/plans/*.yaml; do
     echo "skip $name: ../shared/models is absent"
     continue
   fi
-  "$wbp" plan "$spec" -o "$out/$name.plan.json" > "$out/$name.plan.log" 2>&1 || {
-    echo "$name: wbp plan failed (see $out/$name.plan.log)"
-    continue
-  }
+  # A plan newer than its spec and than wbp is reused.
+  if [[ ! "$out/$name.plan.json" -nt "$spec" || ! "$out/$name.plan.json" -nt "$wbp" ]]; then
+    "$wbp" plan "$spec" -o "$out/$name.plan.json" > "$out/$name.plan.log" 2>&1 || {
+      echo "$name: wbp plan failed (see $out/$name.plan.log)"
+      continue
+    }
+  fi
   "$wbp" view "$out/$name.plan.json" -o "$out/$name.html" --package-path "$package_root"
   # The middle of the motion, knot (N - 1) / 2.
   knots="$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['knots']))" \
