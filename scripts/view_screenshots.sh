@@ -25,9 +25,10 @@ for spec in "$root"/examples/plans/*.yaml; do
   fi
   # A plan newer than its spec and than wbp is reused.
   if [[ ! "$out/$name.plan.json" -nt "$spec" || ! "$out/$name.plan.json" -nt "$wbp" ]]; then
+    # Exit 2 writes the plan marked unsolved (e.g. a time limit): shown as such on its page.
     "$wbp" plan "$spec" -o "$out/$name.plan.json" > "$out/$name.plan.log" 2>&1 || {
-      echo "$name: wbp plan failed (see $out/$name.plan.log)"
-      continue
+      echo "$name: wbp plan exited $? (see $out/$name.plan.log)"
+      [[ -f "$out/$name.plan.json" ]] || continue
     }
   fi
   "$wbp" view "$out/$name.plan.json" -o "$out/$name.html" --package-path "$package_root"

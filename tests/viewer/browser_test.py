@@ -119,7 +119,9 @@ def main():
         plan = os.path.join(args.work_dir, 'running_trot.plan.json')
         spec = os.path.join(args.source_dir, 'examples/plans/quadruped_running_trot.yaml')
         run = subprocess.run([args.wbp, 'plan', spec, '-o', plan], capture_output=True, text=True)
-        if run.returncode != 0:
+        # Exit 2 still writes the plan (marked unsolved, e.g. at the time limit on a loaded
+        # machine): the page shows it as such, which is all this test needs.
+        if run.returncode not in (0, 2) or not os.path.exists(plan):
             sys.exit('FAIL: wbp plan exited %d:\n%s%s' % (run.returncode, run.stdout, run.stderr))
     page = os.path.join(args.work_dir, 'view.html')
     run = subprocess.run([args.wbp, 'view', plan, '-o', page], capture_output=True, text=True)
