@@ -20,4 +20,5 @@ set_tests_properties(wbp_view_posture PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME wbp_view_posture_needs_model
   COMMAND wbp view ${PROJECT_SOURCE_DIR}/models/humanoid/nominal_state.json
           -o ${CMAKE_CURRENT_BINARY_DIR}/no_model.html)
-set_tests_properties(wbp_view_posture_needs_model PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(wbp_view_posture_needs_model PROPERTIES PASS_REGULAR_EXPRESSION
+  "wbp: error: .*nominal_state.json: not a plan file .*a posture needs --model URDF")
