@@ -7,8 +7,9 @@ add_executable(wbp
   ik_command.cc
   check_command.cc
   export_command.cc
-  plan_command.cc)
-target_link_libraries(wbp PRIVATE wbp_core wbp_planning wbp_options CLI11::CLI11 nlohmann_json::nlohmann_json)
+  plan_command.cc
+  view_command.cc)
+target_link_libraries(wbp PRIVATE wbp_core wbp_planning wbp_viewer wbp_options CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(WBP_WITH_LCM)
   target_sources(wbp PRIVATE serve_command.cc request_command.cc publish_command.cc
     listen_command.cc)

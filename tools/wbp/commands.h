@@ -25,6 +25,8 @@ void AddCheckCommand(CLI::App& app);
 void AddExportCommand(CLI::App& app);
 /// `wbp plan SPEC -o PLAN.json`: plans a trajectory (tools/wbp/plan_command.cc).
 void AddPlanCommand(CLI::App& app);
+/// `wbp view PLAN.json -o plan.html` (or a posture with --model): the HTML viewer page.
+void AddViewCommand(CLI::App& app);
 
 /// `wbp serve`: the planner process on LCM (tools/wbp/serve_command.cc, docs/lcm.md).
 void AddServeCommand(CLI::App& app);

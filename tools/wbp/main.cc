@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   wbp::cli::AddCheckCommand(app);
   wbp::cli::AddExportCommand(app);
   wbp::cli::AddPlanCommand(app);
+  wbp::cli::AddViewCommand(app);
 #ifdef WBP_WITH_LCM
   wbp::cli::AddServeCommand(app);
   wbp::cli::AddRequestCommand(app);
