@@ -114,8 +114,18 @@ TEST(IkProblem, FixedPosturesKeepOnlyTermsOnTheFreePosture) {
   }
   // com and quasi_static of posture 2 only; fixed_position relating posture 2 to the others.
   EXPECT_GE(names.size(), 3u);
-  // Only the free posture's quasi-static weights were added as an auxiliary block.
-  EXPECT_EQ(ik.problem().num_blocks(), 4);
+  // The problem keeps the free posture, the fixed posture that fixed_position relates it to
+  // (the first one) and the free posture's quasi-static weights (an auxiliary block); the
+  // other fixed posture, read by no kept term, is dropped.
+  EXPECT_EQ(ik.problem().num_blocks(), 3);
+  ASSERT_GE(ik.q_block(), 0);
+  EXPECT_EQ(ik.problem().block(ik.q_block()).size(), model->nq);
+  int fixed_read = 0;
+  for (BlockId id = 0; id < ik.problem().num_blocks(); ++id) {
+    const auto& block = ik.problem().block(id);
+    if (id != ik.q_block() && block.size() == model->nq && block.lower == q0) ++fixed_read;
+  }
+  EXPECT_EQ(fixed_read, 1);
 }
 
 }  // namespace
