@@ -41,4 +41,7 @@ cost:
 # with ceres+ipopt IPOPT reaches the iteration limit on this robot with the rows already at
 # 1e-7 (dual infeasibility does not converge; the cause is not found yet, README "Trajectory
 # planning"); from the nominal guess it ends at its acceptable level after about 600 iterations.
-solver: {name: ipopt, max_seconds: 120, tolerance: 1e-6}
+# Without variable scaling: with forces in units of the weight (the default) IPOPT reaches 1000
+# iterations on this robot, rows at 1e-7, without reaching its acceptable level (measured
+# 2026-12-16; docs/plan_spec.md "Other robots").
+solver: {name: ipopt, max_seconds: 120, tolerance: 1e-6, variable_scaling: false}
