@@ -2,7 +2,8 @@
 # Plans every example of examples/plans/ (those needing ../shared/models only where it exists),
 # writes its `wbp view` page and a screenshot of the page in headless Chromium into
 # docs/images/view_<example>.png (docs/view.md). Run after a build:
-#   bash scripts/view_screenshots.sh [BUILD_DIR]      (default: build)
+#   bash scripts/view_screenshots.sh [BUILD_DIR [PATTERN]]   (default: build, every example)
+# PATTERN, a shell glob, keeps only the examples whose name matches it (e.g. 'humanoid_*').
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$(cd "${1:-$root/build}" && pwd)"
@@ -19,6 +20,8 @@ if [[ -d "$root/../shared/models" ]]; then
 fi
 for spec in "$root"/examples/plans/*.yaml; do
   name="$(basename "$spec" .yaml)"
+  # shellcheck disable=SC2053
+  [[ $name == ${2:-*} ]] || continue
   if grep -q "shared/models" "$spec" && [[ ! -d "$root/../shared/models" ]]; then
     echo "skip $name: ../shared/models is absent"
     continue
