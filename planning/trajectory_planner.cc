@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "planning/close_collision_pairs.h"
 #include "planning/trajectory_problem.h"
 
 namespace wbp {
@@ -59,6 +60,14 @@ PlanResult PlanTrajectory(const TrajectorySpec& spec, const ConstraintRegistry& 
     problem.Finalize();
     result.timings.guess += trajectory.guess_seconds();
     result.timings.build += since(phase) - trajectory.guess_seconds();
+    if (s == 0) {
+      const std::vector<CloseCollisionPair> close =
+          CloseCollisionPairs(*spec.model, trajectory.collision_pairs(), spec.q_nominal);
+      if (!close.empty()) {
+        result.warnings.push_back(CloseCollisionPairsWarning(close, "nominal"));
+        if (options.warning) options.warning(result.warnings.back());
+      }
+    }
     if (x.size() == 0) {
       x = options.warm_start ? trajectory.GuessFromPlan(*options.warm_start) : problem.x_initial();
     }

@@ -40,6 +40,10 @@ struct PlannerOptions {
   std::function<bool(const PlanProgress&)> progress;
   /// Fill PlanProgress::worst_row (one extra constraint evaluation per iteration).
   bool name_worst_row = false;
+  /// Called with each warning as soon as it is found, before the solve (also kept in
+  /// PlanResult::warnings): robot collision pairs within their clearance at the nominal
+  /// posture (planning/close_collision_pairs.h).
+  std::function<void(const std::string&)> warning;
 };
 
 /// Where the wall time of PlanTrajectory went (s; summed over homotopy stages).
@@ -68,6 +72,8 @@ struct PlanResult {
   PlanTimings timings;
   /// Why it is not solved ("" if solved): the solver's status and the worst rows.
   std::string failure;
+  /// Warnings about the spec found while building (PlannerOptions::warning).
+  std::vector<std::string> warnings;
 };
 
 /// Plans `spec`. Never reports solved without the checker's verdict.

@@ -451,7 +451,7 @@ Plan TrajectoryProblem::ToPlan(const Eigen::VectorXd& x) const {
   plan.time_bounds.duration_max = spec_->duration_max;
   plan.tolerances.feasibility = spec_->solver_options.feasibility_tolerance;
   plan.contacts = spec_->contacts;
-  plan.collision_pairs = CollisionPairsOf(problem_);
+  plan.collision_pairs = collision_pairs();
   auto get = [&](BlockId id) {
     return x.segment(problem_.block_offset(id), problem_.block(id).size());
   };
@@ -491,6 +491,10 @@ Plan TrajectoryProblem::ToPlan(const Eigen::VectorXd& x) const {
     plan.knots.push_back(std::move(pk));
   }
   return plan;
+}
+
+std::vector<PlanCollisionPair> TrajectoryProblem::collision_pairs() const {
+  return CollisionPairsOf(problem_);
 }
 
 }  // namespace wbp

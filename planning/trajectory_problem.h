@@ -82,6 +82,9 @@ class TrajectoryProblem {
 
   /// The plan of point x (knot times from the h blocks, t[0] = 0).
   Plan ToPlan(const Eigen::VectorXd& x) const;
+  /// The robot-robot pairs of the problem's collision_avoidance entries (at the knots) and
+  /// collision_avoidance_between_knots entries (with their fractions), as a plan records them.
+  std::vector<PlanCollisionPair> collision_pairs() const;
 
  private:
   void ScaleForceVariables();

@@ -2,11 +2,13 @@
 // a ballistic flight is planned and passes the independent check; an infeasible request is
 // reported unsolved with the violated rows named; a warm start from the solved plan re-solves
 // (without an IK guess, from its multipliers when the structure matches, else primal only);
-// the phase timings add up.
+// the phase timings add up; self-collision pairs within their clearance at the nominal posture
+// are named in a warning before the solve.
 
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "constraints/constraint_registry.h"
 #include "planning/trajectory_planner.h"
@@ -210,6 +212,55 @@ TEST(TrajectoryPlanner, FreeSchedulesThroughTheComplementarityHomotopy) {
     for (const PlanContactState& c : knot.contacts) fz += c.force_W.z();
     EXPECT_NEAR(fz, m * (knot.com_acceleration.z() - spec.model->gravity_W.z()), 1e-4);
   }
+}
+
+// The bundled humanoid's self-collision pairs that no joint moves apart: each hip's lower glute
+// 1.5 cm under the pelvis box and each forearm 3 cm from its wrist, below (or at) a 3 cm
+// clearance. The planner names them in a warning before it solves, and not once excluded.
+std::string HumanoidCollisionSpec(const std::string& exclude) {
+  const std::string models = WBP_SOURCE_DIR "/models/humanoid";
+  return "model: " + models + "/humanoid.urdf\nnominal: " + models +
+         "/nominal_state.json\nknots: 3\nduration: 0.1\n"
+         "constraints:\n  - {type: collision_avoidance, name: self_collision, "
+         "min_distance: 0.03, influence_distance: 0.08" +
+         exclude + "}\nsolver: {name: ipopt, max_iterations: 1, max_seconds: 30}\n";
+}
+
+TEST(TrajectoryPlanner, WarnsBeforeSolvingAboutPairsWithinTheirClearanceAtTheNominal) {
+  const TrajectorySpec spec =
+      ParseTrajectorySpec(HumanoidCollisionSpec(""), "self_collision.yaml", ".");
+  std::vector<std::string> events;
+  PlannerOptions options;
+  options.warning = [&events](const std::string& w) { events.push_back("warning: " + w); };
+  options.progress = [&events](const PlanProgress&) {
+    events.push_back("iteration");
+    return true;
+  };
+  const PlanResult result = PlanTrajectory(spec, Registry(), options);
+  ASSERT_EQ(result.warnings.size(), 1u);
+  const std::string& warning = result.warnings[0];
+  for (const char* pair : {"pelvis_collision / l_lglut_collision 0.015 m (min_distance 0.03)",
+                           "pelvis_collision / r_lglut_collision 0.015 m",
+                           "l_ufarm_collision / l_wrist_collision 0.03 m",
+                           "r_ufarm_collision / r_wrist_collision 0.03 m"}) {
+    EXPECT_NE(warning.find(pair), std::string::npos) << pair << " in " << warning;
+  }
+  EXPECT_EQ(warning.rfind("4 robot collision pairs are within their clearance at the nominal "
+                          "posture: ",
+                          0),
+            0u)
+      << warning;
+  EXPECT_NE(warning.find("list its bodies under the entry's `exclude`"), std::string::npos);
+  // Said before the first iteration, once.
+  ASSERT_GE(events.size(), 2u);
+  EXPECT_EQ(events[0], "warning: " + warning);
+  EXPECT_EQ(events[1], "iteration");
+
+  const TrajectorySpec excluded =
+      ParseTrajectorySpec(HumanoidCollisionSpec(", exclude: [[pelvis, l_lglut], [pelvis, r_lglut], "
+                                                "[l_ufarm, l_wrist], [r_ufarm, r_wrist]]"),
+                          "self_collision.yaml", ".");
+  EXPECT_TRUE(PlanTrajectory(excluded, Registry()).warnings.empty());
 }
 
 }  // namespace

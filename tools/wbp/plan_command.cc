@@ -96,6 +96,9 @@ void Run(const PlanArguments& arguments) {
     return !g_interrupted.load();
   };
   options.name_worst_row = progress;
+  options.warning = [&arguments](const std::string& warning) {
+    std::cerr << "wbp: warning: " << arguments.spec_path << ": " << warning << "\n";
+  };
   g_interrupted = false;
   auto previous = std::signal(SIGINT, OnInterrupt);
   PlanResult result = PlanTrajectory(spec, registry, options);
@@ -122,6 +125,8 @@ void Run(const PlanArguments& arguments) {
     report << ", worst " << worst->name << " " << std::scientific << std::setprecision(3)
            << worst->scaled() << " " << worst->scaled_unit << std::defaultfloat << " at knot "
            << worst->knot;
+    if (!worst->contact.empty()) report << ", " << worst->contact;
+    if (!worst->detail.empty()) report << ", " << worst->detail;
   }
   report << "\n";
   if (!result.solved) report << "  not solved: " << result.failure << "\n";
