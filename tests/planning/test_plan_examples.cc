@@ -79,6 +79,12 @@ TEST_F(PlanExamples, LongHumanoidWalk) { ExpectSolvedAndChecked(Example("humanoi
 
 TEST_F(PlanExamples, LongHumanoidJump) { ExpectSolvedAndChecked(Example("humanoid_jump")); }
 
+// The run: half a stride at 2 m/s with two flight phases, mirror symmetry, gaze within 15
+// degrees and 3 cm self-collision clearance at and between the knots (ceres+ipopt, about 115
+// iterations, 11 s CPU; docs/benchmarks.md). No warning: the spec excludes the model's pairs
+// that no joint moves apart.
+TEST_F(PlanExamples, LongHumanoidRun) { ExpectSolvedAndChecked(Example("humanoid_run")); }
+
 // The same walk on a second humanoid with another tree, written for the tests
 // (tests/data/mini_biped: waist base, legs first, other hip order and knee axis, smaller feet,
 // no head camera, 39.6 kg), by changing only the spec: nothing robot-specific in the planner.
