@@ -45,7 +45,20 @@ if(WBP_WITH_NLOPT)
   find_package(NLopt 2.7 REQUIRED CONFIG)
 endif()
 if(WBP_WITH_CERES)
+  # Debian's Ceres target names ATLAS' libf77blas.so and libatlas.so besides libblas.so and
+  # liblapack.so, and its SuiteSparse lookup (CMake's FindBLAS) prefers them too. Linked
+  # directly, they supply dgemm_ to everything loaded after them, MUMPS (IPOPT's linear solver)
+  # included, whatever BLAS Debian's alternatives select. Without them BLAS and LAPACK come
+  # from libblas.so.3 and liblapack.so.3, i.e. the best installed implementation: OpenBLAS
+  # (libopenblas0-serial, scripts/setup.sh), 12-27 % less CPU per plan (docs/benchmarks.md
+  # "BLAS").
+  if(NOT DEFINED BLA_VENDOR)
+    set(BLA_VENDOR Generic)
+  endif()
   find_package(Ceres 2.1 REQUIRED CONFIG)
+  get_target_property(wbp_ceres_libraries Ceres::ceres INTERFACE_LINK_LIBRARIES)
+  list(FILTER wbp_ceres_libraries EXCLUDE REGEX "/lib(f77blas|atlas)\\.so$")
+  set_target_properties(Ceres::ceres PROPERTIES INTERFACE_LINK_LIBRARIES "${wbp_ceres_libraries}")
 endif()
 if(WBP_WITH_IPOPT)
   pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)

@@ -17,6 +17,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev clang-format
   python3 python3-yaml iproute2
   chromium libjs-three
+  libopenblas0-pthread
 )
 if [[ "${WBP_SANITIZE_TOOLS:-0}" == 1 ]]; then
   packages+=(clang libclang-rt-14-dev llvm-14)

@@ -7,9 +7,10 @@ set_target_properties(wbp_solvers PROPERTIES EXPORT_NAME solvers OUTPUT_NAME wbp
 target_include_directories(wbp_solvers PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${WBP_INCLUDE_INSTALL_DIR}>)
-target_link_libraries(wbp_solvers PUBLIC wbp_core PRIVATE $<BUILD_INTERFACE:wbp_options>)
+target_link_libraries(wbp_solvers PUBLIC wbp_core PRIVATE $<BUILD_INTERFACE:wbp_options>
+  ${CMAKE_DL_LIBS})
 target_sources(wbp_solvers PRIVATE solver.cc solve_preparation.cc solve_run.cc
-  unit_quaternion_rows.cc multipliers.cc solver_factory.cc pipeline_solver.cc)
+  unit_quaternion_rows.cc multipliers.cc solver_factory.cc pipeline_solver.cc blas_threads.cc)
 
 add_subdirectory(nlopt)
 add_subdirectory(ipopt)

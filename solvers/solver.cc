@@ -119,6 +119,7 @@ bool CommonSolverOptions::Validate(std::string* error) const {
     return fail("feasibility_tolerance must be positive and finite");
   if (!(optimality_tolerance > 0.0) || !std::isfinite(optimality_tolerance))
     return fail("optimality_tolerance must be positive and finite");
+  if (blas_threads < 0) return fail("blas_threads must be 0 (leave the BLAS alone) or positive");
   return true;
 }
 

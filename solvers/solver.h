@@ -129,6 +129,10 @@ struct CommonSolverOptions {
   double feasibility_tolerance = 1e-6;
   /// Relative tolerance on the cost / optimality.
   double optimality_tolerance = 1e-8;
+  /// Threads of the process' BLAS during the IPOPT and Ceres backends' solves
+  /// (solvers/blas_threads.h: OpenBLAS only, and not where OPENBLAS_NUM_THREADS, GOTO_NUM_THREADS
+  /// or OMP_NUM_THREADS is set). 0: leave the BLAS as it is.
+  int blas_threads = 1;
   IterationCallback callback;
   /// Fills `error` and returns false if an option is out of range.
   bool Validate(std::string* error) const;

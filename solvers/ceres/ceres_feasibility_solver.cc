@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/nlp/violation_report.h"
+#include "solvers/blas_threads.h"
 #include "solvers/solve_preparation.h"
 #include "solvers/solve_run.h"
 #include "solvers/unit_quaternion_rows.h"
@@ -300,6 +301,7 @@ SolveResult CeresFeasibilitySolver::DoSolve(Problem& problem, const WarmStart& s
   SolveResult result;
   std::string error;
   if (!options_.Validate(&error)) return run.Finish(result, SolveStatus::kInvalidProblem, error);
+  if (options_.blas_threads > 0) LimitBlasThreads(options_.blas_threads);
   Eigen::VectorXd x;
   if (!PrepareProblemForSolve(problem, start.x, &x, &error))
     return run.Finish(result, SolveStatus::kInvalidProblem, error);

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "core/nlp/violation_report.h"
+#include "solvers/blas_threads.h"
 #include "solvers/ipopt/mumps_guard.h"
 #include "solvers/solve_preparation.h"
 #include "solvers/solve_run.h"
@@ -388,6 +389,7 @@ SolveResult IpoptSolver::DoSolve(Problem& problem, const WarmStart& warm_start,
   SolveResult result;
   std::string error;
   if (!options_.Validate(&error)) return run.Finish(result, SolveStatus::kInvalidProblem, error);
+  if (options_.blas_threads > 0) LimitBlasThreads(options_.blas_threads);
   WarmStart start = warm_start;
   if (!PrepareProblemForSolve(problem, warm_start.x, &start.x, &error))
     return run.Finish(result, SolveStatus::kInvalidProblem, error);

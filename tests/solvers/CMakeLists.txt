@@ -10,6 +10,8 @@ wbp_add_test(solvers_conformance_test SOURCES conformance_test.cc
 if(WBP_WITH_IPOPT)
   wbp_add_test(solvers_ipopt_solver_test SOURCES ipopt_solver_test.cc
     LIBS wbp_solvers wbp_solver_test_problems)
+  wbp_add_test(solvers_blas_threads_test SOURCES blas_threads_test.cc
+    LIBS wbp_solvers wbp_solver_test_problems ${CMAKE_DL_LIBS})
 endif()
 if(WBP_WITH_CERES)
   wbp_add_test(solvers_ceres_feasibility_solver_test SOURCES ceres_feasibility_solver_test.cc
