@@ -49,9 +49,8 @@ if(WBP_WITH_CERES)
   # liblapack.so, and its SuiteSparse lookup (CMake's FindBLAS) prefers them too. Linked
   # directly, they supply dgemm_ to everything loaded after them, MUMPS (IPOPT's linear solver)
   # included, whatever BLAS Debian's alternatives select. Without them BLAS and LAPACK come
-  # from libblas.so.3 and liblapack.so.3, i.e. the best installed implementation: OpenBLAS
-  # (libopenblas0-serial, scripts/setup.sh), 12-27 % less CPU per plan (docs/benchmarks.md
-  # "BLAS").
+  # from libblas.so.3 and liblapack.so.3, i.e. the best installed implementation (ATLAS by
+  # default; OpenBLAS with WBP_OPENBLAS=1 scripts/setup.sh: docs/solvers.md "BLAS").
   if(NOT DEFINED BLA_VENDOR)
     set(BLA_VENDOR Generic)
   endif()

@@ -4,6 +4,7 @@
 #   WBP_SKIP_APT=1   skip the package step (packages already present)
 #   WBP_SKIP_DEMO=1  build only
 #   WBP_BUILD_DIR    build folder (default: build)
+#   WBP_OPENBLAS=1   also OpenBLAS (libopenblas0-pthread), which Debian then selects as BLAS
 #   WBP_SANITIZE_TOOLS=1  also clang, its sanitizer and fuzzer runtimes and llvm-symbolizer
 #                    (for the sanitized configuration of scripts/test.sh)
 set -euo pipefail
@@ -17,8 +18,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev clang-format
   python3 python3-yaml iproute2
   chromium libjs-three
-  libopenblas0-pthread
 )
+if [[ "${WBP_OPENBLAS:-0}" == 1 ]]; then
+  packages+=(libopenblas0-pthread)  # docs/solvers.md "BLAS": faster, but see there
+fi
 if [[ "${WBP_SANITIZE_TOOLS:-0}" == 1 ]]; then
   packages+=(clang libclang-rt-14-dev llvm-14)
 fi

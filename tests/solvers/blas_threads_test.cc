@@ -1,7 +1,7 @@
-// solvers/blas_threads.h: where the process' BLAS is OpenBLAS (scripts/setup.sh installs its
-// pthread build), an IPOPT solve runs it with CommonSolverOptions::blas_threads threads (1 by
-// default), a user's OPENBLAS_NUM_THREADS is left alone, and blas_threads = 0 changes nothing.
-// Where it is not, LimitBlasThreads says so and the test skips its OpenBLAS part.
+// solvers/blas_threads.h: where the process' BLAS is OpenBLAS (WBP_OPENBLAS=1 scripts/setup.sh
+// installs its pthread build), an IPOPT solve runs it with CommonSolverOptions::blas_threads
+// threads (1 by default), a user's OPENBLAS_NUM_THREADS is left alone, and blas_threads = 0 changes
+// nothing. Where it is not, LimitBlasThreads says so and the test skips its OpenBLAS part.
 #include "solvers/blas_threads.h"
 
 #include <dlfcn.h>
@@ -33,7 +33,7 @@ class BlasThreads : public testing::Test {
     if (!get_) {
       EXPECT_EQ(LimitBlasThreads(1), "not openblas");
       GTEST_SKIP() << "the process' BLAS (libblas.so.3) is not OpenBLAS; install "
-                      "libopenblas0-pthread (scripts/setup.sh does)";
+                      "libopenblas0-pthread (WBP_OPENBLAS=1 scripts/setup.sh does)";
     }
   }
   GetThreads get_ = nullptr;
