@@ -16,7 +16,7 @@ namespace wbp {
 /// The plan file's format name and the version this code writes. It reads this version and
 /// every earlier one (version 1: no `multipliers`).
 inline constexpr const char* kPlanFormatName = "wbp-plan";
-inline constexpr int kPlanFormatVersion = 2;
+inline constexpr int kPlanFormatVersion = 3;
 
 /// Which robot model a plan was made for: the URDF path as the spec gave it, the absolute path
 /// it resolved to, and FNV-1a 64 hashes of the URDF and frames-file bytes (planning/file_hash.h)
@@ -89,6 +89,24 @@ struct PlanCollisionPair {
   std::vector<double> between_knots;
 };
 
+/// The periodicity of a gait (the spec's `periodic` section, docs/trajectory.md "Periodicity
+/// and mirror symmetry"): the last knot is the first shifted by `stride` (m, world) or, with
+/// `mirror`, its mirror image through the sagittal x-z plane with the joints of `joint_pairs`
+/// swapped (q_last[b] = sign q_first[a], q_last[a] = sign q_first[b]; unlisted joints map to
+/// themselves). Absent (`enabled` false) for plans without one and for version 1-2 files
+/// (format version 3 records it).
+struct PlanPeriodicity {
+  struct JointPair {
+    std::string a;
+    std::string b;
+    double sign = 1.0;
+  };
+  bool enabled = false;
+  Eigen::Vector3d stride = Eigen::Vector3d::Zero();
+  bool mirror = false;
+  std::vector<JointPair> joint_pairs;
+};
+
 /// The solver's multipliers at the plan's point, so that a re-plan of a problem with the same
 /// structure can start IPOPT from the whole primal-dual point (docs/plan_format.md,
 /// "multipliers"). They are indexed like the planner's NLP, which `structure` identifies: a
@@ -116,6 +134,7 @@ struct Plan {
   PlanTolerances tolerances;
   std::vector<ContactModel> contacts;
   std::vector<PlanCollisionPair> collision_pairs;
+  PlanPeriodicity periodicity;
   std::vector<PlanKnot> knots;
   SolverStatistics solver;
   PlanMultipliers multipliers;

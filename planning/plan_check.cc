@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
+#include <string>
 
 #include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
@@ -43,6 +45,9 @@ enum Category {
   kQuaternionNorm,
   kCollision,
   kCollisionBetweenKnots,
+  kPeriodicQ,
+  kPeriodicV,
+  kPeriodicL,
   kNumCategories
 };
 
@@ -88,6 +93,12 @@ constexpr CategoryInfo kCategories[kNumCategories] = {
      "collision pairs: min_distance - FCL distance (overlap counts as distance 0)"},
     {"collision_between_knots", "m", false, "m",
      "collision pairs with between_knots: as collision, at q[k-1] (+) alpha h[k] v[k]"},
+    {"periodic_q", "rad or m", false, "rad or m",
+     "last knot against the first shifted (mirrored): q per tangent coordinate, r"},
+    {"periodic_v", "rad/s, m/s", false, "rad/s, m/s",
+     "last knot against the first shifted (mirrored): v per coordinate, r'"},
+    {"periodic_L", "kg m^2/s", true, "m s",
+     "last knot's L against the first's (mirrored: -L_x, L_y, -L_z), largest component"},
 };
 
 class Accumulator {
@@ -176,6 +187,88 @@ void CheckFits(const Plan& plan, const Model& model, std::vector<int>& frame_ind
     } catch (const std::exception& e) {
       throw std::runtime_error("contacts[" + std::to_string(j) + "].frame: " + e.what());
     }
+  }
+}
+
+// The last knot against the first one shifted by the stride, or mirrored through the sagittal
+// x-z plane (docs/trajectory.md "Periodicity and mirror symmetry"), from the plan's knots and
+// the model alone: base rotation log(R_P^T R_last) (rad) and translation R_P^T (p_last - p_P)
+// (m) with P(p) = M p + stride and the mirrored quaternion (w, -x, y, -z); each joint against
+// its partner times the sign (unlisted joints: themselves); body velocities (-w_x, w_y, -w_z,
+// v_x, -v_y, v_z); r with the stride, r', and L (-L_x, L_y, -L_z).
+void CheckPeriodicity(const Plan& plan, const Model& model, Accumulator& acc) {
+  if (plan.num_knots() < 2 || !model.floating_base) return;
+  const PlanPeriodicity& periodic = plan.periodicity;
+  const PlanKnot& first = plan.knots.front();
+  const PlanKnot& last = plan.knots.back();
+  const int k = plan.num_knots() - 1;
+  const double s = periodic.mirror ? -1.0 : 1.0;
+  const Eigen::Vector3d m(1.0, s, 1.0);
+  const Body& base = model.bodies[0];
+  const int iq = base.idx_q, iv = base.idx_v;
+  auto name_v = [&](int i) { return "q[" + model.v_names[i] + "]"; };
+
+  const Eigen::Vector3d p_P = m.cwiseProduct(first.q.segment<3>(iq)) + periodic.stride;
+  const Eigen::Quaterniond quat_P(first.q[iq + 3], s * first.q[iq + 4], first.q[iq + 5],
+                                  s * first.q[iq + 6]);
+  const Eigen::Quaterniond quat_last(last.q[iq + 3], last.q[iq + 4], last.q[iq + 5],
+                                     last.q[iq + 6]);
+  const Eigen::Matrix3d R_P = quat_P.normalized().toRotationMatrix();
+  const Eigen::Matrix3d R_last = quat_last.normalized().toRotationMatrix();
+  const Eigen::AngleAxisd turn(R_P.transpose() * R_last);
+  const Eigen::Vector3d log = turn.angle() * turn.axis();
+  const Eigen::Vector3d offset = R_P.transpose() * (last.q.segment<3>(iq) - p_P);
+  for (int a = 0; a < 3; ++a) {
+    acc.Add(kPeriodicQ, std::abs(log[a]), k, "", name_v(iv + a));
+    acc.Add(kPeriodicQ, std::abs(offset[a]), k, "", "q[" + model.q_names[iq + a] + "]");
+  }
+  const double base_sign[6] = {s, 1.0, s, 1.0, s, 1.0};  // (w_x, w_y, w_z, v_x, v_y, v_z)
+  for (int i = 0; i < 6; ++i) {
+    acc.Add(kPeriodicV, std::abs(last.v[iv + i] - base_sign[i] * first.v[iv + i]), k, "",
+            "v[" + model.v_names[iv + i] + "]");
+  }
+  std::map<std::string, int> joint_body;
+  for (int b = 0; b < model.num_bodies(); ++b) {
+    const Body& body = model.bodies[b];
+    if (body.idx_q >= 0 &&
+        (body.joint_type == JointType::kRevolute || body.joint_type == JointType::kPrismatic)) {
+      joint_body[body.joint_name] = b;
+    }
+  }
+  std::map<int, std::pair<int, double>> partner;
+  for (const PlanPeriodicity::JointPair& pair : periodic.joint_pairs) {
+    const auto a = joint_body.find(pair.a), b = joint_body.find(pair.b);
+    if (a == joint_body.end() || b == joint_body.end()) {
+      throw std::runtime_error("plan: periodic.joint_pairs names joint '" +
+                               (a == joint_body.end() ? pair.a : pair.b) +
+                               "', which has no coordinate in model '" + model.name + "'");
+    }
+    partner[a->second] = {b->second, pair.sign};
+    partner[b->second] = {a->second, pair.sign};
+  }
+  for (const auto& [joint, b] : joint_body) {
+    const Body& body = model.bodies[b];
+    int from = b;
+    double sign = 1.0;
+    if (const auto it = partner.find(b); it != partner.end()) {
+      from = it->second.first;
+      sign = it->second.second;
+    }
+    const Body& source = model.bodies[from];
+    acc.Add(kPeriodicQ, std::abs(last.q[body.idx_q] - sign * first.q[source.idx_q]), k, "",
+            "q[" + joint + "]");
+    acc.Add(kPeriodicV, std::abs(last.v[body.idx_v] - sign * first.v[source.idx_v]), k, "",
+            "v[" + joint + "]");
+  }
+  const Eigen::Vector3d L_sign(s, 1.0, s);
+  for (int a = 0; a < 3; ++a) {
+    const std::string axis(1, "xyz"[a]);
+    acc.Add(kPeriodicQ, std::abs(last.com[a] - (m[a] * first.com[a] + periodic.stride[a])), k, "",
+            "com[" + axis + "]");
+    acc.Add(kPeriodicV, std::abs(last.com_velocity[a] - m[a] * first.com_velocity[a]), k, "",
+            "com_velocity[" + axis + "]");
+    acc.Add(kPeriodicL, std::abs(last.angular_momentum[a] - L_sign[a] * first.angular_momentum[a]),
+            k, "", "angular_momentum[" + axis + "]");
   }
 }
 
@@ -403,6 +496,7 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
   acc.Add(kDuration, std::max({0.0, b.duration_min - duration, duration - b.duration_max}),
           plan.num_knots() - 1);
 
+  if (plan.periodicity.enabled) CheckPeriodicity(plan, model, acc);
   report.categories = acc.Take();
   report.knot_worst = acc.knot_worst();
   if (plan.collision_pairs.empty()) {
@@ -416,8 +510,10 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
                                    "): a mesh geometry; only primitives are measured");
     }
   }
-  report.not_checked.push_back(
-      "periodicity and mirror symmetry: plans do not record them yet (not implemented)");
+  if (!plan.periodicity.enabled && plan.version < 3) {
+    report.not_checked.push_back(
+        "periodicity and mirror symmetry: plans before format version 3 do not record them");
+  }
   report.not_checked.push_back(
       "surface contacts: the torsional torque about the normal is not bounded");
   return report;

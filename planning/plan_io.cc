@@ -1,6 +1,7 @@
 #include "planning/plan_io.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -535,7 +536,11 @@ Plan ParsePlanJson(const std::string& json_text, const std::string& source_name)
     r.Fail("version", "unknown version " + std::to_string(plan.version) +
                           "; this wbp reads versions 1 to " + std::to_string(kPlanFormatVersion));
   }
-  if (plan.version >= 2) {
+  if (plan.version >= 3) {
+    r.Keys(doc, "", {"format", "version", "model", "q_names", "v_names", "contacts", "knots"},
+           {"spec", "time_bounds", "tolerances", "collision_pairs", "periodic", "solver",
+            "multipliers"});
+  } else if (plan.version == 2) {
     r.Keys(doc, "", {"format", "version", "model", "q_names", "v_names", "contacts", "knots"},
            {"spec", "time_bounds", "tolerances", "collision_pairs", "solver", "multipliers"});
   } else {
@@ -609,6 +614,38 @@ Plan ParsePlanJson(const std::string& json_text, const std::string& source_name)
       plan.collision_pairs.push_back(pair);
     }
   }
+  if (doc.contains("periodic")) {
+    const json& periodic = r.Object(doc["periodic"], "periodic");
+    r.Keys(periodic, "periodic", {"stride", "mirror"}, {"joint_pairs"});
+    PlanPeriodicity& out = plan.periodicity;
+    out.enabled = true;
+    out.stride = r.Vec3(periodic["stride"], "periodic.stride");
+    out.mirror = r.Bool(periodic["mirror"], "periodic.mirror");
+    if (periodic.contains("joint_pairs")) {
+      const json& pairs = r.Array(periodic["joint_pairs"], "periodic.joint_pairs");
+      for (std::size_t i = 0; i < pairs.size(); ++i) {
+        const std::string p = At("periodic.joint_pairs", i);
+        r.Object(pairs[i], p);
+        r.Keys(pairs[i], p, {"a", "b", "sign"}, {});
+        PlanPeriodicity::JointPair pair;
+        pair.a = r.String(pairs[i]["a"], Join(p, "a"));
+        pair.b = r.String(pairs[i]["b"], Join(p, "b"));
+        pair.sign = r.Real(pairs[i]["sign"], Join(p, "sign"));
+        if (pair.sign != 1.0 && pair.sign != -1.0) {
+          r.Fail(Join(p, "sign"), "is " + std::to_string(pair.sign) + "; expected 1 or -1");
+        }
+        for (const std::string& name : {pair.a, pair.b}) {
+          if (std::find(plan.q_names.begin(), plan.q_names.end(), name) == plan.q_names.end()) {
+            r.Fail(p, "names joint \"" + name + "\", which is not among q_names");
+          }
+        }
+        out.joint_pairs.push_back(pair);
+      }
+    }
+    if (!out.mirror && !out.joint_pairs.empty()) {
+      r.Fail("periodic.joint_pairs", "given without mirror; expected mirror: true");
+    }
+  }
   const json& knots = r.Array(doc["knots"], "knots");
   if (knots.empty()) r.Fail("knots", "is empty; expected at least 1 knot");
   for (std::size_t j = 0; j < plan.contacts.size(); ++j) {
@@ -673,6 +710,18 @@ std::string PlanToJson(const Plan& plan) {
         {"a", pair.geometry_a}, {"b", pair.geometry_b}, {"min_distance", pair.min_distance}};
     if (!pair.between_knots.empty()) out["between_knots"] = pair.between_knots;
     doc["collision_pairs"].push_back(out);
+  }
+  if (plan.periodicity.enabled) {
+    ordered_json periodic;
+    periodic["stride"] = ToJson(plan.periodicity.stride);
+    periodic["mirror"] = plan.periodicity.mirror;
+    if (!plan.periodicity.joint_pairs.empty()) {
+      periodic["joint_pairs"] = ordered_json::array();
+      for (const PlanPeriodicity::JointPair& pair : plan.periodicity.joint_pairs) {
+        periodic["joint_pairs"].push_back({{"a", pair.a}, {"b", pair.b}, {"sign", pair.sign}});
+      }
+    }
+    doc["periodic"] = periodic;
   }
   doc["knots"] = ordered_json::array();
   for (std::size_t k = 0; k < plan.knots.size(); ++k) {

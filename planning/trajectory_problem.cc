@@ -100,6 +100,23 @@ std::vector<PlanCollisionPair> CollisionPairsOf(const Problem& problem) {
   return pairs;
 }
 
+// The spec's periodicity as the plan records it (the `periodic` type has validated the joint
+// names and signs when the problem was built).
+PlanPeriodicity PeriodicityOf(const TrajectoryPeriodicity& periodicity) {
+  PlanPeriodicity out;
+  out.enabled = periodicity.enabled;
+  out.stride = periodicity.stride;
+  const YAML::Node& mirror = periodicity.mirror;
+  out.mirror = mirror.IsDefined() && !mirror.IsNull();
+  if (out.mirror && mirror.IsMap() && mirror["joints"] && mirror["joints"].IsSequence()) {
+    for (const YAML::Node& pair : mirror["joints"]) {
+      out.joint_pairs.push_back(
+          {pair[0].as<std::string>(), pair[1].as<std::string>(), pair[2].as<double>()});
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<YAML::Node> PlannerEntries(const TrajectorySpec& spec,
@@ -452,6 +469,7 @@ Plan TrajectoryProblem::ToPlan(const Eigen::VectorXd& x) const {
   plan.tolerances.feasibility = spec_->solver_options.feasibility_tolerance;
   plan.contacts = spec_->contacts;
   plan.collision_pairs = collision_pairs();
+  plan.periodicity = PeriodicityOf(spec_->periodicity);
   auto get = [&](BlockId id) {
     return x.segment(problem_.block_offset(id), problem_.block(id).size());
   };

@@ -50,6 +50,10 @@ void ExpectFails(const PlanCheckReport& report, const std::string& name, double 
   EXPECT_GE(c.violated, 1) << name;
 }
 
+int report_rows_or_zero(const PlanCheckReport& report, const std::string& name) {
+  return report.at(name).rows;
+}
+
 int Contact(const Plan& plan, const std::string& name) {
   for (std::size_t j = 0; j < plan.contacts.size(); ++j) {
     if (plan.contacts[j].name == name) return static_cast<int>(j);
@@ -90,6 +94,102 @@ TEST(PlanCheck, FlyingHumanoidPasses) {
   // r'' = g makes m r'' - m g = 0 with no force: the Newton rows are exercised, not trivial.
   EXPECT_NEAR(s.plan.knots[3].com_acceleration.z(), -9.81, 0.0);
   EXPECT_GT(std::abs(s.plan.knots[3].v[5]), 0.1);  // the base moves along its body axes
+}
+
+// Periodicity (format version 3): the last knot against the first one, shifted by the stride,
+// then against its mirror image built here by hand from docs/trajectory.md's formulas.
+TEST(PlanCheck, PeriodicityIsCheckedAgainstTheFirstKnot) {
+  SyntheticPlan s = StandingQuadruped();
+  EXPECT_EQ(s.plan.version, 3);
+  EXPECT_EQ(report_rows_or_zero(Check(s), "periodic_q"), 0);  // not periodic: no rows
+  s.plan.periodicity.enabled = true;
+  PlanCheckReport report = Check(s);
+  const int nv = s.model->nv;
+  EXPECT_TRUE(report.ok()) << Describe(report);
+  EXPECT_EQ(report.at("periodic_q").rows, nv + 3);
+  EXPECT_EQ(report.at("periodic_v").rows, nv + 3);
+  EXPECT_EQ(report.at("periodic_L").rows, 3);
+  // A stride the plan does not walk: base x and CoM x are 0.1 m short.
+  s.plan.periodicity.stride = Eigen::Vector3d(0.1, 0.0, 0.0);
+  report = Check(s);
+  ExpectFails(report, "periodic_q", 0.1, 4, "");
+  EXPECT_EQ(report.at("periodic_q").detail, "q[base_x]");
+  EXPECT_EQ(report.at("periodic_q").violated, 2);
+  EXPECT_EQ(report.at("periodic_v").violated, 0);
+}
+
+TEST(PlanCheck, MirrorSymmetryIsCheckedJointByJoint) {
+  SyntheticPlan s = FlyingHumanoid();
+  Plan& plan = s.plan;
+  const Model& model = *s.model;
+  PlanKnot& first = plan.knots.front();
+  PlanKnot& last = plan.knots.back();
+  auto q_index = [&](const std::string& joint) {
+    for (const Body& b : model.bodies)
+      if (b.joint_name == joint) return std::make_pair(b.idx_q, b.idx_v);
+    ADD_FAILURE() << "no joint " << joint;
+    return std::make_pair(0, 0);
+  };
+  const auto [qa, va] = q_index("l_leg_hpx");
+  const auto [qb, vb] = q_index("r_leg_hpx");
+  first.q[qa] = 0.2;
+  first.q[qb] = -0.05;
+  first.v[va] = 1.5;
+  first.v[vb] = -0.7;
+  first.angular_momentum = Eigen::Vector3d(1.0, 2.0, 3.0);
+  first.com_velocity = Eigen::Vector3d(0.5, 0.3, -0.2);
+  const Eigen::Vector3d stride(0.6, 0.0, 0.0);
+  last = first;
+  // Base: (x, y, z) -> (x + s, -y, z); quaternion (w, x, y, z) -> (w, -x, y, -z).
+  last.q[0] = first.q[0] + stride.x();
+  last.q[1] = -first.q[1];
+  last.q[4] = -first.q[4];
+  last.q[6] = -first.q[6];
+  // Body velocities (-w_x, w_y, -w_z, v_x, -v_y, v_z).
+  last.v[0] = -first.v[0];
+  last.v[2] = -first.v[2];
+  last.v[4] = -first.v[4];
+  // The pair swapped with sign -1; every other joint maps to itself.
+  last.q[qb] = -first.q[qa];
+  last.q[qa] = -first.q[qb];
+  last.v[vb] = -first.v[va];
+  last.v[va] = -first.v[vb];
+  last.com = Eigen::Vector3d(first.com.x() + stride.x(), -first.com.y(), first.com.z());
+  last.com_velocity = Eigen::Vector3d(0.5, -0.3, -0.2);
+  last.angular_momentum = Eigen::Vector3d(-1.0, 2.0, -3.0);
+  plan.periodicity.enabled = true;
+  plan.periodicity.stride = stride;
+  plan.periodicity.mirror = true;
+  plan.periodicity.joint_pairs = {{"l_leg_hpx", "r_leg_hpx", -1.0}};
+  PlanCheckReport report = Check(s);
+  for (const char* name : {"periodic_q", "periodic_v", "periodic_L"}) {
+    EXPECT_LT(report.at(name).worst, 1e-12) << name << "\n" << Describe(report);
+  }
+  // The swapped joints with the wrong sign: r_leg_hpx ends at -0.2 where +0.2 is expected,
+  // its velocity at -1.5 where +1.5 is.
+  plan.periodicity.joint_pairs[0].sign = 1.0;
+  report = Check(s);
+  ExpectFails(report, "periodic_q", 0.4, 5, "");
+  EXPECT_EQ(report.at("periodic_q").detail, "q[r_leg_hpx]");
+  ExpectFails(report, "periodic_v", 3.0, 5, "");
+  // Without the mirror, the reflected base and angular momentum are caught too.
+  plan.periodicity.joint_pairs.clear();
+  plan.periodicity.mirror = false;
+  report = Check(s);
+  ExpectFails(report, "periodic_L", 6.0, 5, "");  // L_z: -3 against 3
+  EXPECT_EQ(report.at("periodic_L").detail, "angular_momentum[z]");
+}
+
+TEST(PlanCheck, PlansBeforeVersion3SayTheirPeriodicityIsNotChecked) {
+  SyntheticPlan s = StandingQuadruped();
+  s.plan.version = 2;
+  const PlanCheckReport report = Check(s);
+  EXPECT_TRUE(report.ok());
+  bool said = false;
+  for (const std::string& line : report.not_checked) {
+    said = said || line.find("before format version 3") != std::string::npos;
+  }
+  EXPECT_TRUE(said);
 }
 
 TEST(PlanCheck, ForcePerturbationFailsNewtonAndEuler) {

@@ -42,6 +42,15 @@ void ExpectSamePlan(const Plan& a, const Plan& b) {
   EXPECT_EQ(a.spec_yaml, b.spec_yaml);
   EXPECT_EQ(a.q_names, b.q_names);
   EXPECT_EQ(a.v_names, b.v_names);
+  EXPECT_EQ(a.periodicity.enabled, b.periodicity.enabled);
+  EXPECT_EQ(a.periodicity.stride, b.periodicity.stride);
+  EXPECT_EQ(a.periodicity.mirror, b.periodicity.mirror);
+  ASSERT_EQ(a.periodicity.joint_pairs.size(), b.periodicity.joint_pairs.size());
+  for (std::size_t i = 0; i < a.periodicity.joint_pairs.size(); ++i) {
+    EXPECT_EQ(a.periodicity.joint_pairs[i].a, b.periodicity.joint_pairs[i].a);
+    EXPECT_EQ(a.periodicity.joint_pairs[i].b, b.periodicity.joint_pairs[i].b);
+    EXPECT_EQ(a.periodicity.joint_pairs[i].sign, b.periodicity.joint_pairs[i].sign);
+  }
   EXPECT_EQ(a.time_bounds.h_min, b.time_bounds.h_min);
   EXPECT_EQ(a.time_bounds.h_max, b.time_bounds.h_max);
   EXPECT_EQ(a.time_bounds.duration_min, b.time_bounds.duration_min);
@@ -159,6 +168,15 @@ TEST_F(PlanIo, RoundTripKeepsEveryValue) {
   EXPECT_EQ(old.version, 1);
   EXPECT_TRUE(old.multipliers.empty());
   ExpectSamePlan(StandingQuadruped().plan, old);
+  // The periodicity (version 3) round-trips; a plan without it writes none.
+  testing::SyntheticPlan gait = FlyingHumanoid();
+  gait.plan.periodicity.enabled = true;
+  gait.plan.periodicity.stride = Eigen::Vector3d(0.5, 0.0, 0.0);
+  gait.plan.periodicity.mirror = true;
+  gait.plan.periodicity.joint_pairs = {{"l_leg_hpx", "r_leg_hpx", -1.0},
+                                       {"l_leg_kny", "r_leg_kny", 1.0}};
+  ExpectSamePlan(gait.plan, ParsePlanJson(PlanToJson(gait.plan), "plan.json"));
+  EXPECT_EQ(PlanToJson(StandingQuadruped().plan).find("periodic"), std::string::npos);
   // A free schedule and unbounded time steps round-trip too.
   testing::SyntheticPlan s = StandingQuadruped();
   s.plan.contacts[1].free_schedule = true;
@@ -242,8 +260,38 @@ TEST(PlanRead, MalformedFieldsNameTheirPath) {
                   "knots[2].com_velocity: is 3; expected an array of 3 numbers");
   ExpectReadError([](J& d) { d["version"] = "1"; },
                   "version: is the string \"1\"; expected an integer");
-  ExpectReadError([](J& d) { d["version"] = 3; },
-                  "version: unknown version 3; this wbp reads versions 1 to 2");
+  ExpectReadError([](J& d) { d["version"] = 4; },
+                  "version: unknown version 4; this wbp reads versions 1 to 3");
+  const auto periodic = [](J& d) {
+    d["periodic"] = {
+        {"stride", {0.5, 0.0, 0.0}},
+        {"mirror", true},
+        {"joint_pairs", J::array({{{"a", "l_leg_hpx"}, {"b", "r_leg_hpx"}, {"sign", -1}}})}};
+  };
+  ExpectReadError(
+      [&](J& d) {
+        periodic(d);
+        d["periodic"]["joint_pairs"][0]["sign"] = 2;
+      },
+      "periodic.joint_pairs[0].sign: is 2.000000; expected 1 or -1");
+  ExpectReadError(
+      [&](J& d) {
+        periodic(d);
+        d["periodic"]["joint_pairs"][0]["b"] = "r_leg_hpq";
+      },
+      "periodic.joint_pairs[0]: names joint \"r_leg_hpq\", which is not among q_names");
+  ExpectReadError(
+      [&](J& d) {
+        periodic(d);
+        d["periodic"]["mirror"] = false;
+      },
+      "periodic.joint_pairs: given without mirror; expected mirror: true");
+  ExpectReadError(
+      [&](J& d) {
+        periodic(d);
+        d["version"] = 2;
+      },
+      "periodic");
   const auto with_multipliers = [](J& d) {
     d["multipliers"] = {{"structure", "fnv1a64:0123456789abcdef"},
                         {"constraints", {1.0, -2.0}},
