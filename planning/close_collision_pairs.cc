@@ -3,11 +3,50 @@
 #include <algorithm>
 #include <sstream>
 
+#include "constraints/collision/collision_avoidance_constraint.h"
+#include "constraints/trajectory/interpolated_posture_constraint.h"
 #include "core/kinematics/kinematics.h"
 #include "core/kinematics/kinematics_data.h"
 #include "planning/collision_distance.h"
 
 namespace wbp {
+
+std::vector<PlanCollisionPair> RobotCollisionPairs(const Problem& problem) {
+  std::vector<PlanCollisionPair> pairs;
+  auto record = [&](const CollisionAvoidanceConstraint& c, const double* alpha) {
+    const CollisionShapes& shapes = c.shapes();
+    for (const CollisionPair& p : c.pairs()) {
+      if (p.a >= shapes.num_model_shapes() || p.b >= shapes.num_model_shapes()) continue;
+      const std::string& a = shapes.info(p.a).name;
+      const std::string& b = shapes.info(p.b).name;
+      auto it = std::find_if(pairs.begin(), pairs.end(), [&](const PlanCollisionPair& x) {
+        return x.geometry_a == a && x.geometry_b == b;
+      });
+      if (it == pairs.end()) {
+        pairs.push_back({a, b, c.options().min_distance, {}});
+        it = pairs.end() - 1;
+      }
+      it->min_distance = std::max(it->min_distance, c.options().min_distance);
+      if (alpha && std::find(it->between_knots.begin(), it->between_knots.end(), *alpha) ==
+                       it->between_knots.end()) {
+        it->between_knots.push_back(*alpha);
+      }
+    }
+  };
+  for (const Problem::ConstraintBinding& binding : problem.constraints()) {
+    const ConstraintBlock* block = binding.constraint.get();
+    if (const auto* c = dynamic_cast<const CollisionAvoidanceConstraint*>(block)) {
+      record(*c, nullptr);
+    } else if (const auto* i = dynamic_cast<const InterpolatedPostureConstraint*>(block)) {
+      if (const auto* inner = dynamic_cast<const CollisionAvoidanceConstraint*>(&i->inner())) {
+        const double alpha = i->alpha();
+        record(*inner, &alpha);
+      }
+    }
+  }
+  for (PlanCollisionPair& p : pairs) std::sort(p.between_knots.begin(), p.between_knots.end());
+  return pairs;
+}
 
 std::vector<CloseCollisionPair> CloseCollisionPairs(const Model& model,
                                                     const std::vector<PlanCollisionPair>& pairs,

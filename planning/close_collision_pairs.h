@@ -10,9 +10,16 @@
 #include <vector>
 
 #include "core/model/model.h"
+#include "core/nlp/problem.h"
 #include "planning/plan.h"
 
 namespace wbp {
+
+/// The robot-robot pairs of every collision_avoidance block (at the knots or postures) and
+/// collision_avoidance_between_knots block (with their fractions) of `problem`, as a plan
+/// records them (the checker measures them; environment shapes are not part of the model, not
+/// recorded). A pair in several blocks appears once, with the largest min_distance.
+std::vector<PlanCollisionPair> RobotCollisionPairs(const Problem& problem);
 
 /// A recorded collision pair and its FCL distance at the reference posture (m; 0 if they
 /// overlap).

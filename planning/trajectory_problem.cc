@@ -11,6 +11,7 @@
 #include "constraints/trajectory/interpolated_posture_constraint.h"
 #include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
+#include "planning/close_collision_pairs.h"
 #include "planning/file_hash.h"
 #include "planning/ik_problem.h"
 #include "planning/plan_model.h"
@@ -58,46 +59,6 @@ double Weight(const Model& model) { return model.total_mass * model.gravity_W.no
 
 bool HasForce(const ContactModel& contact, int k) {
   return contact.free_schedule || contact.schedule[k];
-}
-
-// The robot-robot pairs of every collision_avoidance (at the knots) and
-// collision_avoidance_between_knots (with their fractions) block of `problem`, for the plan
-// (the checker measures them; environment shapes are not part of the model, not recorded).
-std::vector<PlanCollisionPair> CollisionPairsOf(const Problem& problem) {
-  std::vector<PlanCollisionPair> pairs;
-  auto record = [&](const CollisionAvoidanceConstraint& c, const double* alpha) {
-    const CollisionShapes& shapes = c.shapes();
-    for (const CollisionPair& p : c.pairs()) {
-      if (p.a >= shapes.num_model_shapes() || p.b >= shapes.num_model_shapes()) continue;
-      const std::string& a = shapes.info(p.a).name;
-      const std::string& b = shapes.info(p.b).name;
-      auto it = std::find_if(pairs.begin(), pairs.end(), [&](const PlanCollisionPair& x) {
-        return x.geometry_a == a && x.geometry_b == b;
-      });
-      if (it == pairs.end()) {
-        pairs.push_back({a, b, c.options().min_distance, {}});
-        it = pairs.end() - 1;
-      }
-      it->min_distance = std::max(it->min_distance, c.options().min_distance);
-      if (alpha && std::find(it->between_knots.begin(), it->between_knots.end(), *alpha) ==
-                       it->between_knots.end()) {
-        it->between_knots.push_back(*alpha);
-      }
-    }
-  };
-  for (const Problem::ConstraintBinding& binding : problem.constraints()) {
-    const ConstraintBlock* block = binding.constraint.get();
-    if (const auto* c = dynamic_cast<const CollisionAvoidanceConstraint*>(block)) {
-      record(*c, nullptr);
-    } else if (const auto* i = dynamic_cast<const InterpolatedPostureConstraint*>(block)) {
-      if (const auto* inner = dynamic_cast<const CollisionAvoidanceConstraint*>(&i->inner())) {
-        const double alpha = i->alpha();
-        record(*inner, &alpha);
-      }
-    }
-  }
-  for (PlanCollisionPair& p : pairs) std::sort(p.between_knots.begin(), p.between_knots.end());
-  return pairs;
 }
 
 // The spec's periodicity as the plan records it (the `periodic` type has validated the joint
@@ -512,7 +473,7 @@ Plan TrajectoryProblem::ToPlan(const Eigen::VectorXd& x) const {
 }
 
 std::vector<PlanCollisionPair> TrajectoryProblem::collision_pairs() const {
-  return CollisionPairsOf(problem_);
+  return RobotCollisionPairs(problem_);
 }
 
 }  // namespace wbp

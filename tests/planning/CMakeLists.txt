@@ -26,6 +26,11 @@ add_test(NAME wbp_ik_unreachable COMMAND ${CMAKE_COMMAND} -DWBP=$<TARGET_FILE:wb
   "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/specs/unreachable.yaml" -DCODE=2
   "-DREGEX=FAILED.*tool_far_away .*VIOLATED.*independent check: .*FAILED.*tool_far_away \\(position\\) violated by [0-9.e+-]+ .*wbp: error: IK failed"
   -P ${WBP_IK_SCRIPT})
+# A clearance the model's own pairs make infeasible: named in a warning before the solve.
+add_test(NAME wbp_ik_close_pairs COMMAND ${CMAKE_COMMAND} -DWBP=$<TARGET_FILE:wbp>
+  "-DARGS=${CMAKE_CURRENT_SOURCE_DIR}/specs/ik_close_pairs.yaml" -DCODE=2
+  "-DREGEX=wbp: warning: [^\n]*ik_close_pairs.yaml: 4 robot collision pairs are within their clearance at the nominal posture: [^\n]*pelvis_collision / l_lglut_collision 0.015 m [^\n]*l_ufarm_collision / l_wrist_collision 0.03 m[^\n]*under the entry's `exclude`.*wbp: error: IK failed"
+  -P ${WBP_IK_SCRIPT})
 # Feet fixed the natural way (position + orientation at 1e-3 rad) and by frame_pose: solved,
 # and reported solved only with the independent check passed at the spec's tolerance.
 foreach(feet natural frame_pose)

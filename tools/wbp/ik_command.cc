@@ -15,6 +15,7 @@
 #include "constraints/constraint_registry.h"
 #include "core/model/robot_state.h"
 #include "core/util/file_io.h"
+#include "planning/close_collision_pairs.h"
 #include "planning/ik_check.h"
 #include "planning/ik_sequence.h"
 #include "planning/ik_spec.h"
@@ -105,6 +106,17 @@ void Run(const IkArguments& arguments) {
   if (arguments.progress) spec.solver_options.callback = PrintProgress;
   std::unique_ptr<Solver> solver = MakeSolver(spec.solver_name, spec.solver_options);
 
+  {
+    // Robot collision pairs already within their clearance at the nominal posture
+    // (planning/close_collision_pairs.h), named before the solve.
+    const IkProblem first = BuildIkProblem(spec, registry, 0, {}, spec.q_seed);
+    const std::vector<CloseCollisionPair> close =
+        CloseCollisionPairs(*spec.model, RobotCollisionPairs(first.problem()), spec.q_nominal);
+    if (!close.empty()) {
+      std::cerr << "wbp: warning: " << arguments.spec_path << ": "
+                << CloseCollisionPairsWarning(close, "nominal") << "\n";
+    }
+  }
   const std::vector<IkSolution> solutions = SolveIkSequence(spec, registry, *solver);
   std::ostringstream report;
   report << "wbp ik: " << arguments.spec_path << ": model '" << spec.model->name << "' ("
