@@ -483,6 +483,10 @@ class PlanServer::Impl {
       message << " (worst " << worst->name << " " << worst->scaled() << " " << worst->scaled_unit
               << " at knot " << worst->knot << ")";
     }
+    for (const std::string& warning : planned.warnings) {
+      message << "; warning: " << warning;
+      Log(1, "request '" + r.request_id + "': warning: " + warning);
+    }
     planned.plan.solver.solved = solved;
     result.status = solved ? lcmt_wbp_result::STATUS_SOLVED : lcmt_wbp_result::STATUS_FAILED;
     result.message = message.str();

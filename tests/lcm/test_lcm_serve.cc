@@ -174,6 +174,7 @@ lcmt_wbp_plan_request Request(const std::string& id, const std::string& spec_pat
 
 const std::string kReach = kSource + "/tests/lcm/specs/reach.yaml";
 const std::string kFlight = kSource + "/tests/lcm/specs/flight.yaml";
+const std::string kClosePairs = kSource + "/tests/lcm/specs/close_pairs.yaml";
 const std::string kTrot = kSource + "/examples/plans/quadruped_walking_trot.yaml";
 
 // A trajectory request that runs until cancelled: the walking trot to a tolerance of 1e-14.
@@ -391,6 +392,22 @@ TEST_F(LcmServe, ACancelStopsALongSolve) {
 
 // A deadline stops a long solve: TIMEOUT, and a request whose deadline passed in the queue is
 // not started.
+// The planner's warnings (here: collision pairs within their clearance at the nominal posture)
+// reach the client in the result's message.
+TEST_F(LcmServe, TheAnswerCarriesThePlannersWarnings) {
+  StartServer({"--workers", "1"});
+  Send(Request("close", kClosePairs, lcmt_wbp_plan_request::KIND_TRAJECTORY));
+  ASSERT_TRUE(bus_.WaitForResult("close", 60));
+  const lcmt_wbp_result& result = *bus_.Result("close");
+  EXPECT_EQ(result.status, lcmt_wbp_result::STATUS_FAILED) << result.message;
+  EXPECT_NE(result.message.find("; warning: 4 robot collision pairs are within their clearance at "
+                                "the nominal posture: "),
+            std::string::npos)
+      << result.message;
+  EXPECT_NE(result.message.find("pelvis_collision / l_lglut_collision 0.015 m"), std::string::npos)
+      << result.message;
+}
+
 TEST_F(LcmServe, ADeadlineTimesOut) {
   StartServer({"--workers", "1"});
   lcmt_wbp_plan_request late = LongRequest("late");
