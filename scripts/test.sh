@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
-# Sets up (packages + Release build, see setup.sh) and runs the whole test suite with ctest.
-# With WBP_TEST_SANITIZE=1 it then runs the suite a second time in a clang ASan + UBSan build
-# (build-sanitize/) and each libFuzzer target for FUZZ_SECONDS (docs/reliability.md).
-#   WBP_TEST_SANITIZE   1: also the sanitized configuration and the fuzz targets (default 0)
+# Sets up (packages + Release build, see setup.sh) and runs the whole test suite with ctest;
+# then runs the suite a second time in a clang ASan + UBSan build (build-sanitize/) and each
+# libFuzzer target for FUZZ_SECONDS (docs/reliability.md). This is what CI runs (.ci/run).
+#   WBP_TEST_SANITIZE   0: the Release configuration only (default 1: both, and the fuzz targets)
 #   WBP_BUILD_DIR, WBP_SANITIZE_BUILD_DIR   build folders (default: build, build-sanitize)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${WBP_BUILD_DIR:-$root/build}"
-sanitize="${WBP_TEST_SANITIZE:-0}"
+sanitize="${WBP_TEST_SANITIZE:-1}"
 jobs="$(nproc 2>/dev/null || echo 2)"
 stamp() { date +%s; }
 
@@ -41,3 +41,4 @@ fuzzed="$(stamp)"
 echo "wbp test: Release configuration: set-up and build $((built - start)) s, suite $((tested - built)) s"
 echo "wbp test: sanitized configuration: build $((sanitize_built - tested)) s," \
   "suite $((sanitize_tested - sanitize_built)) s, fuzz targets $((fuzzed - sanitize_tested)) s"
+echo "wbp test: both configurations passed in $((fuzzed - start)) s"

@@ -1,5 +1,9 @@
 # Test suite: one gtest executable per unit. Tests that need ../shared/models find it through
 # WBP_SHARED_DIR and skip with a message where it is absent.
+# Test code: the glue optimisation level (WBP_GLUE_OPTIMIZATION, top-level CMakeLists.txt).
+if(WBP_GLUE_OPTIMIZATION)
+  add_compile_options(${WBP_GLUE_OPTIMIZATION})
+endif()
 set(WBP_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder (models, reference)")
 
 # wbp_add_test(NAME SOURCES ... LIBS ...): a gtest executable registered with ctest.
