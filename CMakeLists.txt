@@ -16,7 +16,7 @@ set(WBP_SANITIZE "" CACHE STRING
     "Sanitizers for every target, as for -fsanitize= (e.g. address,undefined); empty: none")
 option(WBP_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 # Tests and the `wbp` tool's command files are glue around the libraries, which keep the build
-# type's optimisation: at -Og they compile in about half the time (docs/reliability.md "CI").
+# type's optimisation: at -Og they compile in a third less time (docs/reliability.md "Sanitizers").
 set(WBP_GLUE_OPTIMIZATION "-Og" CACHE STRING
     "Optimisation flag for tests/ and tools/ (empty: the build type's, e.g. -O3 in Release)")
 
