@@ -52,19 +52,6 @@ void AddPairRows(Problem& problem, const std::string& name, const std::string& r
   }
 }
 
-// The 1-dof joints with their own coordinate: name -> body index.
-std::map<std::string, int> CoordinateJoints(const Model& model) {
-  std::map<std::string, int> joints;
-  for (int b = 0; b < model.num_bodies(); ++b) {
-    const Body& body = model.bodies[b];
-    if (body.idx_q >= 0 &&
-        (body.joint_type == JointType::kRevolute || body.joint_type == JointType::kPrismatic)) {
-      joints[body.joint_name] = b;
-    }
-  }
-  return joints;
-}
-
 int ReadJoint(const SpecReader& reader, const YAML::Node& node, const std::string& field,
               const std::map<std::string, int>& joints) {
   if (!node.IsDefined() || !node.IsScalar()) {
@@ -117,7 +104,7 @@ mirror:
     }
     const Eigen::Vector3d stride = reader.OptionalVector3("stride", Eigen::Vector3d::Zero());
     const bool mirror = reader.Has("mirror");
-    const std::map<std::string, int> joints = CoordinateJoints(model);
+    const std::map<std::string, int> joints = model.CoordinateJoints();
     // Joint coordinate map: the last knot's joint (body) b equals sign * the first's partner.
     std::map<int, std::pair<int, double>> partner;
     if (mirror) {

@@ -48,6 +48,18 @@ std::optional<int> Model::FindJoint(const std::string& joint_name) const {
   return std::nullopt;
 }
 
+std::map<std::string, int> Model::CoordinateJoints() const {
+  std::map<std::string, int> joints;
+  for (int i = 0; i < num_bodies(); ++i) {
+    const Body& body = bodies[i];
+    if ((body.joint_type == JointType::kRevolute || body.joint_type == JointType::kPrismatic) &&
+        !body.is_mimic()) {
+      joints[body.joint_name] = i;
+    }
+  }
+  return joints;
+}
+
 std::optional<int> Model::FindMimicJoint(const std::string& joint_name) const {
   for (int i : mimic_bodies) {
     if (bodies[i].joint_name == joint_name) return i;

@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -131,6 +132,9 @@ class Model {
   /// Index of the body whose 1-dof joint has this name and its own coordinate, if any (a mimic
   /// joint is not found: see FindMimicJoint).
   std::optional<int> FindJoint(const std::string& joint_name) const;
+  /// The 1-dof joints with a coordinate of their own (not mimic joints): joint name -> body
+  /// index, ordered by name.
+  std::map<std::string, int> CoordinateJoints() const;
   /// Index of the body whose mimic joint has this name, if any.
   std::optional<int> FindMimicJoint(const std::string& joint_name) const;
   /// For a mimic joint's name, a message for a user who named it where a joint with its own
