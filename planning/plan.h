@@ -16,7 +16,7 @@ namespace wbp {
 /// The plan file's format name and the version this code writes. It reads this version and
 /// every earlier one (version 1: no `multipliers`).
 inline constexpr const char* kPlanFormatName = "wbp-plan";
-inline constexpr int kPlanFormatVersion = 3;
+inline constexpr int kPlanFormatVersion = 4;
 
 /// Which robot model a plan was made for: the URDF path as the spec gave it, the absolute path
 /// it resolved to, and FNV-1a 64 hashes of the URDF and frames-file bytes (planning/file_hash.h)
@@ -102,6 +102,12 @@ struct PlanPeriodicity {
     double sign = 1.0;
   };
   bool enabled = false;
+  /// The entry's name ("" for the spec's `periodic` section).
+  std::string name;
+  /// The two knots the rows tie (`last_knot` against `first_knot`); -1: the plan's first and
+  /// last knots (the spec's section).
+  int first_knot = -1;
+  int last_knot = -1;
   Eigen::Vector3d stride = Eigen::Vector3d::Zero();
   bool mirror = false;
   std::vector<JointPair> joint_pairs;
@@ -135,6 +141,9 @@ struct Plan {
   std::vector<ContactModel> contacts;
   std::vector<PlanCollisionPair> collision_pairs;
   PlanPeriodicity periodicity;
+  /// The spec's own `periodic` entries under `constraints` (format version 4 records them), each
+  /// with its name and knots.
+  std::vector<PlanPeriodicity> periodic_constraints;
   std::vector<PlanKnot> knots;
   SolverStatistics solver;
   PlanMultipliers multipliers;

@@ -196,12 +196,15 @@ void CheckFits(const Plan& plan, const Model& model, std::vector<int>& frame_ind
 // (m) with P(p) = M p + stride and the mirrored quaternion (w, -x, y, -z); each joint against
 // its partner times the sign (unlisted joints: themselves); body velocities (-w_x, w_y, -w_z,
 // v_x, -v_y, v_z); r with the stride, r', and L (-L_x, L_y, -L_z).
-void CheckPeriodicity(const Plan& plan, const Model& model, Accumulator& acc) {
+void CheckPeriodicity(const Plan& plan, const PlanPeriodicity& periodic, const Model& model,
+                      Accumulator& acc) {
   if (plan.num_knots() < 2 || !model.floating_base) return;
-  const PlanPeriodicity& periodic = plan.periodicity;
-  const PlanKnot& first = plan.knots.front();
-  const PlanKnot& last = plan.knots.back();
-  const int k = plan.num_knots() - 1;
+  const int first_knot = periodic.first_knot < 0 ? 0 : periodic.first_knot;
+  const int k = periodic.last_knot < 0 ? plan.num_knots() - 1 : periodic.last_knot;
+  const PlanKnot& first = plan.knots[first_knot];
+  const PlanKnot& last = plan.knots[k];
+  // Details name the entry for a spec's own `periodic` entries: "gait: q[knee]".
+  const std::string prefix = periodic.name.empty() ? "" : periodic.name + ": ";
   const double s = periodic.mirror ? -1.0 : 1.0;
   const Eigen::Vector3d m(1.0, s, 1.0);
   const Body& base = model.bodies[0];
@@ -219,22 +222,15 @@ void CheckPeriodicity(const Plan& plan, const Model& model, Accumulator& acc) {
   const Eigen::Vector3d log = turn.angle() * turn.axis();
   const Eigen::Vector3d offset = R_P.transpose() * (last.q.segment<3>(iq) - p_P);
   for (int a = 0; a < 3; ++a) {
-    acc.Add(kPeriodicQ, std::abs(log[a]), k, "", name_v(iv + a));
-    acc.Add(kPeriodicQ, std::abs(offset[a]), k, "", "q[" + model.q_names[iq + a] + "]");
+    acc.Add(kPeriodicQ, std::abs(log[a]), k, "", prefix + name_v(iv + a));
+    acc.Add(kPeriodicQ, std::abs(offset[a]), k, "", prefix + "q[" + model.q_names[iq + a] + "]");
   }
   const double base_sign[6] = {s, 1.0, s, 1.0, s, 1.0};  // (w_x, w_y, w_z, v_x, v_y, v_z)
   for (int i = 0; i < 6; ++i) {
     acc.Add(kPeriodicV, std::abs(last.v[iv + i] - base_sign[i] * first.v[iv + i]), k, "",
-            "v[" + model.v_names[iv + i] + "]");
+            prefix + "v[" + model.v_names[iv + i] + "]");
   }
-  std::map<std::string, int> joint_body;
-  for (int b = 0; b < model.num_bodies(); ++b) {
-    const Body& body = model.bodies[b];
-    if (body.idx_q >= 0 &&
-        (body.joint_type == JointType::kRevolute || body.joint_type == JointType::kPrismatic)) {
-      joint_body[body.joint_name] = b;
-    }
-  }
+  const std::map<std::string, int> joint_body = model.CoordinateJoints();
   std::map<int, std::pair<int, double>> partner;
   for (const PlanPeriodicity::JointPair& pair : periodic.joint_pairs) {
     const auto a = joint_body.find(pair.a), b = joint_body.find(pair.b);
@@ -256,19 +252,19 @@ void CheckPeriodicity(const Plan& plan, const Model& model, Accumulator& acc) {
     }
     const Body& source = model.bodies[from];
     acc.Add(kPeriodicQ, std::abs(last.q[body.idx_q] - sign * first.q[source.idx_q]), k, "",
-            "q[" + joint + "]");
+            prefix + "q[" + joint + "]");
     acc.Add(kPeriodicV, std::abs(last.v[body.idx_v] - sign * first.v[source.idx_v]), k, "",
-            "v[" + joint + "]");
+            prefix + "v[" + joint + "]");
   }
   const Eigen::Vector3d L_sign(s, 1.0, s);
   for (int a = 0; a < 3; ++a) {
     const std::string axis(1, "xyz"[a]);
     acc.Add(kPeriodicQ, std::abs(last.com[a] - (m[a] * first.com[a] + periodic.stride[a])), k, "",
-            "com[" + axis + "]");
+            prefix + "com[" + axis + "]");
     acc.Add(kPeriodicV, std::abs(last.com_velocity[a] - m[a] * first.com_velocity[a]), k, "",
-            "com_velocity[" + axis + "]");
+            prefix + "com_velocity[" + axis + "]");
     acc.Add(kPeriodicL, std::abs(last.angular_momentum[a] - L_sign[a] * first.angular_momentum[a]),
-            k, "", "angular_momentum[" + axis + "]");
+            k, "", prefix + "angular_momentum[" + axis + "]");
   }
 }
 
@@ -496,7 +492,10 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
   acc.Add(kDuration, std::max({0.0, b.duration_min - duration, duration - b.duration_max}),
           plan.num_knots() - 1);
 
-  if (plan.periodicity.enabled) CheckPeriodicity(plan, model, acc);
+  if (plan.periodicity.enabled) CheckPeriodicity(plan, plan.periodicity, model, acc);
+  for (const PlanPeriodicity& periodic : plan.periodic_constraints) {
+    CheckPeriodicity(plan, periodic, model, acc);
+  }
   report.categories = acc.Take();
   report.knot_worst = acc.knot_worst();
   if (plan.collision_pairs.empty()) {
@@ -513,6 +512,10 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
   if (!plan.periodicity.enabled && plan.version < 3) {
     report.not_checked.push_back(
         "periodicity and mirror symmetry: plans before format version 3 do not record them");
+  }
+  if (plan.version == 3) {
+    report.not_checked.push_back(
+        "periodic entries under the spec's constraints: format version 3 does not record them");
   }
   report.not_checked.push_back(
       "surface contacts: the torsional torque about the normal is not bounded");

@@ -480,6 +480,76 @@ ordered_json ContactToJson(const ContactModel& c) {
 }
 
 // Reads the optional `multipliers` object (docs/plan_format.md).
+// A periodicity record (the spec's `periodic` section, or with `name` and `knots` one of its
+// `periodic` entries).
+PlanPeriodicity ReadPeriodicity(const Reader& r, const json& value, const std::string& path,
+                                const Plan& plan, bool entry = false) {
+  r.Object(value, path);
+  if (entry) {
+    r.Keys(value, path, {"name", "knots", "stride", "mirror"}, {"joint_pairs"});
+  } else {
+    r.Keys(value, path, {"stride", "mirror"}, {"joint_pairs"});
+  }
+  PlanPeriodicity out;
+  out.enabled = true;
+  if (entry) {
+    out.name = r.String(value["name"], Join(path, "name"));
+    const json& knots = r.Array(value["knots"], Join(path, "knots"));
+    if (knots.size() != 2) r.Fail(Join(path, "knots"), "expected [first, last]");
+    out.first_knot = r.Integer(knots[0], Join(path, "knots") + "[0]");
+    out.last_knot = r.Integer(knots[1], Join(path, "knots") + "[1]");
+    if (out.first_knot < 0 || out.first_knot >= out.last_knot) {
+      r.Fail(Join(path, "knots"), "expected 0 <= first < last, got [" +
+                                      std::to_string(out.first_knot) + ", " +
+                                      std::to_string(out.last_knot) + "]");
+    }
+  }
+  out.stride = r.Vec3(value["stride"], Join(path, "stride"));
+  out.mirror = r.Bool(value["mirror"], Join(path, "mirror"));
+  if (value.contains("joint_pairs")) {
+    const json& pairs = r.Array(value["joint_pairs"], Join(path, "joint_pairs"));
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const std::string p = At(Join(path, "joint_pairs"), i);
+      r.Object(pairs[i], p);
+      r.Keys(pairs[i], p, {"a", "b", "sign"}, {});
+      PlanPeriodicity::JointPair pair;
+      pair.a = r.String(pairs[i]["a"], Join(p, "a"));
+      pair.b = r.String(pairs[i]["b"], Join(p, "b"));
+      pair.sign = r.Real(pairs[i]["sign"], Join(p, "sign"));
+      if (pair.sign != 1.0 && pair.sign != -1.0) {
+        r.Fail(Join(p, "sign"), "is " + std::to_string(pair.sign) + "; expected 1 or -1");
+      }
+      for (const std::string& name : {pair.a, pair.b}) {
+        if (std::find(plan.q_names.begin(), plan.q_names.end(), name) == plan.q_names.end()) {
+          r.Fail(p, "names joint \"" + name + "\", which is not among q_names");
+        }
+      }
+      out.joint_pairs.push_back(pair);
+    }
+  }
+  if (!out.mirror && !out.joint_pairs.empty()) {
+    r.Fail(Join(path, "joint_pairs"), "given without mirror; expected mirror: true");
+  }
+  return out;
+}
+
+ordered_json PeriodicityToJson(const PlanPeriodicity& periodicity, bool entry) {
+  ordered_json out;
+  if (entry) {
+    out["name"] = periodicity.name;
+    out["knots"] = {periodicity.first_knot, periodicity.last_knot};
+  }
+  out["stride"] = ToJson(periodicity.stride);
+  out["mirror"] = periodicity.mirror;
+  if (!periodicity.joint_pairs.empty()) {
+    out["joint_pairs"] = ordered_json::array();
+    for (const PlanPeriodicity::JointPair& pair : periodicity.joint_pairs) {
+      out["joint_pairs"].push_back({{"a", pair.a}, {"b", pair.b}, {"sign", pair.sign}});
+    }
+  }
+  return out;
+}
+
 PlanMultipliers ReadMultipliers(const Reader& r, const json& value) {
   const std::string path = "multipliers";
   r.Object(value, path);
@@ -536,7 +606,11 @@ Plan ParsePlanJson(const std::string& json_text, const std::string& source_name)
     r.Fail("version", "unknown version " + std::to_string(plan.version) +
                           "; this wbp reads versions 1 to " + std::to_string(kPlanFormatVersion));
   }
-  if (plan.version >= 3) {
+  if (plan.version >= 4) {
+    r.Keys(doc, "", {"format", "version", "model", "q_names", "v_names", "contacts", "knots"},
+           {"spec", "time_bounds", "tolerances", "collision_pairs", "periodic",
+            "periodic_constraints", "solver", "multipliers"});
+  } else if (plan.version == 3) {
     r.Keys(doc, "", {"format", "version", "model", "q_names", "v_names", "contacts", "knots"},
            {"spec", "time_bounds", "tolerances", "collision_pairs", "periodic", "solver",
             "multipliers"});
@@ -615,35 +689,13 @@ Plan ParsePlanJson(const std::string& json_text, const std::string& source_name)
     }
   }
   if (doc.contains("periodic")) {
-    const json& periodic = r.Object(doc["periodic"], "periodic");
-    r.Keys(periodic, "periodic", {"stride", "mirror"}, {"joint_pairs"});
-    PlanPeriodicity& out = plan.periodicity;
-    out.enabled = true;
-    out.stride = r.Vec3(periodic["stride"], "periodic.stride");
-    out.mirror = r.Bool(periodic["mirror"], "periodic.mirror");
-    if (periodic.contains("joint_pairs")) {
-      const json& pairs = r.Array(periodic["joint_pairs"], "periodic.joint_pairs");
-      for (std::size_t i = 0; i < pairs.size(); ++i) {
-        const std::string p = At("periodic.joint_pairs", i);
-        r.Object(pairs[i], p);
-        r.Keys(pairs[i], p, {"a", "b", "sign"}, {});
-        PlanPeriodicity::JointPair pair;
-        pair.a = r.String(pairs[i]["a"], Join(p, "a"));
-        pair.b = r.String(pairs[i]["b"], Join(p, "b"));
-        pair.sign = r.Real(pairs[i]["sign"], Join(p, "sign"));
-        if (pair.sign != 1.0 && pair.sign != -1.0) {
-          r.Fail(Join(p, "sign"), "is " + std::to_string(pair.sign) + "; expected 1 or -1");
-        }
-        for (const std::string& name : {pair.a, pair.b}) {
-          if (std::find(plan.q_names.begin(), plan.q_names.end(), name) == plan.q_names.end()) {
-            r.Fail(p, "names joint \"" + name + "\", which is not among q_names");
-          }
-        }
-        out.joint_pairs.push_back(pair);
-      }
-    }
-    if (!out.mirror && !out.joint_pairs.empty()) {
-      r.Fail("periodic.joint_pairs", "given without mirror; expected mirror: true");
+    plan.periodicity = ReadPeriodicity(r, doc["periodic"], "periodic", plan);
+  }
+  if (doc.contains("periodic_constraints")) {
+    const json& entries = r.Array(doc["periodic_constraints"], "periodic_constraints");
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      plan.periodic_constraints.push_back(
+          ReadPeriodicity(r, entries[i], At("periodic_constraints", i), plan, true));
     }
   }
   const json& knots = r.Array(doc["knots"], "knots");
@@ -658,6 +710,13 @@ Plan ParsePlanJson(const std::string& json_text, const std::string& source_name)
   }
   for (std::size_t k = 0; k < knots.size(); ++k) {
     plan.knots.push_back(ReadKnot(r, knots[k], At("knots", k), static_cast<int>(k), plan));
+  }
+  for (std::size_t i = 0; i < plan.periodic_constraints.size(); ++i) {
+    if (plan.periodic_constraints[i].last_knot >= plan.num_knots()) {
+      r.Fail(At("periodic_constraints", i) + ".knots",
+             "names knot " + std::to_string(plan.periodic_constraints[i].last_knot) +
+                 "; the plan has " + std::to_string(plan.num_knots()) + " knots");
+    }
   }
   if (doc.contains("solver")) {
     const json& s = r.Object(doc["solver"], "solver");
@@ -711,17 +770,12 @@ std::string PlanToJson(const Plan& plan) {
     if (!pair.between_knots.empty()) out["between_knots"] = pair.between_knots;
     doc["collision_pairs"].push_back(out);
   }
-  if (plan.periodicity.enabled) {
-    ordered_json periodic;
-    periodic["stride"] = ToJson(plan.periodicity.stride);
-    periodic["mirror"] = plan.periodicity.mirror;
-    if (!plan.periodicity.joint_pairs.empty()) {
-      periodic["joint_pairs"] = ordered_json::array();
-      for (const PlanPeriodicity::JointPair& pair : plan.periodicity.joint_pairs) {
-        periodic["joint_pairs"].push_back({{"a", pair.a}, {"b", pair.b}, {"sign", pair.sign}});
-      }
+  if (plan.periodicity.enabled) doc["periodic"] = PeriodicityToJson(plan.periodicity, false);
+  if (!plan.periodic_constraints.empty()) {
+    doc["periodic_constraints"] = ordered_json::array();
+    for (const PlanPeriodicity& p : plan.periodic_constraints) {
+      doc["periodic_constraints"].push_back(PeriodicityToJson(p, true));
     }
-    doc["periodic"] = periodic;
   }
   doc["knots"] = ordered_json::array();
   for (std::size_t k = 0; k < plan.knots.size(); ++k) {

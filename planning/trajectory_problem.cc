@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "constraints/collision/collision_avoidance_constraint.h"
+#include "constraints/spec_reader.h"
+#include "constraints/time_span.h"
 #include "constraints/trajectory/interpolated_posture_constraint.h"
 #include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
@@ -63,11 +65,10 @@ bool HasForce(const ContactModel& contact, int k) {
 
 // The spec's periodicity as the plan records it (the `periodic` type has validated the joint
 // names and signs when the problem was built).
-PlanPeriodicity PeriodicityOf(const TrajectoryPeriodicity& periodicity) {
+PlanPeriodicity PeriodicityOf(const Eigen::Vector3d& stride, const YAML::Node& mirror) {
   PlanPeriodicity out;
-  out.enabled = periodicity.enabled;
-  out.stride = periodicity.stride;
-  const YAML::Node& mirror = periodicity.mirror;
+  out.enabled = true;
+  out.stride = stride;
   out.mirror = mirror.IsDefined() && !mirror.IsNull();
   if (out.mirror && mirror.IsMap() && mirror["joints"] && mirror["joints"].IsSequence()) {
     for (const YAML::Node& pair : mirror["joints"]) {
@@ -168,6 +169,7 @@ TrajectoryProblem::TrajectoryProblem(const TrajectorySpec& spec, const Constrain
   if (spec_->constraints && spec_->constraints.IsSequence()) {
     for (const YAML::Node& entry : spec_->constraints) {
       registry.Build(entry, context, blocks_.knots, problem_);
+      if (entry["type"].Scalar() == "periodic") RecordPeriodicEntry(entry, context);
     }
   }
   AddCosts();
@@ -178,6 +180,22 @@ TrajectoryProblem::TrajectoryProblem(const TrajectorySpec& spec, const Constrain
                                       .cwiseMax(block.lower)
                                       .cwiseMin(block.upper));
   }
+}
+
+void TrajectoryProblem::RecordPeriodicEntry(const YAML::Node& entry, const SpecContext& context) {
+  // The entry was built, so its fields are valid: the rows tie the span's last knot to its
+  // first (constraints/trajectory/periodic_constraint.cc).
+  SpecReader reader(entry, context);
+  const TimeSpan span = ReadTimeSpan(reader);
+  PlanPeriodicity periodic =
+      PeriodicityOf(reader.OptionalVector3("stride", Eigen::Vector3d::Zero()), entry["mirror"]);
+  periodic.name = reader.entry_name();
+  for (const Knot& knot : blocks_.knots.knots) {
+    if (span.kind != TimeSpan::Kind::kAll && !span.Includes(knot.index, knot.time)) continue;
+    if (periodic.first_knot < 0) periodic.first_knot = knot.index;
+    periodic.last_knot = knot.index;
+  }
+  periodic_entries_.push_back(std::move(periodic));
 }
 
 void TrajectoryProblem::ScaleForceVariables() {
@@ -430,7 +448,10 @@ Plan TrajectoryProblem::ToPlan(const Eigen::VectorXd& x) const {
   plan.tolerances.feasibility = spec_->solver_options.feasibility_tolerance;
   plan.contacts = spec_->contacts;
   plan.collision_pairs = collision_pairs();
-  plan.periodicity = PeriodicityOf(spec_->periodicity);
+  if (spec_->periodicity.enabled) {
+    plan.periodicity = PeriodicityOf(spec_->periodicity.stride, spec_->periodicity.mirror);
+  }
+  plan.periodic_constraints = periodic_entries_;
   auto get = [&](BlockId id) {
     return x.segment(problem_.block_offset(id), problem_.block(id).size());
   };

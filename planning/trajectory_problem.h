@@ -88,6 +88,8 @@ class TrajectoryProblem {
 
  private:
   void ScaleForceVariables();
+  /// Records a spec's own `periodic` entry (built already) for the plan and its check.
+  void RecordPeriodicEntry(const YAML::Node& entry, const SpecContext& context);
   void AddBounds();
   void AddCosts();
 
@@ -97,6 +99,7 @@ class TrajectoryProblem {
   std::vector<double> times_;
   std::vector<Eigen::VectorXd> guess_postures_;
   double guess_seconds_ = 0.0;
+  std::vector<PlanPeriodicity> periodic_entries_;
 };
 
 }  // namespace wbp

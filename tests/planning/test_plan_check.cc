@@ -100,7 +100,7 @@ TEST(PlanCheck, FlyingHumanoidPasses) {
 // then against its mirror image built here by hand from docs/trajectory.md's formulas.
 TEST(PlanCheck, PeriodicityIsCheckedAgainstTheFirstKnot) {
   SyntheticPlan s = StandingQuadruped();
-  EXPECT_EQ(s.plan.version, 3);
+  EXPECT_EQ(s.plan.version, kPlanFormatVersion);
   EXPECT_EQ(report_rows_or_zero(Check(s), "periodic_q"), 0);  // not periodic: no rows
   s.plan.periodicity.enabled = true;
   PlanCheckReport report = Check(s);
@@ -178,6 +178,28 @@ TEST(PlanCheck, MirrorSymmetryIsCheckedJointByJoint) {
   report = Check(s);
   ExpectFails(report, "periodic_L", 6.0, 5, "");  // L_z: -3 against 3
   EXPECT_EQ(report.at("periodic_L").detail, "angular_momentum[z]");
+}
+
+// A spec's own `periodic` entry (format version 4) ties the last knot of its span to the first
+// one: checked between exactly those knots, its details naming the entry.
+TEST(PlanCheck, PeriodicEntriesAreCheckedBetweenTheirOwnKnots) {
+  SyntheticPlan s = StandingQuadruped();
+  PlanPeriodicity entry;
+  entry.enabled = true;
+  entry.name = "gait";
+  entry.first_knot = 1;
+  entry.last_knot = 3;
+  s.plan.periodic_constraints.push_back(entry);
+  PlanCheckReport report = Check(s);
+  EXPECT_TRUE(report.ok()) << Describe(report);
+  EXPECT_EQ(report.at("periodic_q").rows, s.model->nv + 3);
+  // Knot 3's base 0.05 m further than the entry's stride says; knot 4, outside its span, not.
+  s.plan.periodic_constraints[0].stride = Eigen::Vector3d(0.0, 0.0, 0.0);
+  s.plan.knots[3].q[0] += 0.05;
+  s.plan.knots[4].q[0] += 1.0;
+  report = Check(s);
+  ExpectFails(report, "periodic_q", 0.05, 3, "");
+  EXPECT_EQ(report.at("periodic_q").detail, "gait: q[base_x]");
 }
 
 TEST(PlanCheck, PlansBeforeVersion3SayTheirPeriodicityIsNotChecked) {

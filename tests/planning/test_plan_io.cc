@@ -51,6 +51,17 @@ void ExpectSamePlan(const Plan& a, const Plan& b) {
     EXPECT_EQ(a.periodicity.joint_pairs[i].b, b.periodicity.joint_pairs[i].b);
     EXPECT_EQ(a.periodicity.joint_pairs[i].sign, b.periodicity.joint_pairs[i].sign);
   }
+  ASSERT_EQ(a.periodic_constraints.size(), b.periodic_constraints.size());
+  for (std::size_t i = 0; i < a.periodic_constraints.size(); ++i) {
+    const PlanPeriodicity& pa = a.periodic_constraints[i];
+    const PlanPeriodicity& pb = b.periodic_constraints[i];
+    EXPECT_EQ(pa.name, pb.name);
+    EXPECT_EQ(pa.first_knot, pb.first_knot);
+    EXPECT_EQ(pa.last_knot, pb.last_knot);
+    EXPECT_EQ(pa.stride, pb.stride);
+    EXPECT_EQ(pa.mirror, pb.mirror);
+    EXPECT_EQ(pa.joint_pairs.size(), pb.joint_pairs.size());
+  }
   EXPECT_EQ(a.time_bounds.h_min, b.time_bounds.h_min);
   EXPECT_EQ(a.time_bounds.h_max, b.time_bounds.h_max);
   EXPECT_EQ(a.time_bounds.duration_min, b.time_bounds.duration_min);
@@ -177,6 +188,15 @@ TEST_F(PlanIo, RoundTripKeepsEveryValue) {
                                        {"l_leg_kny", "r_leg_kny", 1.0}};
   ExpectSamePlan(gait.plan, ParsePlanJson(PlanToJson(gait.plan), "plan.json"));
   EXPECT_EQ(PlanToJson(StandingQuadruped().plan).find("periodic"), std::string::npos);
+  // A spec's own periodic entries (version 4) round-trip with their names and knots.
+  PlanPeriodicity entry = gait.plan.periodicity;
+  entry.name = "half_stride";
+  entry.first_knot = 1;
+  entry.last_knot = 4;
+  gait.plan.periodic_constraints = {entry};
+  const Plan read = ParsePlanJson(PlanToJson(gait.plan), "plan.json");
+  ExpectSamePlan(gait.plan, read);
+  EXPECT_EQ(read.periodic_constraints[0].joint_pairs[1].a, "l_leg_kny");
   // A free schedule and unbounded time steps round-trip too.
   testing::SyntheticPlan s = StandingQuadruped();
   s.plan.contacts[1].free_schedule = true;
@@ -260,8 +280,8 @@ TEST(PlanRead, MalformedFieldsNameTheirPath) {
                   "knots[2].com_velocity: is 3; expected an array of 3 numbers");
   ExpectReadError([](J& d) { d["version"] = "1"; },
                   "version: is the string \"1\"; expected an integer");
-  ExpectReadError([](J& d) { d["version"] = 4; },
-                  "version: unknown version 4; this wbp reads versions 1 to 3");
+  ExpectReadError([](J& d) { d["version"] = 5; },
+                  "version: unknown version 5; this wbp reads versions 1 to 4");
   const auto periodic = [](J& d) {
     d["periodic"] = {
         {"stride", {0.5, 0.0, 0.0}},
@@ -292,6 +312,34 @@ TEST(PlanRead, MalformedFieldsNameTheirPath) {
         d["version"] = 2;
       },
       "periodic");
+  const auto entry = [](J& d) {
+    d["periodic_constraints"] = J::array(
+        {{{"name", "gait"}, {"knots", {0, 3}}, {"stride", {0.5, 0.0, 0.0}}, {"mirror", false}}});
+  };
+  ExpectReadError(
+      [&](J& d) {
+        entry(d);
+        d["periodic_constraints"][0]["knots"] = {3, 3};
+      },
+      "periodic_constraints[0].knots: expected 0 <= first < last, got [3, 3]");
+  ExpectReadError(
+      [&](J& d) {
+        entry(d);
+        d["periodic_constraints"][0]["knots"] = {0, 9};
+      },
+      "periodic_constraints[0].knots: names knot 9; the plan has 6 knots");
+  ExpectReadError(
+      [&](J& d) {
+        entry(d);
+        d["periodic_constraints"][0].erase("name");
+      },
+      "periodic_constraints[0].name: missing");
+  ExpectReadError(
+      [&](J& d) {
+        entry(d);
+        d["version"] = 3;
+      },
+      "periodic_constraints");
   const auto with_multipliers = [](J& d) {
     d["multipliers"] = {{"structure", "fnv1a64:0123456789abcdef"},
                         {"constraints", {1.0, -2.0}},

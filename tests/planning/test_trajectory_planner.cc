@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "constraints/constraint_registry.h"
+#include "planning/plan_check.h"
 #include "planning/trajectory_planner.h"
 #include "planning/trajectory_problem.h"
 #include "planning/trajectory_spec.h"
@@ -91,6 +92,56 @@ TEST(TrajectoryPlanner, PlansABallisticFlight) {
       << resampled.solve.message;
   EXPECT_EQ(resampled.plan.num_knots(), 9);
   EXPECT_NE(resampled.plan.multipliers.structure, result.plan.multipliers.structure);
+}
+
+// A spec's own `periodic` entry under `constraints` is recorded in the plan with its name and
+// knots, and the independent check measures, at the initial guess (which is not periodic),
+// what the planner's own rows of that entry measure.
+TEST(TrajectoryPlanner, PlansRecordTheSpecsOwnPeriodicEntries) {
+  const TrajectorySpec spec = ParseTrajectorySpec(
+      FlightSpec("constraints:\n  - {type: periodic, name: loop, knots: [1, 4], "
+                 "stride: [0.05, 0, 0]}\n"),
+      "loop.yaml", ".");
+  TrajectoryProblem problem(spec, Registry());
+  problem.problem().Finalize();
+  const Eigen::VectorXd& x = problem.problem().x_initial();
+  const Plan plan = problem.ToPlan(x);
+  ASSERT_EQ(plan.periodic_constraints.size(), 1u);
+  const PlanPeriodicity& entry = plan.periodic_constraints[0];
+  EXPECT_EQ(entry.name, "loop");
+  EXPECT_EQ(entry.first_knot, 1);
+  EXPECT_EQ(entry.last_knot, 4);
+  EXPECT_EQ(entry.stride, Eigen::Vector3d(0.05, 0, 0));
+  EXPECT_FALSE(entry.mirror);
+  EXPECT_FALSE(plan.periodicity.enabled);  // the spec has no `periodic` section
+  const PlanCheckReport report = CheckPlan(plan, *spec.model);
+  // The planner's rows of the entry, largest |g| per quantity (all are equalities to 0).
+  Eigen::VectorXd g(problem.problem().num_constraints());
+  problem.problem().EvaluateConstraints(x, g);
+  double worst_q = 0.0, worst_v = 0.0, worst_L = 0.0;
+  int rows = 0;
+  for (int i = 0; i < g.size(); ++i) {
+    const std::string name = problem.problem().constraint_row_name(i);
+    if (name.rfind("loop.", 0) != 0) continue;
+    ++rows;
+    const double value = std::abs(g[i]);
+    if (name.find(".v[") != std::string::npos || name.find("com_velocity") != std::string::npos) {
+      worst_v = std::max(worst_v, value);
+    } else if (name.find("angular_momentum") != std::string::npos) {
+      worst_L = std::max(worst_L, value);
+    } else {
+      worst_q = std::max(worst_q, value);
+    }
+  }
+  EXPECT_EQ(rows, report.at("periodic_q").rows + report.at("periodic_v").rows +
+                      report.at("periodic_L").rows);
+  EXPECT_GT(report.at("periodic_q").worst, 1e-3);  // the guess moves on; the entry says 0.05 m
+  EXPECT_NEAR(report.at("periodic_q").worst, worst_q, 1e-12);
+  EXPECT_NEAR(report.at("periodic_v").worst, worst_v, 1e-12);
+  EXPECT_NEAR(report.at("periodic_L").worst, worst_L, 1e-12);
+  EXPECT_EQ(report.at("periodic_q").knot, 4);
+  EXPECT_EQ(report.at("periodic_q").detail.rfind("loop: ", 0), 0u)
+      << report.at("periodic_q").detail;
 }
 
 // The structure hash names what the multipliers are indexed by: a new goal (velocity) keeps
