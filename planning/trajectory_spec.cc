@@ -417,7 +417,7 @@ TrajectorySpec ParseTrajectorySpec(const std::string& yaml_text, const std::stri
       if (!solver.IsMap()) throw f.Error(solver, "solver", "expected a name or {name: ..., ...}");
       f.CheckKeys(solver,
                   {"name", "max_iterations", "max_seconds", "tolerance", "optimality_tolerance",
-                   "variable_scaling"},
+                   "variable_scaling", "jacobian_regularization"},
                   "solver");
       if (solver["name"]) spec.solver_name = f.String(solver["name"], "solver.name");
       CommonSolverOptions& o = spec.solver_options;
@@ -430,6 +430,10 @@ TrajectorySpec ParseTrajectorySpec(const std::string& yaml_text, const std::stri
       if (solver["optimality_tolerance"]) {
         o.optimality_tolerance =
             f.Double(solver["optimality_tolerance"], "solver.optimality_tolerance");
+      }
+      if (solver["jacobian_regularization"]) {
+        o.jacobian_regularization =
+            f.Double(solver["jacobian_regularization"], "solver.jacobian_regularization");
       }
       if (solver["variable_scaling"]) {
         spec.variable_scaling = f.Bool(solver["variable_scaling"], "solver.variable_scaling");

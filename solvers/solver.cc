@@ -120,6 +120,8 @@ bool CommonSolverOptions::Validate(std::string* error) const {
   if (!(optimality_tolerance > 0.0) || !std::isfinite(optimality_tolerance))
     return fail("optimality_tolerance must be positive and finite");
   if (blas_threads < 0) return fail("blas_threads must be 0 (leave the BLAS alone) or positive");
+  if (!(jacobian_regularization >= 0.0) || !std::isfinite(jacobian_regularization))
+    return fail("jacobian_regularization must be >= 0 and finite");
   return true;
 }
 

@@ -133,6 +133,13 @@ struct CommonSolverOptions {
   /// (solvers/blas_threads.h: OpenBLAS only, and not where OPENBLAS_NUM_THREADS, GOTO_NUM_THREADS
   /// or OMP_NUM_THREADS is set). 0: leave the BLAS as it is.
   int blas_threads = 1;
+  /// IPOPT only (ipopt and the IPOPT stage of ceres+ipopt; the other backends ignore it): the
+  /// regularisation of the constraint block that IPOPT adds when the Jacobian is rank-deficient
+  /// (its jacobian_regularization_value, delta_c = this * mu^(1/4)). 1e-8 is IPOPT's default.
+  /// Larger values (1e-4) help problems whose rows are redundant by construction, e.g. several
+  /// points of one rigid sole held on the ground (docs/solvers.md "IPOPT's Jacobian
+  /// regularisation", with measurements); >= 0.
+  double jacobian_regularization = 1e-8;
   IterationCallback callback;
   /// Fills `error` and returns false if an option is out of range.
   bool Validate(std::string* error) const;

@@ -34,4 +34,9 @@ cost:
   com_acceleration: 0.001
   force: 0.01
 # max_seconds is wall clock: generous, as on the shared 2-core machine wall was 3-8x CPU.
-solver: {name: ceres+ipopt, max_seconds: 600, tolerance: 1e-6}
+# The four corners of a sole held on the ground repeat each other's rows (12 rows for the 6
+# degrees of freedom of the foot), so the constraint Jacobian is rank-deficient by
+# construction; a larger IPOPT Jacobian regularisation than IPOPT's 1e-8 handles that (docs/
+# solvers.md "IPOPT's Jacobian regularisation"): 100 iterations instead of 142, 5.5 s instead of
+# 12.3 s CPU (measured 2026-12-17).
+solver: {name: ceres+ipopt, max_seconds: 600, tolerance: 1e-6, jacobian_regularization: 1e-4}

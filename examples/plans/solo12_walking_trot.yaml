@@ -37,11 +37,9 @@ cost:
   velocity: 0.01
   com_acceleration: 0.001
   force: 0.01
-# IPOPT alone (as recommended for the N = 21 trots, docs/plan_spec.md "Solving and reporting"):
-# with ceres+ipopt IPOPT reaches the iteration limit on this robot with the rows already at
-# 1e-7 (dual infeasibility does not converge; the cause is not found yet, README "Trajectory
-# planning"); from the nominal guess it ends at its acceptable level after about 600 iterations.
-# Without variable scaling: with forces in units of the weight (the default) IPOPT reaches 1000
-# iterations on this robot, rows at 1e-7, without reaching its acceptable level (measured
-# 2026-12-16; docs/plan_spec.md "Other robots").
-solver: {name: ipopt, max_seconds: 120, tolerance: 1e-6, variable_scaling: false}
+# The solver section is the bundled quadruped's (default backend, default variable scaling) plus
+# a larger IPOPT Jacobian regularisation (docs/solvers.md "IPOPT's Jacobian regularisation"):
+# with IPOPT's default 1e-8 this robot's solve ends at the iteration limit with the rows at
+# 1e-7 and the dual infeasibility not converging (1071 iterations); with 1e-4 it solves in 135
+# (measured 2026-12-17).
+solver: {name: ceres+ipopt, max_seconds: 120, tolerance: 1e-6, jacobian_regularization: 1e-4}

@@ -433,6 +433,8 @@ SolveResult IpoptSolver::DoSolve(Problem& problem, const WarmStart& warm_start,
   options_ok &= opts->SetStringValue("linear_solver", options_.linear_solver);
   options_ok &= opts->SetStringValue("mu_strategy", options_.mu_strategy);
   options_ok &=
+      opts->SetNumericValue("jacobian_regularization_value", options_.jacobian_regularization);
+  options_ok &=
       opts->SetStringValue("hessian_approximation", exact_hessian ? "exact" : "limited-memory");
   options_ok &=
       opts->SetIntegerValue("limited_memory_max_history", options_.limited_memory_history);

@@ -67,6 +67,16 @@ TEST(TrajectorySpec, DefaultsAndFreeSchedules) {
 TEST(TrajectorySpec, VariableScalingCanBeTurnedOff) {
   EXPECT_FALSE(ParseTrajectorySpec(Minimal("solver: {variable_scaling: false}\n"), "t.yaml", kDir)
                    .variable_scaling);
+  EXPECT_EQ(
+      ParseTrajectorySpec(Minimal("solver: {jacobian_regularization: 1e-4}\n"), "t.yaml", kDir)
+          .solver_options.jacobian_regularization,
+      1e-4);
+  EXPECT_EQ(ParseTrajectorySpec(Minimal(""), "t.yaml", kDir).solver_options.jacobian_regularization,
+            1e-8);  // IPOPT's own default
+  EXPECT_NE(ErrorOf(Minimal("solver: {jacobian_regularization: -1}\n"))
+                .find("jacobian_regularization must be >= 0"),
+            std::string::npos)
+      << ErrorOf(Minimal("solver: {jacobian_regularization: -1}\n"));
   EXPECT_NE(ErrorOf(Minimal("solver: {variable_scaling: maybe}\n"))
                 .find("trot.yaml:4: solver.variable_scaling: expected true or false"),
             std::string::npos);

@@ -241,6 +241,65 @@ TEST(IpoptSolverTest, NearSolutionPrimalStartUsesSmallBarrierParameter) {
   EXPECT_EQ(near_off.iterations, plain.iterations);
 }
 
+// A rank-deficient Jacobian (the same sphere row twice, scaled): IPOPT regularises the
+// constraint block with jacobian_regularization * mu^(1/4). With IPOPT's default and with a
+// large value the solve reaches the exact answer (the regularisation changes the steps, not
+// the solution). On this small problem the iteration counts happen to be equal; that the
+// option reaches IPOPT is seen on the humanoid walk (docs/solvers.md).
+TEST(IpoptSolverTest, ARankDeficientJacobianSolvesWithAnyRegularization) {
+  auto make = [] {
+    // min |x - a|^2 on the sphere |x|^2 = 6: the answer is a scaled onto the sphere.
+    Problem problem;
+    const BlockId x = problem.AddVariableBlock(VariableBlock::Bounded(
+        "x", Eigen::VectorXd::Constant(6, -5.0), Eigen::VectorXd::Constant(6, 5.0),
+        Eigen::VectorXd::Constant(6, 0.5)));
+    const Eigen::VectorXd a = (Eigen::VectorXd(6) << 1, 2, 3, 0, -1, 0.5).finished();
+    problem.AddCost(std::make_shared<solvers_testing::LambdaCost>(
+                        "distance", 6,
+                        [a](const Eigen::VectorXd& v, Eigen::VectorXd* grad) {
+                          if (grad) *grad = 2.0 * (v - a);
+                          return (v - a).squaredNorm();
+                        },
+                        [](const Eigen::VectorXd&, Eigen::MatrixXd* H) {
+                          *H = 2.0 * Eigen::MatrixXd::Identity(6, 6);
+                        }),
+                    {x});
+    problem.AddConstraint(
+        std::make_shared<solvers_testing::LambdaConstraint>(
+            "sphere_twice", 6, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+            [](const Eigen::VectorXd& v, Eigen::VectorXd* g, Eigen::MatrixXd* J) {
+              const double r = v.squaredNorm() - 6.0;
+              *g = Eigen::Vector2d(r, 2.0 * r);
+              if (J) {
+                J->row(0) = 2.0 * v.transpose();
+                J->row(1) = 4.0 * v.transpose();
+              }
+            },
+            [](const Eigen::VectorXd&, const Eigen::VectorXd& lambda, Eigen::MatrixXd* H) {
+              *H = (2.0 * lambda[0] + 4.0 * lambda[1]) * Eigen::MatrixXd::Identity(6, 6);
+            }),
+        {x});
+    return problem;
+  };
+  IpoptOptions small, large;
+  small.hessian = large.hessian = "exact";
+  large.jacobian_regularization = 10.0;
+  Problem first = make(), second = make();
+  const SolveResult with_small = IpoptSolver(small).Solve(first);
+  const SolveResult with_large = IpoptSolver(large).Solve(second);
+  ASSERT_EQ(with_small.status, SolveStatus::kSolved) << with_small.message;
+  ASSERT_EQ(with_large.status, SolveStatus::kSolved) << with_large.message;
+  EXPECT_NEAR(with_small.cost, with_large.cost, 1e-6);
+  const Eigen::VectorXd a = (Eigen::VectorXd(6) << 1, 2, 3, 0, -1, 0.5).finished();
+  EXPECT_LT((with_large.x - a * std::sqrt(6.0) / a.norm()).norm(), 1e-6);
+  EXPECT_LT((with_small.x - a * std::sqrt(6.0) / a.norm()).norm(), 1e-6);
+  IpoptOptions negative;
+  negative.jacobian_regularization = -1.0;
+  std::string error;
+  EXPECT_FALSE(negative.Validate(&error));
+  EXPECT_NE(error.find("jacobian_regularization"), std::string::npos) << error;
+}
+
 TEST(IpoptSolverTest, OptionsValidate) {
   std::string error;
   IpoptOptions options;
