@@ -4,6 +4,8 @@
 #include <cmath>
 #include <random>
 
+#include "planning/close_collision_pairs.h"
+
 namespace wbp {
 
 namespace {
@@ -89,7 +91,8 @@ IkProblem BuildIkProblem(const IkSpec& spec, const ConstraintRegistry& registry,
 }
 
 std::vector<IkSolution> SolveIkSequence(const IkSpec& spec, const ConstraintRegistry& registry,
-                                        Solver& solver) {
+                                        Solver& solver,
+                                        const std::function<void(const std::string&)>& warn) {
   std::vector<IkSolution> solutions;
   std::vector<FixedPosture> fixed;
   Eigen::VectorXd seed = spec.q_seed;
@@ -97,6 +100,11 @@ std::vector<IkSolution> SolveIkSequence(const IkSpec& spec, const ConstraintRegi
   restarts.max_seconds = spec.solver_options.max_seconds;  // per sample, restarts included
   for (int k = 0; k < static_cast<int>(spec.samples.size()); ++k) {
     IkProblem problem = BuildIkProblem(spec, registry, k, fixed, seed);
+    if (k == 0 && warn) {
+      const std::vector<CloseCollisionPair> close =
+          CloseCollisionPairs(*spec.model, RobotCollisionPairs(problem.problem()), spec.q_nominal);
+      if (!close.empty()) warn(CloseCollisionPairsWarning(close, "nominal"));
+    }
     solutions.push_back(
         SolveIk(problem, solver, spec.solver_options.feasibility_tolerance, restarts, &spec));
     if (!solutions.back().ok) break;

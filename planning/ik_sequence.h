@@ -4,6 +4,7 @@
 /// spec), each seeded from the previous solution, earlier solutions kept as fixed blocks.
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -48,10 +49,13 @@ IkSolution SolveIk(IkProblem& problem, Solver& solver, double tolerance,
 /// (the spec's seed for k = 0) and sees samples 0..k-1 as fixed postures. Stops at the first
 /// failed sample (its solution is the last entry). Every posture is re-checked independently
 /// (SolveIk with the spec). The registry must already hold the spec's
-/// plugins. Restarts as the spec's `solver.restarts` says. @throws SpecError for a bad
-/// constraint entry.
-std::vector<IkSolution> SolveIkSequence(const IkSpec& spec, const ConstraintRegistry& registry,
-                                        Solver& solver);
+/// plugins. Restarts as the spec's `solver.restarts` says. If `warn` is given, it is called
+/// before the first solve when robot collision pairs of sample 0's problem are already within
+/// their clearance at the nominal posture (planning/close_collision_pairs.h), with the warning.
+/// @throws SpecError for a bad constraint entry.
+std::vector<IkSolution> SolveIkSequence(
+    const IkSpec& spec, const ConstraintRegistry& registry, Solver& solver,
+    const std::function<void(const std::string&)>& warn = nullptr);
 
 /// Builds the IK problem of sample k of a spec with the given fixed earlier postures and seed.
 /// @throws SpecError for a bad constraint entry.

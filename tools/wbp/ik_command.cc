@@ -106,18 +106,12 @@ void Run(const IkArguments& arguments) {
   if (arguments.progress) spec.solver_options.callback = PrintProgress;
   std::unique_ptr<Solver> solver = MakeSolver(spec.solver_name, spec.solver_options);
 
-  {
-    // Robot collision pairs already within their clearance at the nominal posture
-    // (planning/close_collision_pairs.h), named before the solve.
-    const IkProblem first = BuildIkProblem(spec, registry, 0, {}, spec.q_seed);
-    const std::vector<CloseCollisionPair> close =
-        CloseCollisionPairs(*spec.model, RobotCollisionPairs(first.problem()), spec.q_nominal);
-    if (!close.empty()) {
-      std::cerr << "wbp: warning: " << arguments.spec_path << ": "
-                << CloseCollisionPairsWarning(close, "nominal") << "\n";
-    }
-  }
-  const std::vector<IkSolution> solutions = SolveIkSequence(spec, registry, *solver);
+  // Robot collision pairs already within their clearance at the nominal posture are named
+  // before the first solve (planning/close_collision_pairs.h).
+  const std::vector<IkSolution> solutions =
+      SolveIkSequence(spec, registry, *solver, [&](const std::string& warning) {
+        std::cerr << "wbp: warning: " << arguments.spec_path << ": " << warning << "\n";
+      });
   std::ostringstream report;
   report << "wbp ik: " << arguments.spec_path << ": model '" << spec.model->name << "' ("
          << spec.model->nq << " coordinates), " << spec.samples.size() << " posture(s), solver "
