@@ -17,6 +17,7 @@ loading, IK guess, build, solve, report, independent check) and prints Markdown 
 Wall times on a shared machine include waiting for a CPU; the CPU column (user + sys of the
 `wbp` process) does not. Usage:
   bench/plan/plan_bench.py [--wbp build/tools/wbp/wbp] [--repeat 3] [--parts examples,knots,replan]
+                           [--examples humanoid_walk,humanoid_run,tests/data/mini_biped/walk.yaml]
 """
 import argparse
 import json
@@ -91,8 +92,10 @@ def part_examples(args):
     print("| example | backend | variables | rows | iterations | wall s | CPU s | solve ms/it "
           "| worst check residual | ok | Ceres stage |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
-    for example in EXAMPLES:
-        spec = os.path.join(SOURCE, "examples/plans", example + ".yaml")
+    for example in args.examples.split(","):
+        # A name of examples/plans/ or a spec path relative to the source tree.
+        spec = os.path.join(SOURCE, example if example.endswith(".yaml")
+                            else os.path.join("examples/plans", example + ".yaml"))
         for backend in BACKENDS:
             r = median_run(args.wbp, spec, backend, args.repeat)
             per = 1000 * r["solve"] / max(r["iterations"], 1)
@@ -156,6 +159,9 @@ def main():
     parser.add_argument("--wbp", default=os.path.join(SOURCE, "build/tools/wbp/wbp"))
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--parts", default="examples,knots,replan")
+    parser.add_argument("--examples", default=",".join(EXAMPLES),
+                        help="comma-separated names of examples/plans/ (or spec paths relative "
+                             "to the source tree) for the examples part; default: the four gaits")
     parser.add_argument("--knots", default="11,21,41,81", help="N of the knots part")
     parser.add_argument("--max-seconds", type=float, default=600.0,
                         help="wall-clock budget of each knots-part run (the spec's is 60 s)")
