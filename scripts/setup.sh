@@ -4,7 +4,8 @@
 #   WBP_SKIP_APT=1   skip the package step (packages already present)
 #   WBP_SKIP_DEMO=1  build only
 #   WBP_BUILD_DIR    build folder (default: build)
-#   WBP_OPENBLAS=1   also OpenBLAS (libopenblas0-pthread), which Debian then selects as BLAS
+#   WBP_OPENBLAS=0   leave out OpenBLAS (libopenblas0-pthread, installed by default, which
+#                    Debian then selects as BLAS; without it, ATLAS from libceres-dev's deps)
 #   WBP_SANITIZE_TOOLS=1  also clang, its sanitizer and fuzzer runtimes and llvm-symbolizer
 #                    (for the sanitized configuration of scripts/test.sh)
 set -euo pipefail
@@ -19,8 +20,8 @@ packages=(
   python3 python3-yaml iproute2
   chromium libjs-three
 )
-if [[ "${WBP_OPENBLAS:-0}" == 1 ]]; then
-  packages+=(libopenblas0-pthread)  # docs/solvers.md "BLAS": faster, but see there
+if [[ "${WBP_OPENBLAS:-1}" == 1 ]]; then
+  packages+=(libopenblas0-pthread)  # docs/solvers.md "BLAS": 15-25 % less CPU than ATLAS
 fi
 if [[ "${WBP_SANITIZE_TOOLS:-0}" == 1 ]]; then
   packages+=(clang libclang-rt-14-dev llvm-14)
