@@ -16,4 +16,5 @@ contacts:
      friction: {mu: 1.0, cone: linear}, schedule: always}
 constraints:
   - {type: position, name: too_high, frame: body, knots: [3, 3], lower: [null, null, 0.5]}
-solver: {name: ceres+ipopt, max_seconds: 10, tolerance: 1e-6}
+# max_seconds: about 2 s in Release; a sanitized build (scripts/test.sh) needs 5-10 times that.
+solver: {name: ceres+ipopt, max_seconds: 120, tolerance: 1e-6}
