@@ -33,6 +33,21 @@ class PlanIo : public ::testing::Test {
   fs::path dir_;
 };
 
+void ExpectSamePeriodicity(const PlanPeriodicity& a, const PlanPeriodicity& b) {
+  EXPECT_EQ(a.enabled, b.enabled);
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.first_knot, b.first_knot);
+  EXPECT_EQ(a.last_knot, b.last_knot);
+  EXPECT_EQ(a.stride, b.stride);
+  EXPECT_EQ(a.mirror, b.mirror);
+  ASSERT_EQ(a.joint_pairs.size(), b.joint_pairs.size());
+  for (std::size_t i = 0; i < a.joint_pairs.size(); ++i) {
+    EXPECT_EQ(a.joint_pairs[i].a, b.joint_pairs[i].a);
+    EXPECT_EQ(a.joint_pairs[i].b, b.joint_pairs[i].b);
+    EXPECT_EQ(a.joint_pairs[i].sign, b.joint_pairs[i].sign);
+  }
+}
+
 void ExpectSamePlan(const Plan& a, const Plan& b) {
   EXPECT_EQ(a.model.path, b.model.path);
   EXPECT_EQ(a.model.resolved_path, b.model.resolved_path);
@@ -42,25 +57,10 @@ void ExpectSamePlan(const Plan& a, const Plan& b) {
   EXPECT_EQ(a.spec_yaml, b.spec_yaml);
   EXPECT_EQ(a.q_names, b.q_names);
   EXPECT_EQ(a.v_names, b.v_names);
-  EXPECT_EQ(a.periodicity.enabled, b.periodicity.enabled);
-  EXPECT_EQ(a.periodicity.stride, b.periodicity.stride);
-  EXPECT_EQ(a.periodicity.mirror, b.periodicity.mirror);
-  ASSERT_EQ(a.periodicity.joint_pairs.size(), b.periodicity.joint_pairs.size());
-  for (std::size_t i = 0; i < a.periodicity.joint_pairs.size(); ++i) {
-    EXPECT_EQ(a.periodicity.joint_pairs[i].a, b.periodicity.joint_pairs[i].a);
-    EXPECT_EQ(a.periodicity.joint_pairs[i].b, b.periodicity.joint_pairs[i].b);
-    EXPECT_EQ(a.periodicity.joint_pairs[i].sign, b.periodicity.joint_pairs[i].sign);
-  }
+  ExpectSamePeriodicity(a.periodicity, b.periodicity);
   ASSERT_EQ(a.periodic_constraints.size(), b.periodic_constraints.size());
   for (std::size_t i = 0; i < a.periodic_constraints.size(); ++i) {
-    const PlanPeriodicity& pa = a.periodic_constraints[i];
-    const PlanPeriodicity& pb = b.periodic_constraints[i];
-    EXPECT_EQ(pa.name, pb.name);
-    EXPECT_EQ(pa.first_knot, pb.first_knot);
-    EXPECT_EQ(pa.last_knot, pb.last_knot);
-    EXPECT_EQ(pa.stride, pb.stride);
-    EXPECT_EQ(pa.mirror, pb.mirror);
-    EXPECT_EQ(pa.joint_pairs.size(), pb.joint_pairs.size());
+    ExpectSamePeriodicity(a.periodic_constraints[i], b.periodic_constraints[i]);
   }
   EXPECT_EQ(a.time_bounds.h_min, b.time_bounds.h_min);
   EXPECT_EQ(a.time_bounds.h_max, b.time_bounds.h_max);
