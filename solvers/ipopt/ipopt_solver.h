@@ -29,10 +29,14 @@ struct IpoptOptions : CommonSolverOptions {
   /// (IPOPT's warm_start_bound_push, _bound_frac, _slack_bound_push and _slack_bound_frac),
   /// the least value of a bound multiplier (warm_start_mult_bound_push), and the initial
   /// barrier parameter (mu_init). IPOPT's own defaults (1e-3, 1e-3, 0.1) suit a start far from
-  /// the answer; these suit a start near it (a re-solve after a small change).
+  /// the answer; these suit a start near it (a re-solve after a small change). mu_init 1e-4
+  /// rather than 1e-6: re-planning six quadruped gaits after a 10 % change of their goal took
+  /// 213 IPOPT iterations in all against 266, the humanoid run 110 against 93 (docs/benchmarks.md,
+  /// "Six gaits, and the warm start's barrier parameter"); the pendulum re-solve takes 4 either
+  /// way.
   double warm_start_bound_push = 1e-6;
   double warm_start_mult_bound_push = 1e-6;
-  double warm_start_mu_init = 1e-6;
+  double warm_start_mu_init = 1e-4;
   /// IPOPT's mu_init for a primal-only start that is near a solution (WarmStart::near_solution
   /// without multipliers), e.g. `wbp plan --warm-start`. IPOPT's default 0.1 first pulls such a
   /// start back into the interior; 1e-3 halves the iterations of re-planning the walking trot
