@@ -38,6 +38,10 @@ struct FrictionCone {
   Type type = Type::kExact;
   double mu = 1.0;  ///< friction coefficient (-), > 0
   int edges = 4;    ///< kLinear: number of pyramid edges, >= 3
+  /// Surface contacts: torsional friction, |n . tau| <= torsion * n . F with tau about the
+  /// contact's reference point (m: a friction coefficient times a radius). Empty: the torque
+  /// about the normal is not bounded.
+  std::optional<double> torsion;
 };
 
 /// The limits of a grasp: |F| <= force_max (N); |tau_i| <= torque_max_i (N m), tau in the axes

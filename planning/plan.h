@@ -16,7 +16,7 @@ namespace wbp {
 /// The plan file's format name and the version this code writes. It reads this version and
 /// every earlier one (version 1: no `multipliers`).
 inline constexpr const char* kPlanFormatName = "wbp-plan";
-inline constexpr int kPlanFormatVersion = 4;
+inline constexpr int kPlanFormatVersion = 5;
 
 /// Which robot model a plan was made for: the URDF path as the spec gave it, the absolute path
 /// it resolved to, and FNV-1a 64 hashes of the URDF and frames-file bytes (planning/file_hash.h)

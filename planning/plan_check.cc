@@ -32,6 +32,7 @@ enum Category {
   kNoSlip,
   kFrictionCone,
   kCenterOfPressure,
+  kTorsion,
   kContactTorque,
   kGraspForce,
   kInactiveForce,
@@ -76,6 +77,8 @@ constexpr CategoryInfo kCategories[kNumCategories] = {
     {"friction_cone", "N", true, "-", "active or free, point/surface: distance outside the cone"},
     {"center_of_pressure", "m", false, "m",
      "surface contacts: CoP distance outside the points' hull"},
+    {"torsion", "N m", true, "m",
+     "surface contacts with friction.torsion: |n . tau| beyond torsion n . F"},
     {"contact_torque", "N m", true, "m",
      "point: largest |tau_i|; grasp: |tau_i| beyond torque_max_i"},
     {"grasp_force", "N", true, "-", "grasp: |F| beyond force_max"},
@@ -387,6 +390,11 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
         } else {
           const Eigen::Vector3d n = contact.surface.normal;
           const double F_n = n.dot(s.force_W);
+          if (contact.cone.torsion) {
+            acc.Add(kTorsion,
+                    std::max(0.0, std::abs(n.dot(s.torque_W)) - *contact.cone.torsion * F_n), k,
+                    name);
+          }
           if (F_n > 0.0) {
             Eigen::Vector3d t1, t2;
             PlaneTangentBasis(n, t1, t2);
@@ -517,8 +525,15 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
     report.not_checked.push_back(
         "periodic entries under the spec's constraints: format version 3 does not record them");
   }
-  report.not_checked.push_back(
-      "surface contacts: the torsional torque about the normal is not bounded");
+  std::string unbounded;
+  for (const ContactModel& contact : plan.contacts) {
+    if (contact.kind == ContactModel::Kind::kSurface && !contact.cone.torsion)
+      unbounded += (unbounded.empty() ? "" : ", ") + contact.name;
+  }
+  if (!unbounded.empty()) {
+    report.not_checked.push_back("surface contacts without friction.torsion (" + unbounded +
+                                 "): the torque about the normal is not bounded");
+  }
   return report;
 }
 

@@ -245,7 +245,7 @@ ContactSurface ReadSurface(const Reader& r, const json& value, const std::string
   return s;
 }
 
-ContactModel ReadContact(const Reader& r, const json& value, const std::string& path) {
+ContactModel ReadContact(const Reader& r, const json& value, const std::string& path, int version) {
   r.Object(value, path);
   r.Keys(value, path, {"name", "frame", "kind", "points_on_frame", "surface", "schedule"},
          {"friction", "grasp", "clearance", "complementarity_eps"});
@@ -299,8 +299,18 @@ ContactModel ReadContact(const Reader& r, const json& value, const std::string& 
     }
     const std::string fpath = Join(path, "friction");
     const json& f = r.Object(value["friction"], fpath);
-    r.Keys(f, fpath, {"mu", "cone"}, {"edges"});
+    if (version >= 5) {
+      r.Keys(f, fpath, {"mu", "cone"}, {"edges", "torsion"});
+    } else {
+      r.Keys(f, fpath, {"mu", "cone"}, {"edges"});
+    }
     c.cone.mu = r.Positive(f["mu"], Join(fpath, "mu"));
+    if (f.contains("torsion")) {
+      if (c.kind != ContactModel::Kind::kSurface) {
+        r.Fail(Join(fpath, "torsion"), "given for a point contact; only a surface contact has it");
+      }
+      c.cone.torsion = r.NonNegative(f["torsion"], Join(fpath, "torsion"));
+    }
     const std::string cone = r.String(f["cone"], Join(fpath, "cone"));
     if (cone == "exact") {
       c.cone.type = FrictionCone::Type::kExact;
@@ -466,6 +476,7 @@ ordered_json ContactToJson(const ContactModel& c) {
     f["mu"] = c.cone.mu;
     f["cone"] = ToString(c.cone.type);
     if (c.cone.type == FrictionCone::Type::kLinear) f["edges"] = c.cone.edges;
+    if (c.cone.torsion) f["torsion"] = *c.cone.torsion;
     out["friction"] = f;
   }
   if (c.free_schedule) {
@@ -658,7 +669,7 @@ Plan ParsePlanJson(const std::string& json_text, const std::string& source_name)
   const json& contacts = r.Array(doc["contacts"], "contacts");
   std::set<std::string> names;
   for (std::size_t j = 0; j < contacts.size(); ++j) {
-    plan.contacts.push_back(ReadContact(r, contacts[j], At("contacts", j)));
+    plan.contacts.push_back(ReadContact(r, contacts[j], At("contacts", j), plan.version));
     if (!names.insert(plan.contacts.back().name).second) {
       r.Fail(At("contacts", j) + ".name",
              "duplicate contact name \"" + plan.contacts.back().name + "\"");

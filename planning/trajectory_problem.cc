@@ -114,6 +114,7 @@ std::vector<YAML::Node> PlannerEntries(const TrajectorySpec& spec,
       cone["mu"] = c.cone.mu;
       cone["cone"] = c.cone.type == FrictionCone::Type::kExact ? "exact" : "linear";
       if (c.cone.type == FrictionCone::Type::kLinear) cone["edges"] = c.cone.edges;
+      if (c.cone.torsion) cone["torsion"] = *c.cone.torsion;
       entries.push_back(cone);
     }
     if (c.free_schedule) {

@@ -154,8 +154,8 @@ ContactModel Contact(const SpecFields& f, const YAML::Node& node, const std::str
   }
   if (const YAML::Node friction = node["friction"]) {
     if (!friction.IsMap())
-      throw f.Error(friction, field + ".friction", "expected {mu, cone, edges}");
-    f.CheckKeys(friction, {"mu", "cone", "edges"}, field + ".friction");
+      throw f.Error(friction, field + ".friction", "expected {mu, cone, edges, torsion}");
+    f.CheckKeys(friction, {"mu", "cone", "edges", "torsion"}, field + ".friction");
     if (friction["mu"]) {
       c.cone.mu = f.Double(friction["mu"], field + ".friction.mu");
       if (!(c.cone.mu > 0)) throw f.Error(friction["mu"], field + ".friction.mu", "must be > 0");
@@ -174,6 +174,14 @@ ContactModel Contact(const SpecFields& f, const YAML::Node& node, const std::str
       c.cone.edges = f.PositiveInt(friction["edges"], field + ".friction.edges");
       if (c.cone.edges < 3)
         throw f.Error(friction["edges"], field + ".friction.edges", "must be >= 3");
+    }
+    if (friction["torsion"]) {
+      if (c.kind != ContactModel::Kind::kSurface) {
+        throw f.Error(
+            friction["torsion"], field + ".friction.torsion",
+            "only a surface contact has a torque to bound (this one is a " + kind + " contact)");
+      }
+      c.cone.torsion = f.NonNegative(friction["torsion"], field + ".friction.torsion");
     }
   }
   if (const YAML::Node grasp = node["grasp"]) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "constraints/factory_support.h"
 #include "constraints/spec_reader.h"
@@ -30,6 +31,7 @@ normal: [0, 0, 1]
 mu: 0.7
 cone: exact
 center_of_pressure: true
+torsion: 0.05
 )";
   type.factory = [](const YAML::Node& node, const SpecContext& context, const KnotSet& knots,
                     Problem& problem) {
@@ -72,6 +74,8 @@ center_of_pressure: true
       }
     }
     const bool center_of_pressure = reader.OptionalBool("center_of_pressure", true);
+    std::optional<double> torsion;
+    if (reader.Has("torsion")) torsion = reader.OptionalNonNegative("torsion", 0.0);
     reader.CheckNoUnknownFields();
     const int m = contact.num_points;
     if (center_of_pressure && 4 * m + 6 > 32) {
@@ -116,6 +120,19 @@ center_of_pressure: true
         layout.row_names = {AtKnot(entry + ".cone", at.knot)};
         problem.AddConstraint(
             MakeKnotRows(AtKnot(entry + ".cone", at.knot), std::move(layout), rows), {*at.force});
+      }
+      if (torsion && at.torque) {
+        KnotRowsLayout twist;
+        twist.block_sizes = {3, 3};
+        twist.entries = {{0, 0}, {0, 1}, {0, 2}, {1, 0}, {1, 1}, {1, 2}};
+        twist.lower = Eigen::VectorXd::Zero(2);
+        twist.upper = Eigen::VectorXd::Constant(2, kInf);
+        twist.linear = true;
+        twist.row_names = {AtKnot(entry + ".torsion[+]", at.knot),
+                           AtKnot(entry + ".torsion[-]", at.knot)};
+        problem.AddConstraint(MakeKnotRows(AtKnot(entry + ".torsion", at.knot), std::move(twist),
+                                           TorsionalFrictionRows{normal, *torsion, inv_weight}),
+                              {*at.force, *at.torque});
       }
       if (!center_of_pressure || !at.torque) continue;
       VariableBlock shares_block = VariableBlock::Bounded(

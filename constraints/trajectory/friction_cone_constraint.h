@@ -91,9 +91,32 @@ struct CenterOfPressureRows {
   }
 };
 
+/// Torsional friction of a contact with a torque block (locals [F, tau]): the torque about the
+/// normal within +-gamma times the normal force, |n . tau| <= gamma n . F, as the two rows
+/// (gamma n . F - n . tau) / W_g >= 0 and (gamma n . F + n . tau) / W_g >= 0 (N m / W_g = m).
+/// gamma (m) is a friction coefficient times a radius (the soft-finger model); tau is about the
+/// contact's reference point (the points' mean). Linear.
+struct TorsionalFrictionRows {
+  static constexpr int kMaxLocals = 6;
+  static constexpr int kMaxRowCount = 2;
+  Eigen::Vector3d normal;
+  double gamma = 0.0;       ///< m
+  double inv_weight = 1.0;  ///< 1 / W_g
+  template <typename T>
+  void operator()(const T* y, T* out) const {
+    const Vec3<T> n = Constant3<T>(normal);
+    const T Fn = Dot(n, Vec3<T>{y[0], y[1], y[2]});
+    const T tn = Dot(n, Vec3<T>{y[3], y[4], y[5]});
+    out[0] = (gamma * Fn - tn) * inv_weight;
+    out[1] = (gamma * Fn + tn) * inv_weight;
+  }
+};
+
 /// The registry entry of `friction_cone`. Fields: contact, normal ([x, y, z], default
 /// [0, 0, 1]) or surface (plane only), mu (> 0), cone (exact | linear), edges (linear, 3..15),
-/// smoothing (exact, fraction of W_g, default 1e-2), center_of_pressure (default true).
+/// smoothing (exact, fraction of W_g, default 1e-2), center_of_pressure (default true), torsion
+/// (m, >= 0, optional: TorsionalFrictionRows at every knot with a torque block, none where the
+/// contact has none; without it the torque about the normal is not bounded).
 ConstraintType FrictionConeConstraintType();
 
 }  // namespace wbp

@@ -12,13 +12,17 @@ knots: 20
 duration: 0.5
 duration_tolerance: 0.1
 velocity: [2.0, 0, 0]
+# The soles are surface contacts: force and torque at the sole's centre, the centre of pressure
+# in the corners' hull, and the torque about the normal within 0.07 m times the normal force
+# (torsion: mu times the mean distance of the 0.24 x 0.12 m sole from its centre, 0.071 m, the
+# moment of a uniform pressure sliding about the centre).
 contacts:
   - name: left_foot
     frame: l_foot_sole
     points: [[0.12, 0.06, 0], [0.12, -0.06, 0], [-0.12, 0.06, 0], [-0.12, -0.06, 0]]
     kind: surface
     surface: {type: plane}
-    friction: {mu: 1.0, cone: linear}
+    friction: {mu: 1.0, cone: linear, torsion: 0.07}
     schedule: [[5, 12]]
     clearance: 0
   - name: right_foot
@@ -26,7 +30,7 @@ contacts:
     points: [[0.12, 0.06, 0], [0.12, -0.06, 0], [-0.12, 0.06, 0], [-0.12, -0.06, 0]]
     kind: surface
     surface: {type: plane}
-    friction: {mu: 1.0, cone: linear}
+    friction: {mu: 1.0, cone: linear, torsion: 0.07}
     schedule: []
     clearance: 0
 periodic:

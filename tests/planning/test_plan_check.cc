@@ -449,6 +449,37 @@ TEST(PlanCheck, GraspAndSurfaceLimits) {
   EXPECT_LE(report.at("friction_cone").worst, 0.0);
 }
 
+TEST(PlanCheck, TorsionalFrictionOfASole) {
+  // An active sole with 100 N up and 7 N m about the normal: unbounded (and said so) without
+  // friction.torsion; with torsion 0.05 m (5 N m here) it fails by 2 N m.
+  SyntheticPlan s = FlyingHumanoid();
+  const int sole = Contact(s.plan, "l_sole");
+  for (int k = 0; k < 6; ++k) {
+    s.plan.contacts[sole].schedule[k] = k == 3;
+    s.plan.knots[k].contacts[sole].active = k == 3;
+  }
+  s.plan.knots[3].contacts[sole].force_W = Eigen::Vector3d(0.0, 0.0, 100.0);
+  s.plan.knots[3].contacts[sole].torque_W = Eigen::Vector3d(0.0, 0.0, -7.0);
+  PlanCheckReport report = Check(s);
+  EXPECT_EQ(report.at("torsion").rows, 0);
+  bool said = false;
+  for (const std::string& line : report.not_checked) {
+    said = said || line.find("surface contacts without friction.torsion (l_sole, r_sole)") !=
+                       std::string::npos;
+  }
+  EXPECT_TRUE(said);
+  s.plan.contacts[sole].cone.torsion = 0.05;
+  report = Check(s);
+  ExpectFails(report, "torsion", 2.0, 3, "l_sole");
+  EXPECT_EQ(report.at("torsion").rows, 1);  // its one loaded knot
+  for (const std::string& line : report.not_checked) {
+    EXPECT_EQ(line.find("l_sole"), std::string::npos) << line;
+  }
+  // Within the bound: 4 N m passes.
+  s.plan.knots[3].contacts[sole].torque_W = Eigen::Vector3d(0.0, 0.0, 4.0);
+  EXPECT_LE(Check(s).at("torsion").worst, 0.0);
+}
+
 TEST(PlanCheck, FreeScheduleComplementarity) {
   SyntheticPlan s = StandingQuadruped();
   const int j = Contact(s.plan, "front_left");

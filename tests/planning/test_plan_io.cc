@@ -90,6 +90,7 @@ void ExpectSamePlan(const Plan& a, const Plan& b) {
     } else {
       EXPECT_EQ(x.cone.type, y.cone.type);
       EXPECT_EQ(x.cone.mu, y.cone.mu);
+      EXPECT_EQ(x.cone.torsion, y.cone.torsion);
       if (x.cone.type == FrictionCone::Type::kLinear) {
         EXPECT_EQ(x.cone.edges, y.cone.edges);
       }
@@ -197,6 +198,13 @@ TEST_F(PlanIo, RoundTripKeepsEveryValue) {
   const Plan read = ParsePlanJson(PlanToJson(gait.plan), "plan.json");
   ExpectSamePlan(gait.plan, read);
   EXPECT_EQ(read.periodic_constraints[0].joint_pairs[1].a, "l_leg_kny");
+  // A sole's torsional friction (version 5) round-trips; a contact without it writes none.
+  gait.plan.contacts[0].cone.torsion = 0.05;
+  const Plan twisted = ParsePlanJson(PlanToJson(gait.plan), "plan.json");
+  ExpectSamePlan(gait.plan, twisted);
+  EXPECT_EQ(twisted.contacts[0].cone.torsion, 0.05);
+  EXPECT_FALSE(twisted.contacts[1].cone.torsion.has_value());
+  EXPECT_EQ(PlanToJson(FlyingHumanoid().plan).find("torsion"), std::string::npos);
   // A free schedule and unbounded time steps round-trip too.
   testing::SyntheticPlan s = StandingQuadruped();
   s.plan.contacts[1].free_schedule = true;
@@ -280,8 +288,8 @@ TEST(PlanRead, MalformedFieldsNameTheirPath) {
                   "knots[2].com_velocity: is 3; expected an array of 3 numbers");
   ExpectReadError([](J& d) { d["version"] = "1"; },
                   "version: is the string \"1\"; expected an integer");
-  ExpectReadError([](J& d) { d["version"] = 5; },
-                  "version: unknown version 5; this wbp reads versions 1 to 4");
+  ExpectReadError([](J& d) { d["version"] = 6; },
+                  "version: unknown version 6; this wbp reads versions 1 to 5");
   const auto periodic = [](J& d) {
     d["periodic"] = {
         {"stride", {0.5, 0.0, 0.0}},
@@ -433,6 +441,28 @@ TEST(PlanRead, MalformedFieldsNameTheirPath) {
                   "contacts[2].grasp: missing; a grasp needs its limits");
   ExpectReadError([](J& d) { d["contacts"][0]["friction"]["cone"] = "round"; },
                   "contacts[0].friction.cone: is \"round\"; expected \"exact\" or \"linear\"");
+  ExpectReadError([](J& d) { d["contacts"][0]["friction"]["torsion"] = -0.1; },
+                  "contacts[0].friction.torsion: is -0.1; expected a number >= 0");
+  ExpectReadError(
+      [](J& d) {
+        d["contacts"][0]["friction"]["torsion"] = 0.05;
+        d["version"] = 4;
+      },
+      "contacts[0].friction.torsion: unknown field");
+  {
+    // A point contact has no torque, so no torsional friction.
+    ordered_json doc = ordered_json::parse(PlanToJson(StandingQuadruped().plan));
+    doc["contacts"][0]["friction"]["torsion"] = 0.05;
+    try {
+      ParsePlanJson(doc.dump(), "plan.json");
+      ADD_FAILURE() << "no error for a point contact's torsion";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("contacts[0].friction.torsion: given for a point "
+                                           "contact; only a surface contact has it"),
+                std::string::npos)
+          << e.what();
+    }
+  }
   ExpectReadError([](J& d) { d["contacts"][0]["friction"]["edges"] = 2; },
                   "contacts[0].friction.edges: is 2; expected >= 3");
   ExpectReadError([](J& d) { d["contacts"][0]["friction"]["mu"] = 0; },

@@ -108,6 +108,12 @@ TEST(TrajectorySpec, BadFieldsNameFileLineAndField) {
                 .find("needs a plane"),
             std::string::npos);
   EXPECT_NE(ErrorOf(Minimal("knots: [")).find("malformed YAML"), std::string::npos);
+  // Torsional friction bounds a torque, which only a surface contact has.
+  EXPECT_NE(ErrorOf(Minimal("contacts:\n  - {name: f, frame: front_left_foot_contact,\n"
+                            "     surface: {type: plane}, friction: {mu: 1, torsion: 0.05}}\n"))
+                .find("contacts[0].friction.torsion: only a surface contact has a torque to "
+                      "bound (this one is a point contact)"),
+            std::string::npos);
 }
 
 }  // namespace

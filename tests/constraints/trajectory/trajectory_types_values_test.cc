@@ -295,6 +295,41 @@ TEST(TrajectoryTypeValues, CenterOfPressureOfAKnownTorque) {
   EXPECT_NEAR(moved.g[2], 0.0, 1e-14);
 }
 
+TEST(TrajectoryTypeValues, TorsionalFrictionAtItsBounds) {
+  REQUIRE_MODELS();
+  auto fixture = MakeFixture(Humanoid(), HumanoidLayout());
+  BuildEntry(*fixture, Example("friction_cone"));  // torsion: 0.05 (m)
+  const double W = Weight(*fixture->model);
+  Eigen::VectorXd x = RandomTrajectoryPoint(*fixture, 4);
+  const Eigen::Vector3d F(0.05 * W, -0.02 * W, 0.4 * W);
+  const double F_n = F.z();
+  // Torque about the normal at its upper bound 0.05 F_n, with tangential torque that the rows
+  // ignore: row 0 (gamma F_n - n . tau) reads 0, row 1 (gamma F_n + n . tau) 2 gamma F_n / W_g.
+  SetBlock(fixture->problem, "contact/left_foot/force@1", F, x);
+  SetBlock(fixture->problem, "contact/left_foot/torque@1", Eigen::Vector3d(3.0, -2.0, 0.05 * F_n),
+           x);
+  Rows rows = Evaluate(*fixture, "left_foot_friction.torsion@1", x);
+  ASSERT_EQ(rows.g.size(), 2);
+  EXPECT_NEAR(rows.g[0], 0.0, 1e-14);
+  EXPECT_NEAR(rows.g[1], 2 * 0.05 * 0.4, 1e-14);
+  EXPECT_EQ(rows.lower, Eigen::Vector2d::Zero());
+  EXPECT_TRUE(std::isinf(rows.upper[0]) && std::isinf(rows.upper[1]));
+  // 1e-3 W_g m beyond it, either way: the violated row reads -1e-3 (m).
+  SetBlock(fixture->problem, "contact/left_foot/torque@1",
+           Eigen::Vector3d(0, 0, 0.05 * F_n + 1e-3 * W), x);
+  EXPECT_NEAR(Evaluate(*fixture, "left_foot_friction.torsion@1", x).g[0], -1e-3, 1e-14);
+  SetBlock(fixture->problem, "contact/left_foot/torque@1",
+           Eigen::Vector3d(0, 0, -0.05 * F_n - 1e-3 * W), x);
+  EXPECT_NEAR(Evaluate(*fixture, "left_foot_friction.torsion@1", x).g[1], -1e-3, 1e-14);
+  // A contact without a torque block (the hand is a point contact) gets no torsion rows.
+  auto hand = MakeFixture(Humanoid(), HumanoidLayout());
+  BuildEntry(*hand,
+             "{type: friction_cone, name: hand, contact: right_hand, mu: 0.9, "
+             "torsion: 0.02}");
+  EXPECT_TRUE(Has(*hand, "hand.cone@1"));
+  EXPECT_FALSE(Has(*hand, "hand.torsion@1"));
+}
+
 TEST(TrajectoryTypeValues, GraspLimitsAtTheirBounds) {
   REQUIRE_MODELS();
   auto fixture = MakeFixture(Humanoid(), HumanoidLayout());
