@@ -413,7 +413,12 @@ class PlanServer::Impl {
     std::unique_lock<std::mutex> ipopt;
     if (spec.solver_name.find("ipopt") != std::string::npos && !LockIpopt(job, ipopt)) return;
     std::unique_ptr<Solver> solver = MakeSolver(spec.solver_name, spec.solver_options);
-    const std::vector<IkSolution> solutions = SolveIkSequence(spec, registry, *solver);
+    std::vector<std::string> warnings;
+    const std::vector<IkSolution> solutions =
+        SolveIkSequence(spec, registry, *solver, [&](const std::string& warning) {
+          warnings.push_back(warning);
+          Log(1, "request '" + r.request_id + "': warning: " + warning);
+        });
     if (ipopt.owns_lock()) ipopt.unlock();
     Progress(job, lcmt_wbp_progress::PHASE_CHECKING, nullptr, "", "", true);
     bool solved =
@@ -437,6 +442,9 @@ class PlanServer::Impl {
       solved = solved && passed;
     }
     if (solved) message = "solved; independent check passed";
+    for (const std::string& warning : warnings) message += "; warning: " + warning;
+    result.warnings = warnings;
+    result.num_warnings = static_cast<int32_t>(warnings.size());
     result.status = solved ? lcmt_wbp_result::STATUS_SOLVED : lcmt_wbp_result::STATUS_FAILED;
     result.message = message;
     result.iterations = iterations;
@@ -487,6 +495,8 @@ class PlanServer::Impl {
       message << "; warning: " << warning;
       Log(1, "request '" + r.request_id + "': warning: " + warning);
     }
+    result.warnings = planned.warnings;
+    result.num_warnings = static_cast<int32_t>(result.warnings.size());
     planned.plan.solver.solved = solved;
     result.status = solved ? lcmt_wbp_result::STATUS_SOLVED : lcmt_wbp_result::STATUS_FAILED;
     result.message = message.str();

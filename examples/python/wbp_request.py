@@ -77,6 +77,8 @@ def main():
         return 5
     r = answer["result"]
     print("%s: %s: %s" % (request.request_id, STATUS.get(r.status, "?"), r.message))
+    for warning in r.warnings:
+        print("warning: %s" % warning)
     if r.kind == lcmt_wbp_plan_request.KIND_IK and r.posture.num_samples > 0:
         for name, value in zip(r.posture.q_names, r.posture.q[-1]):
             print("  %-20s %10.6f" % (name, value))

@@ -175,6 +175,7 @@ lcmt_wbp_plan_request Request(const std::string& id, const std::string& spec_pat
 const std::string kReach = kSource + "/tests/lcm/specs/reach.yaml";
 const std::string kFlight = kSource + "/tests/lcm/specs/flight.yaml";
 const std::string kClosePairs = kSource + "/tests/lcm/specs/close_pairs.yaml";
+const std::string kIkClosePairs = kSource + "/tests/planning/specs/ik_close_pairs.yaml";
 const std::string kTrot = kSource + "/examples/plans/quadruped_walking_trot.yaml";
 
 // A trajectory request that runs until cancelled: the walking trot to a tolerance of 1e-14.
@@ -406,6 +407,25 @@ TEST_F(LcmServe, TheAnswerCarriesThePlannersWarnings) {
       << result.message;
   EXPECT_NE(result.message.find("pelvis_collision / l_lglut_collision 0.015 m"), std::string::npos)
       << result.message;
+  // The same warning, on its own, in the answer's warnings.
+  ASSERT_EQ(result.num_warnings, 1);
+  ASSERT_EQ(result.warnings.size(), 1u);
+  EXPECT_EQ(result.warnings[0].find("4 robot collision pairs are within their clearance at the "
+                                    "nominal posture: "),
+            0u)
+      << result.warnings[0];
+  EXPECT_NE(result.message.find("; warning: " + result.warnings[0]), std::string::npos);
+  // An IK request's answer carries the same kind of warning.
+  Send(Request("close_ik", kIkClosePairs, lcmt_wbp_plan_request::KIND_IK));
+  ASSERT_TRUE(bus_.WaitForResult("close_ik", 60));
+  const lcmt_wbp_result& ik = *bus_.Result("close_ik");
+  EXPECT_EQ(ik.status, lcmt_wbp_result::STATUS_FAILED) << ik.message;
+  ASSERT_EQ(ik.num_warnings, 1) << ik.message;
+  EXPECT_EQ(ik.warnings[0].find("4 robot collision pairs are within their clearance at the "
+                                "nominal posture: "),
+            0u)
+      << ik.warnings[0];
+  EXPECT_NE(ik.message.find("; warning: " + ik.warnings[0]), std::string::npos) << ik.message;
 }
 
 TEST_F(LcmServe, ADeadlineTimesOut) {

@@ -65,6 +65,7 @@ std::string Describe(const lcmt_wbp_result& m) {
     << " iterations=" << m.iterations << " solve=" << m.solve_seconds << "s";
   if (m.plan.num_knots > 0) s << " knots=" << m.plan.num_knots;
   if (m.posture.num_samples > 0) s << " postures=" << m.posture.num_samples;
+  if (m.num_warnings > 0) s << " warnings=" << m.num_warnings;
   s << " message=\"" << m.message << "\"";
   return s.str();
 }
