@@ -249,9 +249,11 @@ TEST_F(PlanIo, Fnv1a64KnownValues) {
   EXPECT_EQ(HashFile(path), "fnv1a64:85944171f73967e8");
 }
 
-// Applies `edit` to the JSON of the flying humanoid plan and expects the reader's message.
-void ExpectReadError(const std::function<void(ordered_json&)>& edit, const std::string& message) {
-  ordered_json doc = ordered_json::parse(PlanToJson(FlyingHumanoid().plan));
+// Applies `edit` to the JSON of `base` (default: the flying humanoid plan) and expects the
+// reader's message.
+void ExpectReadError(const std::function<void(ordered_json&)>& edit, const std::string& message,
+                     const Plan& base = FlyingHumanoid().plan) {
+  ordered_json doc = ordered_json::parse(PlanToJson(base));
   edit(doc);
   try {
     ParsePlanJson(doc.dump(), "plan.json");
@@ -449,20 +451,11 @@ TEST(PlanRead, MalformedFieldsNameTheirPath) {
         d["version"] = 4;
       },
       "contacts[0].friction.torsion: unknown field");
-  {
-    // A point contact has no torque, so no torsional friction.
-    ordered_json doc = ordered_json::parse(PlanToJson(StandingQuadruped().plan));
-    doc["contacts"][0]["friction"]["torsion"] = 0.05;
-    try {
-      ParsePlanJson(doc.dump(), "plan.json");
-      ADD_FAILURE() << "no error for a point contact's torsion";
-    } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find("contacts[0].friction.torsion: given for a point "
-                                           "contact; only a surface contact has it"),
-                std::string::npos)
-          << e.what();
-    }
-  }
+  // A point contact (the standing quadruped's feet) has no torque, so no torsional friction.
+  ExpectReadError([](J& d) { d["contacts"][0]["friction"]["torsion"] = 0.05; },
+                  "contacts[0].friction.torsion: given for a point contact; only a surface "
+                  "contact has it",
+                  StandingQuadruped().plan);
   ExpectReadError([](J& d) { d["contacts"][0]["friction"]["edges"] = 2; },
                   "contacts[0].friction.edges: is 2; expected >= 3");
   ExpectReadError([](J& d) { d["contacts"][0]["friction"]["mu"] = 0; },
