@@ -2,6 +2,8 @@
 # -DHAVE_CSTDDEF) come with PkgConfig::IPOPT and are only included by ipopt_solver.cc.
 if(WBP_WITH_IPOPT)
   target_compile_definitions(wbp_solvers PRIVATE WBP_HAVE_IPOPT)
-  target_sources(wbp_solvers PRIVATE ipopt_solver.cc mumps_guard.cc)
-  target_link_libraries(wbp_solvers PRIVATE PkgConfig::IPOPT)
+  target_sources(wbp_solvers PRIVATE ipopt_solver.cc ldl_ma27.cc mumps_guard.cc supernodal_ldl.cc)
+  # SuiteSparse's AMD ordering (libsuitesparse-dev, which Ceres needs anyway): ldl_ma27.cc.
+  find_library(WBP_AMD_LIBRARY amd REQUIRED)
+  target_link_libraries(wbp_solvers PRIVATE PkgConfig::IPOPT ${WBP_AMD_LIBRARY})
 endif()

@@ -10,6 +10,7 @@ wbp_add_test(solvers_conformance_test SOURCES conformance_test.cc
 if(WBP_WITH_IPOPT)
   wbp_add_test(solvers_ipopt_solver_test SOURCES ipopt_solver_test.cc
     LIBS wbp_solvers wbp_solver_test_problems)
+  wbp_add_test(solvers_supernodal_ldl_test SOURCES supernodal_ldl_test.cc LIBS wbp_solvers)
   wbp_add_test(solvers_blas_threads_test SOURCES blas_threads_test.cc
     LIBS wbp_solvers wbp_solver_test_problems ${CMAKE_DL_LIBS})
 endif()
