@@ -34,6 +34,8 @@ PlanResult PlanTrajectory(const TrajectorySpec& spec, const ConstraintRegistry& 
   CommonSolverOptions common = spec.solver_options;
   if (options.tolerance > 0) common.feasibility_tolerance = options.tolerance;
   if (options.max_seconds > 0) common.max_seconds = options.max_seconds;
+  if (!options.ipopt_linear_solver.empty())
+    common.ipopt_linear_solver = options.ipopt_linear_solver;
   std::string error;
   if (!common.Validate(&error)) throw std::invalid_argument("planner options: " + error);
   const std::string solver_name = options.solver.empty() ? spec.solver_name : options.solver;

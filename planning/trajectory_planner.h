@@ -33,6 +33,8 @@ struct PlannerOptions {
   std::string solver;        ///< backend name; "" = the spec's
   double tolerance = 0.0;    ///< feasibility tolerance (scaled units); 0 = the spec's
   double max_seconds = 0.0;  ///< wall-clock budget of all solves; 0 = the spec's
+  /// IPOPT's linear solver (CommonSolverOptions::ipopt_linear_solver); "" = the spec's
+  std::string ipopt_linear_solver;
   /// Seed from an earlier plan: its point (resampled if N differs) and, if it stores
   /// multipliers for the same problem structure (TrajectoryProblem::StructureHash), its duals.
   const Plan* warm_start = nullptr;

@@ -122,6 +122,14 @@ bool CommonSolverOptions::Validate(std::string* error) const {
   if (blas_threads < 0) return fail("blas_threads must be 0 (leave the BLAS alone) or positive");
   if (!(jacobian_regularization >= 0.0) || !std::isfinite(jacobian_regularization))
     return fail("jacobian_regularization must be >= 0 and finite");
+  static const char* const kLinearSolvers[] = {"ldl",  "mumps", "ma27",    "ma57", "ma77",
+                                               "ma86", "ma97",  "pardiso", "wsmp"};
+  if (std::find(std::begin(kLinearSolvers), std::end(kLinearSolvers), ipopt_linear_solver) ==
+      std::end(kLinearSolvers))
+    return fail(
+        "ipopt_linear_solver must be \"ldl\" (wbp's), \"mumps\" or another of IPOPT's "
+        "linear_solver values (ma27, ma57, ma77, ma86, ma97, pardiso, wsmp), got \"" +
+        ipopt_linear_solver + "\"");
   return true;
 }
 

@@ -13,6 +13,7 @@
 
 #include "core/nlp/violation_report.h"
 #include "solvers/blas_threads.h"
+#include "solvers/ipopt/ldl_ma27.h"
 #include "solvers/ipopt/mumps_guard.h"
 #include "solvers/solve_preparation.h"
 #include "solvers/solve_run.h"
@@ -360,7 +361,6 @@ bool IpoptOptions::Validate(std::string* error) const {
   if (hessian != "exact" && hessian != "limited-memory" && hessian != "auto")
     return fail("hessian must be \"exact\", \"limited-memory\" or \"auto\", got \"" + hessian +
                 "\"");
-  if (linear_solver.empty()) return fail("linear_solver must not be empty");
   if (print_level < 0 || print_level > 12)
     return fail("print_level must be in [0, 12], got " + std::to_string(print_level));
   if (mu_strategy != "monotone" && mu_strategy != "adaptive")
@@ -430,7 +430,15 @@ SolveResult IpoptSolver::DoSolve(Problem& problem, const WarmStart& warm_start,
   options_ok &= opts->SetNumericValue("constr_viol_tol", options_.feasibility_tolerance);
   options_ok &=
       opts->SetNumericValue("acceptable_constr_viol_tol", 10.0 * options_.feasibility_tolerance);
-  options_ok &= opts->SetStringValue("linear_solver", options_.linear_solver);
+  if (options_.ipopt_linear_solver == "ldl") {
+    // wbp's LDL^T (ldl_ma27.h) through IPOPT's MA27 interface. IPOPT would scale the system
+    // with HSL's MC19 for MA27, which is not there.
+    RegisterLdlAsIpoptMa27();
+    options_ok &= opts->SetStringValue("linear_solver", "ma27");
+    options_ok &= opts->SetStringValue("linear_system_scaling", "none");
+  } else {
+    options_ok &= opts->SetStringValue("linear_solver", options_.ipopt_linear_solver);
+  }
   options_ok &= opts->SetStringValue("mu_strategy", options_.mu_strategy);
   options_ok &=
       opts->SetNumericValue("jacobian_regularization_value", options_.jacobian_regularization);

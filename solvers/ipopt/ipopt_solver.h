@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// The IPOPT interior-point backend (COIN-OR IPOPT 3.11, MUMPS linear solver). IPOPT headers
-/// stay inside ipopt_solver.cc; this header only needs wbp types.
+/// The IPOPT interior-point backend (COIN-OR IPOPT 3.11; MUMPS or wbp's LDL^T as the linear
+/// solver, CommonSolverOptions::ipopt_linear_solver). IPOPT headers stay inside
+/// ipopt_solver.cc; this header only needs wbp types.
 
 #include <string>
 
@@ -14,8 +15,6 @@ struct IpoptOptions : CommonSolverOptions {
   /// "exact" (the problem's Lagrangian Hessian; every term must provide it), "limited-memory"
   /// (IPOPT's L-BFGS approximation) or "auto" (exact when problem.has_exact_hessian()).
   std::string hessian = "auto";
-  /// IPOPT's linear_solver option. Debian's IPOPT is built with MUMPS only.
-  std::string linear_solver = "mumps";
   /// IPOPT's print_level, 0 (silent, the default) to 12.
   int print_level = 0;
   /// IPOPT's mu_strategy: "monotone" or "adaptive".

@@ -300,6 +300,110 @@ TEST(IpoptSolverTest, ARankDeficientJacobianSolvesWithAnyRegularization) {
   EXPECT_NE(error.find("jacobian_regularization"), std::string::npos) << error;
 }
 
+// wbp's own LDL^T (ipopt_linear_solver "ldl") against MUMPS on problems with inequality
+// rows, bounds, a unit quaternion and a rank-deficient Jacobian: the same answers.
+TEST(IpoptSolverTest, TheLdlLinearSolverFindsWhatMumpsFinds) {
+  struct Case {
+    const char* name;
+    Problem (*make)();
+  };
+  const Case cases[] = {
+      {"hs71", [] { return solvers_testing::MakeHs71Problem(true); }},
+      {"rosenbrock", [] { return solvers_testing::MakeConstrainedRosenbrockProblem(20); }},
+      {"quaternion", [] { return solvers_testing::MakeQuaternionProblem(); }},
+      {"bounded_quadratic", [] { return solvers_testing::MakeBoundedQuadraticProblem(); }},
+  };
+  for (const Case& c : cases) {
+    IpoptOptions mumps, ldl;
+    mumps.ipopt_linear_solver = "mumps";
+    ldl.ipopt_linear_solver = "ldl";
+    Problem a = c.make(), b = c.make();
+    const SolveResult with_mumps = IpoptSolver(mumps).Solve(a);
+    const SolveResult with_ldl = IpoptSolver(ldl).Solve(b);
+    ASSERT_EQ(with_mumps.status, SolveStatus::kSolved) << c.name << ": " << with_mumps.message;
+    ASSERT_EQ(with_ldl.status, SolveStatus::kSolved) << c.name << ": " << with_ldl.message;
+    EXPECT_NEAR(with_ldl.cost, with_mumps.cost, 1e-6 * (1.0 + std::abs(with_mumps.cost))) << c.name;
+    EXPECT_LT((with_ldl.x - with_mumps.x).lpNorm<Eigen::Infinity>(), 1e-4) << c.name;
+    EXPECT_LE(with_ldl.max_violation, ldl.feasibility_tolerance) << c.name;
+  }
+}
+
+TEST(IpoptSolverTest, TheLdlLinearSolverHandlesARankDeficientJacobian) {
+  // The sphere row given twice (as in ARankDeficientJacobianSolvesWithAnyRegularization): the
+  // KKT matrix is singular until IPOPT regularises it, which the factorisation must report.
+  Problem problem;
+  const BlockId x = problem.AddVariableBlock(
+      VariableBlock::Bounded("x", Eigen::VectorXd::Constant(6, -5.0),
+                             Eigen::VectorXd::Constant(6, 5.0), Eigen::VectorXd::Constant(6, 0.5)));
+  const Eigen::VectorXd a = (Eigen::VectorXd(6) << 1, 2, 3, 0, -1, 0.5).finished();
+  problem.AddCost(std::make_shared<solvers_testing::LambdaCost>(
+                      "distance", 6,
+                      [a](const Eigen::VectorXd& v, Eigen::VectorXd* grad) {
+                        if (grad) *grad = 2.0 * (v - a);
+                        return (v - a).squaredNorm();
+                      },
+                      [](const Eigen::VectorXd&, Eigen::MatrixXd* H) {
+                        *H = 2.0 * Eigen::MatrixXd::Identity(6, 6);
+                      }),
+                  {x});
+  problem.AddConstraint(
+      std::make_shared<solvers_testing::LambdaConstraint>(
+          "sphere_twice", 6, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+          [](const Eigen::VectorXd& v, Eigen::VectorXd* g, Eigen::MatrixXd* J) {
+            const double r = v.squaredNorm() - 6.0;
+            *g = Eigen::Vector2d(r, 2.0 * r);
+            if (J) {
+              J->row(0) = 2.0 * v.transpose();
+              J->row(1) = 4.0 * v.transpose();
+            }
+          },
+          [](const Eigen::VectorXd&, const Eigen::VectorXd& lambda, Eigen::MatrixXd* H) {
+            *H = (2.0 * lambda[0] + 4.0 * lambda[1]) * Eigen::MatrixXd::Identity(6, 6);
+          }),
+      {x});
+  IpoptOptions options;
+  options.ipopt_linear_solver = "ldl";
+  const SolveResult result = IpoptSolver(options).Solve(problem);
+  ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
+  EXPECT_LT((result.x - a * std::sqrt(6.0) / a.norm()).norm(), 1e-6);
+}
+
+// The LDL^T keeps its state in IPOPT's arrays, so solves in two threads need no lock.
+TEST(IpoptSolverTest, TheLdlLinearSolverSolvesInTwoThreads) {
+  constexpr int kSolvesPerThread = 10;
+  int solved[2] = {0, 0};
+  std::thread threads[2];
+  for (int t = 0; t < 2; ++t)
+    threads[t] = std::thread([t, &solved] {
+      for (int i = 0; i < kSolvesPerThread; ++i) {
+        Problem problem = t == 0 ? solvers_testing::MakeHs71Problem()
+                                 : solvers_testing::MakeConstrainedRosenbrockProblem(20);
+        IpoptOptions options;
+        options.ipopt_linear_solver = "ldl";
+        const SolveResult result = IpoptSolver(options).Solve(problem);
+        const bool right_answer =
+            t == 0 ? std::abs(result.cost - kHs71Optimum) <= 1e-6 : result.max_violation <= 1e-6;
+        if (result.status == SolveStatus::kSolved && right_answer) ++solved[t];
+      }
+    });
+  for (std::thread& thread : threads) thread.join();
+  EXPECT_EQ(solved[0], kSolvesPerThread);
+  EXPECT_EQ(solved[1], kSolvesPerThread);
+}
+
+TEST(IpoptSolverTest, AnUnknownLinearSolverIsAnInvalidProblem) {
+  IpoptOptions options;
+  options.ipopt_linear_solver = "no_such_solver";
+  std::string error;
+  EXPECT_FALSE(options.Validate(&error));
+  EXPECT_NE(error.find("ipopt_linear_solver must be"), std::string::npos) << error;
+  EXPECT_NE(error.find("no_such_solver"), std::string::npos) << error;
+  Problem problem = solvers_testing::MakeHs71Problem();
+  const SolveResult result = IpoptSolver(options).Solve(problem);
+  EXPECT_EQ(result.status, SolveStatus::kInvalidProblem);
+  EXPECT_NE(result.message.find("ipopt_linear_solver"), std::string::npos) << result.message;
+}
+
 TEST(IpoptSolverTest, OptionsValidate) {
   std::string error;
   IpoptOptions options;

@@ -28,6 +28,7 @@ struct PlanArguments {
   std::string spec_path;
   std::string output_path;
   std::string solver;
+  std::string ipopt_linear_solver;
   std::string warm_start_path;
   std::string csv_directory;
   std::vector<std::string> plugins;
@@ -80,6 +81,7 @@ void Run(const PlanArguments& arguments) {
   options.solver = arguments.solver;
   options.tolerance = arguments.tolerance;
   options.max_seconds = arguments.max_seconds;
+  options.ipopt_linear_solver = arguments.ipopt_linear_solver;
   Plan warm;
   if (!arguments.warm_start_path.empty()) {
     warm = ReadPlanFile(arguments.warm_start_path);
@@ -168,6 +170,11 @@ void AddPlanCommand(CLI::App& app) {
   command->add_option("-o,--output", arguments->output_path, "write the plan (JSON)");
   command->add_option("--solver", arguments->solver,
                       "solver backend (overrides the spec's solver.name)");
+  command
+      ->add_option("--linear-solver", arguments->ipopt_linear_solver,
+                   "IPOPT's linear solver: ldl (wbp's) or mumps (overrides "
+                   "solver.ipopt_linear_solver)")
+      ->check(CLI::IsMember({"ldl", "mumps"}));
   command
       ->add_option("--tolerance", arguments->tolerance,
                    "feasibility tolerance in scaled units (overrides solver.tolerance)")
