@@ -17,6 +17,7 @@ loading, IK guess, build, solve, report, independent check) and prints Markdown 
 Wall times on a shared machine include waiting for a CPU; the CPU column (user + sys of the
 `wbp` process) does not. Usage:
   bench/plan/plan_bench.py [--wbp build/tools/wbp/wbp] [--repeat 3] [--parts examples,knots,replan]
+                           [--linear-solver ldl|mumps]
                            [--examples humanoid_walk,humanoid_run,tests/data/mini_biped/walk.yaml]
 """
 import argparse
@@ -38,9 +39,13 @@ EXAMPLES = ["quadruped_walking_trot", "quadruped_running_trot", "quadruped_bound
 BACKENDS = ["ipopt", "ceres+ipopt"]
 
 
+# Arguments added to every `wbp plan` command (--linear-solver).
+COMMON_ARGUMENTS = []
+
+
 def run_plan(wbp, spec, solver, extra=()):
     """One `wbp plan` run: parsed report plus wall and CPU seconds."""
-    command = [wbp, "plan", spec, "--solver", solver] + list(extra)
+    command = [wbp, "plan", spec, "--solver", solver] + COMMON_ARGUMENTS + list(extra)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.monotonic()
     done = subprocess.run(command, capture_output=True, text=True)
@@ -165,7 +170,12 @@ def main():
     parser.add_argument("--knots", default="11,21,41,81", help="N of the knots part")
     parser.add_argument("--max-seconds", type=float, default=600.0,
                         help="wall-clock budget of each knots-part run (the spec's is 60 s)")
+    parser.add_argument("--linear-solver", choices=["ldl", "mumps"],
+                        help="IPOPT's linear solver for every run (wbp plan --linear-solver); "
+                             "default: each spec's")
     args = parser.parse_args()
+    if args.linear_solver:
+        COMMON_ARGUMENTS.extend(["--linear-solver", args.linear_solver])
     parts = args.parts.split(",")
     with tempfile.TemporaryDirectory() as directory:
         if "examples" in parts:
