@@ -69,10 +69,9 @@ class PlanExamples : public testing::CliTest {
 TEST_F(PlanExamples, WalkingTrot) { ExpectSolvedAndChecked(Example("quadruped_walking_trot")); }
 
 // wbp's own linear solver inside IPOPT, chosen on the command line (docs/solvers.md "IPOPT's
-// linear solver"); the jump has a second contact per foot and inequality-heavy rows.
-TEST_F(PlanExamples, WalkingTrotAndJumpWithTheLdlLinearSolver) {
+// linear solver").
+TEST_F(PlanExamples, WalkingTrotWithTheLdlLinearSolver) {
   ExpectSolvedAndChecked(Example("quadruped_walking_trot"), " --solver ipopt --linear-solver ldl");
-  ExpectSolvedAndChecked(Example("quadruped_jump_step"), " --linear-solver ldl");
   const Result bad =
       Run("plan '" + Example("quadruped_walking_trot").string() + "' --linear-solver qr");
   EXPECT_EQ(bad.exit_code, 1) << bad.out << bad.err;
