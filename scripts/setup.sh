@@ -16,6 +16,7 @@ packages=(
   build-essential cmake ninja-build pkg-config ca-certificates
   libeigen3-dev libnlopt-cxx-dev libceres-dev liburdfdom-dev libtinyxml2-dev libfcl-dev
   libassimp-dev liblcm-dev liblcm-bin libglib2.0-dev libyaml-cpp-dev coinor-libipopt-dev
+  libsuitesparse-dev  # AMD ordering of the LDL^T in solvers/ipopt (also a dependency of Ceres)
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev clang-format
   python3 python3-yaml iproute2
   chromium libjs-three
