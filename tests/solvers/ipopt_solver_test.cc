@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <thread>
 
@@ -246,41 +247,70 @@ TEST(IpoptSolverTest, NearSolutionPrimalStartUsesSmallBarrierParameter) {
 // large value the solve reaches the exact answer (the regularisation changes the steps, not
 // the solution). On this small problem the iteration counts happen to be equal; that the
 // option reaches IPOPT is seen on the humanoid walk (docs/solvers.md).
+// min |x - a|^2 on the sphere |x|^2 = 6, with the sphere's row given twice (scaled): a
+// rank-deficient Jacobian. The answer is a scaled onto the sphere: SphereTwiceAnswer().
+Problem MakeSphereTwiceProblem() {
+  // min |x - a|^2 on the sphere |x|^2 = 6: the answer is a scaled onto the sphere.
+  Problem problem;
+  const BlockId x = problem.AddVariableBlock(
+      VariableBlock::Bounded("x", Eigen::VectorXd::Constant(6, -5.0),
+                             Eigen::VectorXd::Constant(6, 5.0), Eigen::VectorXd::Constant(6, 0.5)));
+  const Eigen::VectorXd a = (Eigen::VectorXd(6) << 1, 2, 3, 0, -1, 0.5).finished();
+  problem.AddCost(std::make_shared<solvers_testing::LambdaCost>(
+                      "distance", 6,
+                      [a](const Eigen::VectorXd& v, Eigen::VectorXd* grad) {
+                        if (grad) *grad = 2.0 * (v - a);
+                        return (v - a).squaredNorm();
+                      },
+                      [](const Eigen::VectorXd&, Eigen::MatrixXd* H) {
+                        *H = 2.0 * Eigen::MatrixXd::Identity(6, 6);
+                      }),
+                  {x});
+  problem.AddConstraint(
+      std::make_shared<solvers_testing::LambdaConstraint>(
+          "sphere_twice", 6, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
+          [](const Eigen::VectorXd& v, Eigen::VectorXd* g, Eigen::MatrixXd* J) {
+            const double r = v.squaredNorm() - 6.0;
+            *g = Eigen::Vector2d(r, 2.0 * r);
+            if (J) {
+              J->row(0) = 2.0 * v.transpose();
+              J->row(1) = 4.0 * v.transpose();
+            }
+          },
+          [](const Eigen::VectorXd&, const Eigen::VectorXd& lambda, Eigen::MatrixXd* H) {
+            *H = (2.0 * lambda[0] + 4.0 * lambda[1]) * Eigen::MatrixXd::Identity(6, 6);
+          }),
+      {x});
+  return problem;
+}
+
+Eigen::VectorXd SphereTwiceAnswer() {
+  const Eigen::VectorXd a = (Eigen::VectorXd(6) << 1, 2, 3, 0, -1, 0.5).finished();
+  return a * std::sqrt(6.0) / a.norm();
+}
+
+// Runs HS071 in one thread and a constrained Rosenbrock in another, `per_thread` times each,
+// with `options`; returns how many of each were solved to the right answer.
+std::array<int, 2> SolvesInTwoThreads(const IpoptOptions& options, int per_thread) {
+  std::array<int, 2> solved = {0, 0};
+  std::thread threads[2];
+  for (int t = 0; t < 2; ++t)
+    threads[t] = std::thread([t, &solved, &options, per_thread] {
+      for (int i = 0; i < per_thread; ++i) {
+        Problem problem = t == 0 ? solvers_testing::MakeHs71Problem()
+                                 : solvers_testing::MakeConstrainedRosenbrockProblem(20);
+        const SolveResult result = IpoptSolver(options).Solve(problem);
+        const bool right_answer =
+            t == 0 ? std::abs(result.cost - kHs71Optimum) <= 1e-6 : result.max_violation <= 1e-6;
+        if (result.status == SolveStatus::kSolved && right_answer) ++solved[t];
+      }
+    });
+  for (std::thread& thread : threads) thread.join();
+  return solved;
+}
+
 TEST(IpoptSolverTest, ARankDeficientJacobianSolvesWithAnyRegularization) {
-  auto make = [] {
-    // min |x - a|^2 on the sphere |x|^2 = 6: the answer is a scaled onto the sphere.
-    Problem problem;
-    const BlockId x = problem.AddVariableBlock(VariableBlock::Bounded(
-        "x", Eigen::VectorXd::Constant(6, -5.0), Eigen::VectorXd::Constant(6, 5.0),
-        Eigen::VectorXd::Constant(6, 0.5)));
-    const Eigen::VectorXd a = (Eigen::VectorXd(6) << 1, 2, 3, 0, -1, 0.5).finished();
-    problem.AddCost(std::make_shared<solvers_testing::LambdaCost>(
-                        "distance", 6,
-                        [a](const Eigen::VectorXd& v, Eigen::VectorXd* grad) {
-                          if (grad) *grad = 2.0 * (v - a);
-                          return (v - a).squaredNorm();
-                        },
-                        [](const Eigen::VectorXd&, Eigen::MatrixXd* H) {
-                          *H = 2.0 * Eigen::MatrixXd::Identity(6, 6);
-                        }),
-                    {x});
-    problem.AddConstraint(
-        std::make_shared<solvers_testing::LambdaConstraint>(
-            "sphere_twice", 6, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
-            [](const Eigen::VectorXd& v, Eigen::VectorXd* g, Eigen::MatrixXd* J) {
-              const double r = v.squaredNorm() - 6.0;
-              *g = Eigen::Vector2d(r, 2.0 * r);
-              if (J) {
-                J->row(0) = 2.0 * v.transpose();
-                J->row(1) = 4.0 * v.transpose();
-              }
-            },
-            [](const Eigen::VectorXd&, const Eigen::VectorXd& lambda, Eigen::MatrixXd* H) {
-              *H = (2.0 * lambda[0] + 4.0 * lambda[1]) * Eigen::MatrixXd::Identity(6, 6);
-            }),
-        {x});
-    return problem;
-  };
+  auto make = MakeSphereTwiceProblem;
   IpoptOptions small, large;
   small.hessian = large.hessian = "exact";
   large.jacobian_regularization = 10.0;
@@ -290,9 +320,8 @@ TEST(IpoptSolverTest, ARankDeficientJacobianSolvesWithAnyRegularization) {
   ASSERT_EQ(with_small.status, SolveStatus::kSolved) << with_small.message;
   ASSERT_EQ(with_large.status, SolveStatus::kSolved) << with_large.message;
   EXPECT_NEAR(with_small.cost, with_large.cost, 1e-6);
-  const Eigen::VectorXd a = (Eigen::VectorXd(6) << 1, 2, 3, 0, -1, 0.5).finished();
-  EXPECT_LT((with_large.x - a * std::sqrt(6.0) / a.norm()).norm(), 1e-6);
-  EXPECT_LT((with_small.x - a * std::sqrt(6.0) / a.norm()).norm(), 1e-6);
+  EXPECT_LT((with_large.x - SphereTwiceAnswer()).norm(), 1e-6);
+  EXPECT_LT((with_small.x - SphereTwiceAnswer()).norm(), 1e-6);
   IpoptOptions negative;
   negative.jacobian_regularization = -1.0;
   std::string error;
@@ -329,66 +358,22 @@ TEST(IpoptSolverTest, TheLdlLinearSolverFindsWhatMumpsFinds) {
 }
 
 TEST(IpoptSolverTest, TheLdlLinearSolverHandlesARankDeficientJacobian) {
-  // The sphere row given twice (as in ARankDeficientJacobianSolvesWithAnyRegularization): the
-  // KKT matrix is singular until IPOPT regularises it, which the factorisation must report.
-  Problem problem;
-  const BlockId x = problem.AddVariableBlock(
-      VariableBlock::Bounded("x", Eigen::VectorXd::Constant(6, -5.0),
-                             Eigen::VectorXd::Constant(6, 5.0), Eigen::VectorXd::Constant(6, 0.5)));
-  const Eigen::VectorXd a = (Eigen::VectorXd(6) << 1, 2, 3, 0, -1, 0.5).finished();
-  problem.AddCost(std::make_shared<solvers_testing::LambdaCost>(
-                      "distance", 6,
-                      [a](const Eigen::VectorXd& v, Eigen::VectorXd* grad) {
-                        if (grad) *grad = 2.0 * (v - a);
-                        return (v - a).squaredNorm();
-                      },
-                      [](const Eigen::VectorXd&, Eigen::MatrixXd* H) {
-                        *H = 2.0 * Eigen::MatrixXd::Identity(6, 6);
-                      }),
-                  {x});
-  problem.AddConstraint(
-      std::make_shared<solvers_testing::LambdaConstraint>(
-          "sphere_twice", 6, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(),
-          [](const Eigen::VectorXd& v, Eigen::VectorXd* g, Eigen::MatrixXd* J) {
-            const double r = v.squaredNorm() - 6.0;
-            *g = Eigen::Vector2d(r, 2.0 * r);
-            if (J) {
-              J->row(0) = 2.0 * v.transpose();
-              J->row(1) = 4.0 * v.transpose();
-            }
-          },
-          [](const Eigen::VectorXd&, const Eigen::VectorXd& lambda, Eigen::MatrixXd* H) {
-            *H = (2.0 * lambda[0] + 4.0 * lambda[1]) * Eigen::MatrixXd::Identity(6, 6);
-          }),
-      {x});
+  // The KKT matrix is singular until IPOPT regularises it, which the factorisation must report.
+  Problem problem = MakeSphereTwiceProblem();
   IpoptOptions options;
   options.ipopt_linear_solver = "ldl";
   const SolveResult result = IpoptSolver(options).Solve(problem);
   ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
-  EXPECT_LT((result.x - a * std::sqrt(6.0) / a.norm()).norm(), 1e-6);
+  EXPECT_LT((result.x - SphereTwiceAnswer()).norm(), 1e-6);
 }
 
 // The LDL^T keeps its state in IPOPT's arrays, so solves in two threads need no lock.
 TEST(IpoptSolverTest, TheLdlLinearSolverSolvesInTwoThreads) {
-  constexpr int kSolvesPerThread = 10;
-  int solved[2] = {0, 0};
-  std::thread threads[2];
-  for (int t = 0; t < 2; ++t)
-    threads[t] = std::thread([t, &solved] {
-      for (int i = 0; i < kSolvesPerThread; ++i) {
-        Problem problem = t == 0 ? solvers_testing::MakeHs71Problem()
-                                 : solvers_testing::MakeConstrainedRosenbrockProblem(20);
-        IpoptOptions options;
-        options.ipopt_linear_solver = "ldl";
-        const SolveResult result = IpoptSolver(options).Solve(problem);
-        const bool right_answer =
-            t == 0 ? std::abs(result.cost - kHs71Optimum) <= 1e-6 : result.max_violation <= 1e-6;
-        if (result.status == SolveStatus::kSolved && right_answer) ++solved[t];
-      }
-    });
-  for (std::thread& thread : threads) thread.join();
-  EXPECT_EQ(solved[0], kSolvesPerThread);
-  EXPECT_EQ(solved[1], kSolvesPerThread);
+  IpoptOptions options;
+  options.ipopt_linear_solver = "ldl";
+  const std::array<int, 2> solved = SolvesInTwoThreads(options, 10);
+  EXPECT_EQ(solved[0], 10);
+  EXPECT_EQ(solved[1], 10);
 }
 
 TEST(IpoptSolverTest, AnUnknownLinearSolverIsAnInvalidProblem) {
@@ -431,23 +416,9 @@ TEST(IpoptSolverTest, OptionsValidate) {
 TEST(IpoptSolverTest, TwoSolvesInTwoThreads) {
   // Repeated solves in both threads so that they really overlap (without the MUMPS lock this
   // crashed within a few solves); each thread checks its own answers.
-  constexpr int kSolvesPerThread = 10;
-  int solved[2] = {0, 0};
-  std::thread threads[2];
-  for (int t = 0; t < 2; ++t)
-    threads[t] = std::thread([t, &solved] {
-      for (int i = 0; i < kSolvesPerThread; ++i) {
-        Problem problem = t == 0 ? solvers_testing::MakeHs71Problem()
-                                 : solvers_testing::MakeConstrainedRosenbrockProblem(20);
-        const SolveResult result = IpoptSolver().Solve(problem);
-        const bool right_answer =
-            t == 0 ? std::abs(result.cost - kHs71Optimum) <= 1e-6 : result.max_violation <= 1e-6;
-        if (result.status == SolveStatus::kSolved && right_answer) ++solved[t];
-      }
-    });
-  for (std::thread& thread : threads) thread.join();
-  EXPECT_EQ(solved[0], kSolvesPerThread);
-  EXPECT_EQ(solved[1], kSolvesPerThread);
+  const std::array<int, 2> solved = SolvesInTwoThreads(IpoptOptions(), 10);
+  EXPECT_EQ(solved[0], 10);
+  EXPECT_EQ(solved[1], 10);
 }
 
 // Linked normally (libwbp_solvers before IPOPT's dependencies), IPOPT calls wbp's dmumps_c
