@@ -16,6 +16,7 @@ namespace {
 //   first (supernodes + 1): a supernode's first column; row_ptr, val_ptr (supernodes + 1)
 //   rows (row_indices): a panel's rows: its own columns, then the rows below, increasing
 //   super (n): a column's supernode; map (n): a row's place in the panel being updated
+//   updated (n): whether a nonzero update reached a column's diagonal (during a factorisation)
 //   head, next, pos (supernodes): the left-looking update lists (which finished panels still
 //     update a later one, and from which of their rows)
 // The double storage: values (nonzeros) | panels (factor_values) | D (n) | row max (n) |
@@ -35,7 +36,7 @@ enum Header {
 struct Structure {
   int n, nonzeros, supernodes, max_columns, max_rows, row_indices, factor_values;
   const int *p, *pinv, *slot, *lo, *hi, *first, *row_ptr, *val_ptr, *rows, *super;
-  int *map, *head, *next, *pos;
+  int *map, *head, *next, *pos, *updated;
 };
 
 Structure View(const int* s) {
@@ -76,12 +77,14 @@ Structure View(const int* s) {
   v.next = m;
   m += v.supernodes;
   v.pos = m;
+  m += v.supernodes;
+  v.updated = m;
   return v;
 }
 
 std::int64_t IntsNeeded(std::int64_t n, std::int64_t nonzeros, std::int64_t supernodes,
                         std::int64_t row_indices) {
-  return kHeaderSize + 2 * n + 3 * nonzeros + 3 * (supernodes + 1) + row_indices + 2 * n +
+  return kHeaderSize + 2 * n + 3 * nonzeros + 3 * (supernodes + 1) + row_indices + 3 * n +
          3 * supernodes;
 }
 
@@ -363,6 +366,7 @@ LdlFactorization FactorizeSupernodalLdl(const int* structure, double* reals) {
     row_max[v.hi[t]] = std::max(row_max[v.hi[t]], magnitude);
   }
   std::fill(v.head, v.head + v.supernodes, -1);
+  std::fill(v.updated, v.updated + n, 0);
 
   for (int s = 0; s < v.supernodes; ++s) {
     const int f = v.first[s], columns = v.first[s + 1] - f;
@@ -393,6 +397,7 @@ LdlFactorization FactorizeSupernodalLdl(const int* structure, double* reals) {
         const int column = u_rows[p0 + jj] - f;
         double* target = panel.data() + static_cast<std::int64_t>(column) * panel_rows;
         const double* source = product.data() + static_cast<std::int64_t>(jj) * r2;
+        if (source[jj] != 0.0) v.updated[f + column] = 1;
         for (int ii = jj; ii < r2; ++ii) target[v.map[u_rows[p0 + ii]]] -= source[ii];
       }
       v.pos[u] = p1;
@@ -408,11 +413,22 @@ LdlFactorization FactorizeSupernodalLdl(const int* structure, double* reals) {
     double* w = work_scaled;
     for (int j = 0; j < columns; ++j) {
       if (j > 0) {
-        for (int k = 0; k < j; ++k) w[k] = d[f + k] * panel(j, k);
+        for (int k = 0; k < j; ++k) {
+          w[k] = d[f + k] * panel(j, k);
+          if (w[k] != 0.0) v.updated[f + j] = 1;
+        }
         panel.col(j).segment(j, panel_rows - j).noalias() -=
             panel.block(j, 0, panel_rows - j, j) * Eigen::Map<const Eigen::VectorXd>(w, j);
       }
-      const double pivot = panel(j, j);
+      double pivot = panel(j, j);
+      if (pivot == 0.0 && !v.updated[f + j] && row_max[f + j] > 0.0) {
+        // A zero diagonal that no earlier pivot updated (its entries left of the diagonal are
+        // zero), while its row couples it to later pivots: the [0, a; a, x] case a 2 x 2 pivot
+        // would take. Perturbed instead of reported singular; IPOPT's iterative refinement
+        // against the unperturbed matrix corrects the solve.
+        pivot = kLdlZeroPivotPerturbation * row_max[f + j];
+        ++result.perturbed_pivots;
+      }
       if (!std::isfinite(pivot) || std::abs(pivot) <= kLdlRelativePivotFloor * row_max[f + j]) {
         result.singular = true;
         result.pivots_done = f + j;

@@ -3,7 +3,8 @@
 /// A supernodal sparse LDL^T factorisation without pivoting, for symmetric matrices that are
 /// quasi-definite or nearly so (IPOPT's regularised KKT systems): P K P^T = L D L^T with P a
 /// fill-reducing ordering given by the caller, L unit lower triangular, D diagonal. Its inertia
-/// is that of D (Sylvester's law). Columns with the same sparsity below the diagonal are
+/// is that of D (Sylvester's law); a zero pivot that no earlier pivot updated is perturbed
+/// (kLdlZeroPivotPerturbation). Columns with the same sparsity below the diagonal are
 /// grouped in supernodes, stored as dense column-major panels, and updated with dense
 /// matrix products (Eigen), left-looking.
 ///
@@ -45,14 +46,25 @@ void BuildSupernodalLdl(int n, int nonzeros, const int* irn, const int* icn, boo
 
 /// What a factorisation found.
 struct LdlFactorization {
-  bool singular = false;    ///< A pivot was zero, not finite or below the relative floor.
-  bool not_finite = false;  ///< A value of K was NaN or infinite (singular is set too).
-  int negative_pivots = 0;  ///< Negative entries of D (valid when not singular).
-  int pivots_done = 0;      ///< Pivots factorised (n when not singular).
+  bool singular = false;     ///< A pivot was zero, not finite or below the relative floor.
+  bool not_finite = false;   ///< A value of K was NaN or infinite (singular is set too).
+  int negative_pivots = 0;   ///< Negative entries of D (valid when not singular).
+  int pivots_done = 0;       ///< Pivots factorised (n when not singular).
+  int perturbed_pivots = 0;  ///< Zero pivots replaced (kLdlZeroPivotPerturbation).
 };
 
 /// Pivots with |d| <= this times the largest magnitude in their row of K count as zero.
 inline constexpr double kLdlRelativePivotFloor = 1e-14;
+
+/// A pivot that is exactly zero because no earlier pivot updated it (its diagonal in K is zero
+/// and so are its entries left of the diagonal in the ordered matrix, or their updates) while
+/// its row couples it to later pivots (the [0, a; a, x] case that needs a 2 x 2 pivot) becomes
+/// this times the largest magnitude in its row, instead of making the factorisation singular.
+/// K + E then has K's inertia when K is regular and its smallest eigenvalue magnitude exceeds
+/// this; the solve is that of K + E (an error of order 1e-16 / 1e-10 relative, which iterative
+/// refinement removes). A zero pivot after cancellation (rank deficiency) and a zero row are
+/// still singular.
+inline constexpr double kLdlZeroPivotPerturbation = 1e-10;
 
 /// Factorises: `reals` holds the triplets' values in its first `nonzeros` entries (left
 /// unchanged); the factor goes into the rest.

@@ -176,6 +176,34 @@ TEST(SupernodalLdlTest, CountsTheNegativePivotsOfAnIndefiniteMatrix) {
   EXPECT_LT((t.Dense() * Solve(f, b) - b).norm(), 1e-12);
 }
 
+TEST(SupernodalLdlTest, PerturbsZeroPivotsThatNoEarlierPivotUpdated) {
+  // [H, J^T; J, 0] with the constraint rows ordered first: each row's zero diagonal is a pivot
+  // before any of its variables (what a 2 x 2 pivot would pair). The matrix is regular, with
+  // inertia (primal, rows); the factorisation perturbs the rows' pivots and keeps it.
+  std::mt19937 rng(11);
+  const Triplets t = MakeKkt(/*stages=*/4, /*block=*/6, /*delta=*/0.0, &rng);
+  const int primal = 4 * 6, rows = t.n - primal;
+  std::vector<int> p(t.n);
+  for (int i = 0; i < rows; ++i) p[i] = primal + i;
+  for (int i = 0; i < primal; ++i) p[rows + i] = i;
+  const Factored f = Factor(t, p);
+  ASSERT_FALSE(f.result.singular);
+  EXPECT_EQ(f.result.perturbed_pivots, rows);
+  const Eigen::MatrixXd k = t.Dense();
+  EXPECT_EQ(f.result.negative_pivots, NegativeEigenvalues(k));
+  EXPECT_EQ(f.result.negative_pivots, rows);
+  // The solve is that of the perturbed matrix; iterative refinement against K (as IPOPT does)
+  // converges to K's solution.
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(t.n);
+  Eigen::VectorXd x = Solve(f, b);
+  for (int step = 0; step < 3; ++step) x += Solve(f, b - k * x);
+  EXPECT_LT((k * x - b).norm(), 1e-10 * b.norm() * k.norm());
+  // Without the perturbation's cause (the rows ordered after their variables) none is needed.
+  const Factored natural = Factor(t, IdentityOrdering(t.n));
+  ASSERT_FALSE(natural.result.singular);
+  EXPECT_EQ(natural.result.perturbed_pivots, 0);
+}
+
 TEST(SupernodalLdlTest, ReportsSingularMatrices) {
   // A constraint row repeated, without regularisation: rank-deficient.
   Triplets t;
@@ -187,8 +215,10 @@ TEST(SupernodalLdlTest, ReportsSingularMatrices) {
   t.Add(3, 0, 1.0);
   t.Add(3, 1, 1.0);
   const Factored f = Factor(t, IdentityOrdering(4));
+  // The repeated row's pivot cancels to zero after nonzero updates: singular, not perturbed.
   EXPECT_TRUE(f.result.singular);
   EXPECT_LT(f.result.pivots_done, 4);
+  EXPECT_EQ(f.result.perturbed_pivots, 0);
   // An empty row and column.
   Triplets empty;
   empty.n = 2;
