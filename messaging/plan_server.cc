@@ -65,6 +65,7 @@ struct Job {
   Clock::time_point deadline = Clock::time_point::max();
   std::atomic<int> cancel{kNotCancelled};
   Clock::time_point last_progress{};
+  int last_phase = -1;  ///< The phase of the last progress message (each new phase is sent).
 
   bool cancelled() const { return cancel.load() != kNotCancelled; }
   // Sets the reason (the first one wins); true if it was not cancelled before.
@@ -516,8 +517,13 @@ class PlanServer::Impl {
   void Progress(Job& job, int phase, const IterationInfo* info, const std::string& stage,
                 const std::string& worst_row, bool always) {
     const Clock::time_point now = Clock::now();
-    if (!always && Seconds(now - job.last_progress) < options_.progress_interval) return;
+    // At most one message per progress_interval within a phase; the first of a phase always
+    // goes out (a solve shorter than the interval still reports that it was solving).
+    if (!always && phase == job.last_phase &&
+        Seconds(now - job.last_progress) < options_.progress_interval)
+      return;
     job.last_progress = now;
+    job.last_phase = phase;
     lcmt_wbp_progress p{};
     p.utime = NowMicroseconds();
     p.request_id = job.request.request_id;

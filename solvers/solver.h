@@ -141,13 +141,13 @@ struct CommonSolverOptions {
   /// regularisation", with measurements); >= 0.
   double jacobian_regularization = 1e-8;
   /// IPOPT only, like jacobian_regularization: the solver of IPOPT's sparse symmetric
-  /// indefinite Newton (KKT) systems. "ldl": wbp's supernodal LDL^T without pivoting
-  /// (solvers/ipopt/supernodal_ldl.h, given to IPOPT as its "ma27"); "mumps": MUMPS, the one
-  /// Debian's IPOPT is built with. IPOPT's other linear_solver values (ma27, ma57, ma77, ma86,
-  /// ma97, pardiso, wsmp) go to IPOPT as they are, for a user with those libraries (HSL's
+  /// indefinite Newton (KKT) systems. "ldl" (the default): wbp's supernodal LDL^T without
+  /// pivoting (solvers/ipopt/supernodal_ldl.h, given to IPOPT as its "ma27"); "mumps": MUMPS,
+  /// the one Debian's IPOPT is built with. IPOPT's other linear_solver values (ma27, ma57, ma77,
+  /// ma86, ma97, pardiso, wsmp) go to IPOPT as they are, for a user with those libraries (HSL's
   /// "ma27" not in a process that used "ldl", which takes its place). docs/solvers.md "IPOPT's
   /// linear solver" compares them.
-  std::string ipopt_linear_solver = "mumps";
+  std::string ipopt_linear_solver = "ldl";
   IterationCallback callback;
   /// Fills `error` and returns false if an option is out of range.
   bool Validate(std::string* error) const;

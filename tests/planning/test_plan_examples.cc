@@ -68,10 +68,11 @@ class PlanExamples : public testing::CliTest {
 
 TEST_F(PlanExamples, WalkingTrot) { ExpectSolvedAndChecked(Example("quadruped_walking_trot")); }
 
-// wbp's own linear solver inside IPOPT, chosen on the command line (docs/solvers.md "IPOPT's
-// linear solver").
-TEST_F(PlanExamples, WalkingTrotWithTheLdlLinearSolver) {
-  ExpectSolvedAndChecked(Example("quadruped_walking_trot"), " --solver ipopt --linear-solver ldl");
+// MUMPS inside IPOPT instead of wbp's LDL^T (the default), chosen on the command line
+// (docs/solvers.md "IPOPT's linear solver").
+TEST_F(PlanExamples, WalkingTrotWithMumps) {
+  ExpectSolvedAndChecked(Example("quadruped_walking_trot"),
+                         " --solver ipopt --linear-solver mumps");
   const Result bad =
       Run("plan '" + Example("quadruped_walking_trot").string() + "' --linear-solver qr");
   EXPECT_EQ(bad.exit_code, 1) << bad.out << bad.err;

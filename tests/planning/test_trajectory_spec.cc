@@ -77,11 +77,11 @@ TEST(TrajectorySpec, VariableScalingCanBeTurnedOff) {
                 .find("jacobian_regularization must be >= 0"),
             std::string::npos)
       << ErrorOf(Minimal("solver: {jacobian_regularization: -1}\n"));
-  EXPECT_EQ(ParseTrajectorySpec(Minimal("solver: {ipopt_linear_solver: ldl}\n"), "t.yaml", kDir)
+  EXPECT_EQ(ParseTrajectorySpec(Minimal("solver: {ipopt_linear_solver: mumps}\n"), "t.yaml", kDir)
                 .solver_options.ipopt_linear_solver,
-            "ldl");
-  EXPECT_EQ(ParseTrajectorySpec(Minimal(""), "t.yaml", kDir).solver_options.ipopt_linear_solver,
             "mumps");
+  EXPECT_EQ(ParseTrajectorySpec(Minimal(""), "t.yaml", kDir).solver_options.ipopt_linear_solver,
+            "ldl");
   EXPECT_NE(ErrorOf(Minimal("solver: {ipopt_linear_solver: cholesky}\n"))
                 .find("trot.yaml:4: solver: ipopt_linear_solver must be \"ldl\""),
             std::string::npos)

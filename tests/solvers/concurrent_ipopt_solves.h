@@ -28,6 +28,7 @@ inline int ConcurrentHs71Solves(int per_thread, bool* overlapped) {
     for (int i = 0; i < per_thread; ++i) {
       Clock::time_point first = Clock::time_point::max(), last = Clock::time_point::min();
       IpoptOptions options;
+      options.ipopt_linear_solver = "mumps";  // The solves the MUMPS protection is about.
       options.callback = [&](const IterationInfo&) {
         const Clock::time_point now = Clock::now();
         first = std::min(first, now);

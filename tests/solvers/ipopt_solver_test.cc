@@ -416,7 +416,9 @@ TEST(IpoptSolverTest, OptionsValidate) {
 TEST(IpoptSolverTest, TwoSolvesInTwoThreads) {
   // Repeated solves in both threads so that they really overlap (without the MUMPS lock this
   // crashed within a few solves); each thread checks its own answers.
-  const std::array<int, 2> solved = SolvesInTwoThreads(IpoptOptions(), 10);
+  IpoptOptions options;
+  options.ipopt_linear_solver = "mumps";
+  const std::array<int, 2> solved = SolvesInTwoThreads(options, 10);
   EXPECT_EQ(solved[0], 10);
   EXPECT_EQ(solved[1], 10);
 }
