@@ -5,5 +5,8 @@ if(WBP_WITH_IPOPT)
   target_sources(wbp_solvers PRIVATE ipopt_solver.cc ldl_ma27.cc mumps_guard.cc supernodal_ldl.cc)
   # SuiteSparse's AMD ordering (libsuitesparse-dev, which Ceres needs anyway): ldl_ma27.cc.
   find_library(WBP_AMD_LIBRARY amd REQUIRED)
-  target_link_libraries(wbp_solvers PRIVATE PkgConfig::IPOPT ${WBP_AMD_LIBRARY})
+  # The BLAS' dgemm for the LDL^T's larger products (supernodal_ldl.cc): the BLAS IPOPT and
+  # MUMPS use too (libblas.so.3, docs/solvers.md "BLAS").
+  find_package(BLAS REQUIRED)
+  target_link_libraries(wbp_solvers PRIVATE PkgConfig::IPOPT ${WBP_AMD_LIBRARY} BLAS::BLAS)
 endif()

@@ -6,6 +6,13 @@
 #include <limits>
 #include <vector>
 
+// The reference BLAS' dgemm (Fortran calling convention), from whichever BLAS libblas.so.3
+// resolves to (OpenBLAS picks its kernels for the CPU at run time).
+extern "C" void dgemm_(const char* transa, const char* transb, const int* m, const int* n,
+                       const int* k, const double* alpha, const double* a, const int* lda,
+                       const double* b, const int* ldb, const double* beta, double* c,
+                       const int* ldc);
+
 namespace wbp {
 namespace {
 
@@ -17,6 +24,7 @@ namespace {
 //   rows (row_indices): a panel's rows: its own columns, then the rows below, increasing
 //   super (n): a column's supernode; map (n): a row's place in the panel being updated
 //   updated (n): whether a nonzero update reached a column's diagonal (during a factorisation)
+//   rel (max_rows): where an update's rows go in the panel it updates
 //   head, next, pos (supernodes): the left-looking update lists (which finished panels still
 //     update a later one, and from which of their rows)
 // The double storage: values (nonzeros) | panels (factor_values) | D (n) | row max (n) |
@@ -36,7 +44,7 @@ enum Header {
 struct Structure {
   int n, nonzeros, supernodes, max_columns, max_rows, row_indices, factor_values;
   const int *p, *pinv, *slot, *lo, *hi, *first, *row_ptr, *val_ptr, *rows, *super;
-  int *map, *head, *next, *pos, *updated;
+  int *map, *head, *next, *pos, *updated, *rel;
 };
 
 Structure View(const int* s) {
@@ -79,13 +87,15 @@ Structure View(const int* s) {
   v.pos = m;
   m += v.supernodes;
   v.updated = m;
+  m += v.n;
+  v.rel = m;
   return v;
 }
 
 std::int64_t IntsNeeded(std::int64_t n, std::int64_t nonzeros, std::int64_t supernodes,
-                        std::int64_t row_indices) {
+                        std::int64_t row_indices, std::int64_t max_rows) {
   return kHeaderSize + 2 * n + 3 * nonzeros + 3 * (supernodes + 1) + row_indices + 3 * n +
-         3 * supernodes;
+         3 * supernodes + max_rows;
 }
 
 // The symbolic factorisation, in vectors.
@@ -276,7 +286,7 @@ void FillSizes(int n, int nonzeros, const Symbolic& s, SupernodalLdlSizes* sizes
   sizes->flops = s.flops;
   sizes->max_columns = s.max_columns;
   sizes->max_rows = s.max_rows;
-  sizes->ints = IntsNeeded(n, nonzeros, sizes->supernodes, sizes->row_indices);
+  sizes->ints = IntsNeeded(n, nonzeros, sizes->supernodes, sizes->row_indices, s.max_rows);
   sizes->reals = nonzeros + s.factor_values + 3 * static_cast<std::int64_t>(n) +
                  static_cast<std::int64_t>(s.max_columns) * s.max_columns +
                  static_cast<std::int64_t>(s.max_rows) * s.max_columns;
@@ -285,6 +295,45 @@ void FillSizes(int n, int nonzeros, const Symbolic& s, SupernodalLdlSizes* sizes
 // Passes of the equilibration (each halves the distance of the rows' largest magnitudes from
 // 1 in the log; 3 measured as good as more on the trajectory problems).
 constexpr int kEquilibrationPasses = 3;
+
+// Products C -= A B^T of more multiply-adds than this go to the BLAS' dgemm (whose kernels use
+// the CPU's widest vectors, while Eigen is compiled for baseline x86-64); smaller ones stay in
+// Eigen, which has less call overhead. Measured on the trajectory problems' KKT systems.
+constexpr std::int64_t kBlasProductMultiplyAdds = 5000;
+
+// Columns factorised together before the rest of a panel is updated with one product.
+constexpr int kPanelBlockColumns = 32;
+
+// What MultiplyTransposed does with C.
+enum class Into { kSubtract, kOverwrite };
+
+// C (rows x cols, leading dimension ldc) -= (or =) A (rows x depth, lda) * B^T (B: cols x
+// depth, ldb), all column-major.
+void MultiplyTransposed(Into into, int rows, int cols, int depth, const double* a, int lda,
+                        const double* b, int ldb, double* c, int ldc) {
+  if (rows <= 0 || cols <= 0) return;
+  using Strided = Eigen::Map<Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+  using ConstStrided = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+  Strided target(c, rows, cols, Eigen::OuterStride<>(ldc));
+  if (depth <= 0) {
+    if (into == Into::kOverwrite) target.setZero();
+    return;
+  }
+  if (static_cast<std::int64_t>(rows) * cols * depth > kBlasProductMultiplyAdds) {
+    const char no = 'N', transposed = 'T';
+    const double alpha = into == Into::kSubtract ? -1.0 : 1.0;
+    const double beta = into == Into::kSubtract ? 1.0 : 0.0;
+    dgemm_(&no, &transposed, &rows, &cols, &depth, &alpha, a, &lda, b, &ldb, &beta, c, &ldc);
+    return;
+  }
+  const ConstStrided a_map(a, rows, depth, Eigen::OuterStride<>(lda));
+  const ConstStrided b_map(b, cols, depth, Eigen::OuterStride<>(ldb));
+  if (into == Into::kSubtract) {
+    target.noalias() -= a_map * b_map.transpose();
+  } else {
+    target.noalias() = a_map * b_map.transpose();
+  }
+}
 
 using PanelMap = Eigen::Map<Eigen::MatrixXd>;
 using ConstPanelMap = Eigen::Map<const Eigen::MatrixXd>;
@@ -387,18 +436,40 @@ LdlFactorization FactorizeSupernodalLdl(const int* structure, double* reals) {
       int p1 = p0;
       while (p1 < u_rows_total && u_rows[p1] < f + columns) ++p1;
       const int r1 = p1 - p0, r2 = u_rows_total - p0;
-      ConstPanelMap u_panel(panels + v.val_ptr[u], u_rows_total, u_columns);
+      // Row ii of the update goes to row rel[ii] of this panel; rows ii < r1 are its columns,
+      // so column jj of the update goes to column rel[jj]. A column's diagonal is updated
+      // (nonzero) when its row of the source panel has a nonzero entry (D has none).
+      const double* u_values = panels + v.val_ptr[u];
+      bool contiguous = true;
+      for (int ii = 0; ii < r2; ++ii) {
+        v.rel[ii] = v.map[u_rows[p0 + ii]];
+        contiguous = contiguous && v.rel[ii] == v.rel[0] + ii;
+      }
+      for (int jj = 0; jj < r1; ++jj) {
+        for (int k = 0; k < u_columns; ++k) {
+          if (u_values[static_cast<std::int64_t>(k) * u_rows_total + p0 + jj] != 0.0) {
+            v.updated[f + v.rel[jj]] = 1;
+            break;
+          }
+        }
+      }
+      ConstPanelMap u_panel(u_values, u_rows_total, u_columns);
       PanelMap scaled(work_scaled, r1, u_columns);
       scaled.noalias() = u_panel.middleRows(p0, r1) *
                          Eigen::Map<const Eigen::VectorXd>(d + u_first, u_columns).asDiagonal();
-      PanelMap product(work_product, r2, r1);
-      product.noalias() = u_panel.middleRows(p0, r2) * scaled.transpose();
-      for (int jj = 0; jj < r1; ++jj) {
-        const int column = u_rows[p0 + jj] - f;
-        double* target = panel.data() + static_cast<std::int64_t>(column) * panel_rows;
-        const double* source = product.data() + static_cast<std::int64_t>(jj) * r2;
-        if (source[jj] != 0.0) v.updated[f + column] = 1;
-        for (int ii = jj; ii < r2; ++ii) target[v.map[u_rows[p0 + ii]]] -= source[ii];
+      if (contiguous) {
+        // The update's rows are consecutive rows of this panel: subtracted in place.
+        MultiplyTransposed(
+            Into::kSubtract, r2, r1, u_columns, u_values + p0, u_rows_total, work_scaled, r1,
+            panel.data() + static_cast<std::int64_t>(v.rel[0]) * panel_rows + v.rel[0], panel_rows);
+      } else {
+        MultiplyTransposed(Into::kOverwrite, r2, r1, u_columns, u_values + p0, u_rows_total,
+                           work_scaled, r1, work_product, r2);
+        for (int jj = 0; jj < r1; ++jj) {
+          double* target = panel.data() + static_cast<std::int64_t>(v.rel[jj]) * panel_rows;
+          const double* source = work_product + static_cast<std::int64_t>(jj) * r2;
+          for (int ii = jj; ii < r2; ++ii) target[v.rel[ii]] -= source[ii];
+        }
       }
       v.pos[u] = p1;
       if (p1 < u_rows_total) {
@@ -409,35 +480,59 @@ LdlFactorization FactorizeSupernodalLdl(const int* structure, double* reals) {
       u = u_next;
     }
 
-    // The panel's own LDL^T, column by column.
+    // The panel's own LDL^T in blocks of columns: each block column by column (left-looking
+    // within the block), then the panel's later columns updated by the block at once.
     double* w = work_scaled;
-    for (int j = 0; j < columns; ++j) {
-      if (j > 0) {
-        for (int k = 0; k < j; ++k) {
-          w[k] = d[f + k] * panel(j, k);
-          if (w[k] != 0.0) v.updated[f + j] = 1;
+    for (int j0 = 0; j0 < columns; j0 += kPanelBlockColumns) {
+      const int j_end = std::min(columns, j0 + kPanelBlockColumns);
+      for (int j = j0; j < j_end; ++j) {
+        if (j > j0) {
+          for (int k = j0; k < j; ++k) {
+            w[k - j0] = d[f + k] * panel(j, k);
+            if (w[k - j0] != 0.0) v.updated[f + j] = 1;
+          }
+          panel.col(j).segment(j, panel_rows - j).noalias() -=
+              panel.block(j, j0, panel_rows - j, j - j0) *
+              Eigen::Map<const Eigen::VectorXd>(w, j - j0);
         }
-        panel.col(j).segment(j, panel_rows - j).noalias() -=
-            panel.block(j, 0, panel_rows - j, j) * Eigen::Map<const Eigen::VectorXd>(w, j);
+        double pivot = panel(j, j);
+        if (pivot == 0.0 && !v.updated[f + j] && row_max[f + j] > 0.0) {
+          // A zero diagonal that no earlier pivot updated (its entries left of the diagonal
+          // are zero), while its row couples it to later pivots: the [0, a; a, x] case a 2 x 2
+          // pivot would take. Perturbed instead of reported singular; IPOPT's iterative
+          // refinement against the unperturbed matrix corrects the solve.
+          pivot = kLdlZeroPivotPerturbation * row_max[f + j];
+          ++result.perturbed_pivots;
+        }
+        if (!std::isfinite(pivot) || std::abs(pivot) <= kLdlRelativePivotFloor * row_max[f + j]) {
+          result.singular = true;
+          result.pivots_done = f + j;
+          return result;
+        }
+        d[f + j] = pivot;
+        if (pivot < 0.0) ++result.negative_pivots;
+        panel.col(j).segment(j + 1, panel_rows - j - 1) /= pivot;
+        panel(j, j) = 1.0;
       }
-      double pivot = panel(j, j);
-      if (pivot == 0.0 && !v.updated[f + j] && row_max[f + j] > 0.0) {
-        // A zero diagonal that no earlier pivot updated (its entries left of the diagonal are
-        // zero), while its row couples it to later pivots: the [0, a; a, x] case a 2 x 2 pivot
-        // would take. Perturbed instead of reported singular; IPOPT's iterative refinement
-        // against the unperturbed matrix corrects the solve.
-        pivot = kLdlZeroPivotPerturbation * row_max[f + j];
-        ++result.perturbed_pivots;
+      const int block = j_end - j0, later = columns - j_end;
+      if (later == 0) continue;
+      // W = L(later columns, block) D(block); the later columns -= L(rows below, block) W^T.
+      PanelMap scaled_block(work_product, later, block);
+      scaled_block.noalias() = panel.block(j_end, j0, later, block) *
+                               Eigen::Map<const Eigen::VectorXd>(d + f + j0, block).asDiagonal();
+      for (int j = j_end; j < columns; ++j) {
+        for (int k = j0; k < j_end; ++k) {
+          if (panel(j, k) != 0.0) {
+            v.updated[f + j] = 1;
+            break;
+          }
+        }
       }
-      if (!std::isfinite(pivot) || std::abs(pivot) <= kLdlRelativePivotFloor * row_max[f + j]) {
-        result.singular = true;
-        result.pivots_done = f + j;
-        return result;
-      }
-      d[f + j] = pivot;
-      if (pivot < 0.0) ++result.negative_pivots;
-      panel.col(j).segment(j + 1, panel_rows - j - 1) /= pivot;
-      panel(j, j) = 1.0;
+      MultiplyTransposed(Into::kSubtract, panel_rows - j_end, later, block,
+                         panel.data() + static_cast<std::int64_t>(j0) * panel_rows + j_end,
+                         panel_rows, work_product, later,
+                         panel.data() + static_cast<std::int64_t>(j_end) * panel_rows + j_end,
+                         panel_rows);
     }
     if (panel_rows > columns) {
       v.pos[s] = columns;

@@ -6,7 +6,9 @@
 /// is that of D (Sylvester's law); a zero pivot that no earlier pivot updated is perturbed
 /// (kLdlZeroPivotPerturbation). Columns with the same sparsity below the diagonal are
 /// grouped in supernodes, stored as dense column-major panels, and updated with dense
-/// matrix products (Eigen), left-looking.
+/// matrix products, left-looking; a panel is factorised in blocks of 32 columns. Products of
+/// more than 5000 multiply-adds go to the BLAS' dgemm (OpenBLAS chooses kernels for the CPU at
+/// run time), smaller ones to Eigen.
 ///
 /// Every array lives in caller-owned storage of the sizes the analysis returns (an int array
 /// for the structure, a double array for the factor), so the functions keep no state,

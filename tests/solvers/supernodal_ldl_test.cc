@@ -145,6 +145,51 @@ TEST(SupernodalLdlTest, SolvesQuasiDefiniteKktUnderEveryOrderingWithItsInertia) 
   }
 }
 
+TEST(SupernodalLdlTest, FactorsWidePanelsAndLargeUpdatesWithTheirInertia) {
+  // Stages of 70 coupled variables: panels wider than a column block (32) and updates larger
+  // than the products kept in Eigen (5000 multiply-adds), which go to the BLAS; under a
+  // random ordering the fill makes them larger still.
+  std::mt19937 rng(13);
+  const Triplets t = MakeKkt(/*stages=*/3, /*block=*/70, /*delta=*/1e-6, &rng);
+  const Eigen::MatrixXd k = t.Dense();
+  const int negative = NegativeEigenvalues(k);
+  for (const std::vector<int>& p : {IdentityOrdering(t.n), RandomOrdering(t.n, &rng)}) {
+    const Factored f = Factor(t, p);
+    EXPECT_GT(f.sizes.max_columns, 2 * 32);
+    ASSERT_FALSE(f.result.singular);
+    EXPECT_EQ(f.result.negative_pivots, negative);
+    EXPECT_EQ(f.result.perturbed_pivots, 0);
+    const Eigen::VectorXd b = Eigen::VectorXd::Random(t.n);
+    EXPECT_LT((k * Solve(f, b) - b).norm(), 1e-9 * b.norm() * k.norm());
+  }
+}
+
+TEST(SupernodalLdlTest, ReportsAPivotCancelledByAnEarlierColumnBlockAsSingular) {
+  // One dense panel of 41 columns (every entry given, most of them explicit zeros): variables
+  // A (0-30) and B (32-39) with H = I, a constraint row X (31) touching every variable of A,
+  // and Y (40), the same row again (rank-deficient). Y's pivot is 0 - 31 - 1 * (-31) * 1 = 0
+  // exactly; every update it got came from the first column block (0-31), none from its own
+  // (B's columns and Y's entries there are zero). Singular, not perturbed as a pivot no
+  // earlier pivot updated.
+  const int n = 41, x_row = 31, y_row = 40;
+  auto in_a = [](int i) { return i < 31; };
+  Triplets t;
+  t.n = n;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j <= i; ++j) {
+      double value = 0.0;
+      if (i == j && i != x_row && i != y_row) value = 1.0;
+      if ((i == x_row || i == y_row) && in_a(j)) value = 1.0;
+      t.Add(i, j, value);
+    }
+  }
+  const Factored f = Factor(t, IdentityOrdering(n));
+  ASSERT_EQ(f.sizes.supernodes, 1);
+  EXPECT_TRUE(f.result.singular);
+  EXPECT_EQ(f.result.pivots_done, y_row);
+  EXPECT_EQ(f.result.perturbed_pivots, 0);
+}
+
 TEST(SupernodalLdlTest, GroupsColumnsOfTheSameStructureInSupernodes) {
   std::mt19937 rng(3);
   const Triplets t = MakeKkt(8, 6, 1e-6, &rng);
