@@ -74,6 +74,23 @@ std::unique_ptr<Solver> MakeCeres(const CommonSolverOptions& common) {
 #endif
 }
 
+// The Ceres stage of a pipeline (a warm start for the optimizer) stops once a successful step
+// gains less than this share of its cost (Ceres' function_tolerance). Converging to a feasible
+// point, Gauss-Newton gains far more per step; what it cuts off is the slow, linearly
+// converging tail toward an infeasible local minimiser of the violation, where the stage
+// ended on all 11 quadruped and humanoid example plans (docs/solvers.md "Pipeline").
+constexpr double kFeasibilityStageFunctionTolerance = 1e-2;
+
+std::unique_ptr<Solver> MakeCeresStage(const CommonSolverOptions& common) {
+#ifdef WBP_HAVE_CERES
+  CeresFeasibilityOptions options = WithCommon<CeresFeasibilityOptions>(common);
+  options.function_tolerance = kFeasibilityStageFunctionTolerance;
+  return std::make_unique<CeresFeasibilitySolver>(options);
+#else
+  return MakeCeres(common);
+#endif
+}
+
 const char* const kKnownSolvers[] = {"slsqp", "ipopt", "ceres", "ceres+slsqp", "ceres+ipopt"};
 
 }  // namespace
@@ -103,10 +120,10 @@ std::unique_ptr<Solver> MakeSolver(const std::string& name, const CommonSolverOp
   if (name == "ipopt") return MakeIpopt(common);
   if (name == "ceres") return MakeCeres(common);
   if (name == "ceres+slsqp")
-    return std::make_unique<PipelineSolver>(MakeCeres(common), MakeSlsqp(common),
+    return std::make_unique<PipelineSolver>(MakeCeresStage(common), MakeSlsqp(common),
                                             common.max_seconds);
   if (name == "ceres+ipopt")
-    return std::make_unique<PipelineSolver>(MakeCeres(common), MakeIpopt(common),
+    return std::make_unique<PipelineSolver>(MakeCeresStage(common), MakeIpopt(common),
                                             common.max_seconds);
   std::ostringstream message;
   message << "MakeSolver: unknown solver \"" << name << "\"; known solvers:";

@@ -178,9 +178,13 @@ const std::string kClosePairs = kSource + "/tests/lcm/specs/close_pairs.yaml";
 const std::string kIkClosePairs = kSource + "/tests/planning/specs/ik_close_pairs.yaml";
 const std::string kTrot = kSource + "/examples/plans/quadruped_walking_trot.yaml";
 
-// A trajectory request that runs until cancelled: the walking trot to a tolerance of 1e-14.
+const std::string kLanding = kSource + "/examples/plans/quadruped_landing_uneven.yaml";
+
+// A trajectory request that runs until cancelled or past its deadline: the contact-implicit
+// landing (about 2000 IPOPT iterations, tens of seconds) to a tolerance of 1e-14. (The walking
+// trot, used before, now ends in well under a second, unsolved at that tolerance.)
 lcmt_wbp_plan_request LongRequest(const std::string& id) {
-  lcmt_wbp_plan_request r = Request(id, kTrot, lcmt_wbp_plan_request::KIND_TRAJECTORY);
+  lcmt_wbp_plan_request r = Request(id, kLanding, lcmt_wbp_plan_request::KIND_TRAJECTORY);
   r.tolerance = 1e-14;
   r.max_seconds = 120;
   return r;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <thread>
 
 #include "tests/nlp/test_problems.h"
@@ -104,14 +105,18 @@ TEST(PipelineSolverTest, CeresPointRescuesSlsqpFromAPoorSeed) {
   EXPECT_EQ(slsqp.status, SolveStatus::kInfeasible) << slsqp.message;
   EXPECT_GT(slsqp.max_violation, 1.0);
 
+  // The factory's pipeline, whose Ceres stage stops when a step gains less than 1 % of its
+  // cost: far from feasible, LM gains more than that, so the stage still does its work.
   testing::TestProblem piped = testing::MakePendulumSwingUp(num_knots, 2.0);
-  PipelineSolver pipeline(MakeSolver("ceres"), MakeSolver("slsqp"));
-  const SolveResult result = pipeline.Solve(piped.problem, x0);
+  const std::unique_ptr<Solver> solver = MakeSolver("ceres+slsqp");
+  auto* pipeline = dynamic_cast<PipelineSolver*>(solver.get());
+  ASSERT_NE(pipeline, nullptr);
+  const SolveResult result = pipeline->Solve(piped.problem, x0);
   ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
   EXPECT_LE(piped.problem.MaxViolation(result.x), 1e-6);
-  ASSERT_EQ(pipeline.stage_results().size(), 2u);
+  ASSERT_EQ(pipeline->stage_results().size(), 2u);
   // The Ceres point is far closer to feasible than the seed (max violation ~1e-4 vs ~1e2).
-  EXPECT_LT(pipeline.stage_results()[0].max_violation, 1e-2);
+  EXPECT_LT(pipeline->stage_results()[0].max_violation, 1e-2);
   EXPECT_GT(piped.problem.MaxViolation(x0), 10.0);
 }
 
