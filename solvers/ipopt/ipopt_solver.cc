@@ -3,6 +3,7 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -376,7 +377,14 @@ bool IpoptOptions::Validate(std::string* error) const {
     return fail("warm_start_mu_init must be positive and finite");
   if (!(primal_warm_start_mu_init >= 0.0) || !std::isfinite(primal_warm_start_mu_init))
     return fail("primal_warm_start_mu_init must be non-negative and finite");
+  if (!std::isfinite(bound_relax_factor))
+    return fail("bound_relax_factor must be finite (negative: 1e-2 x feasibility_tolerance)");
   return true;
+}
+
+double IpoptOptions::EffectiveBoundRelaxFactor() const {
+  if (bound_relax_factor >= 0.0) return bound_relax_factor;
+  return std::min(1e-8, 1e-2 * feasibility_tolerance);
 }
 
 IpoptSolver::IpoptSolver() : IpoptSolver(IpoptOptions()) {}
@@ -430,6 +438,10 @@ SolveResult IpoptSolver::DoSolve(Problem& problem, const WarmStart& warm_start,
   options_ok &= opts->SetNumericValue("constr_viol_tol", options_.feasibility_tolerance);
   options_ok &=
       opts->SetNumericValue("acceptable_constr_viol_tol", 10.0 * options_.feasibility_tolerance);
+  // IPOPT's final point as it is, not projected into the unrelaxed bounds (IpoptOptions::
+  // bound_relax_factor says why).
+  options_ok &= opts->SetNumericValue("bound_relax_factor", options_.EffectiveBoundRelaxFactor());
+  options_ok &= opts->SetStringValue("honor_original_bounds", "no");
   if (options_.ipopt_linear_solver == "ldl") {
     // wbp's LDL^T (ldl_ma27.h) through IPOPT's MA27 interface. IPOPT would scale the system
     // with HSL's MC19 for MA27, which is not there.

@@ -42,6 +42,21 @@ struct IpoptOptions : CommonSolverOptions {
   /// after a 10 % change of its goal (65 -> 36, docs/benchmarks.md). A cold start keeps 0.1
   /// (smaller values cost iterations there). 0: IPOPT's default also for near starts.
   double primal_warm_start_mu_init = 1e-3;
+  /// IPOPT relaxes every variable bound and inequality side by this times max(1, |bound|)
+  /// before it starts (its bound_relax_factor). wbp keeps IPOPT's final point as it is
+  /// (honor_original_bounds "no", IPOPT 3.14's default): its rows hold to IPOPT's tolerance and
+  /// a variable at a bound may lie outside it by the relaxation. IPOPT 3.11's default, projecting
+  /// the point back into the bounds, moved every row by its sensitivity to the projected
+  /// variables times the relaxation, a violation IPOPT never saw: the walking trot's time steps
+  /// sat 9e-9 s outside their bounds and the projection left its CoM velocity rows 1.2e-7 m/s off
+  /// (|r''| ~ 12 m/s^2), the bound's 7.8e-7, 78 % of the default tolerance, while IPOPT's own
+  /// violation was 3e-16. Negative (the default): 1e-2 times feasibility_tolerance, at most
+  /// IPOPT's 1e-8 (so 1e-8 at the default tolerance 1e-6), which keeps bounds of magnitude up to
+  /// 100 within the tolerance. 0: no relaxation.
+  double bound_relax_factor = -1.0;
+
+  /// The bound_relax_factor IPOPT gets: the option, or its default for the tolerance.
+  double EffectiveBoundRelaxFactor() const;
 
   /// Fills `error` and returns false if an option (common or IPOPT's) is out of range.
   bool Validate(std::string* error) const;

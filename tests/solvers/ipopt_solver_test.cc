@@ -404,6 +404,16 @@ TEST(IpoptSolverTest, OptionsValidate) {
   EXPECT_FALSE(options.Validate(&error));
   EXPECT_NE(error.find("primal_warm_start_mu_init"), std::string::npos);
   options = IpoptOptions();
+  options.bound_relax_factor = std::nan("");
+  EXPECT_FALSE(options.Validate(&error));
+  EXPECT_NE(error.find("bound_relax_factor"), std::string::npos);
+  options = IpoptOptions();
+  EXPECT_DOUBLE_EQ(options.EffectiveBoundRelaxFactor(), 1e-8);  // IPOPT's, at the default 1e-6
+  options.feasibility_tolerance = 1e-8;
+  EXPECT_DOUBLE_EQ(options.EffectiveBoundRelaxFactor(), 1e-10);  // 1e-2 x a tighter tolerance
+  options.bound_relax_factor = 0.0;
+  EXPECT_DOUBLE_EQ(options.EffectiveBoundRelaxFactor(), 0.0);
+  options = IpoptOptions();
   options.max_iterations = 0;
   EXPECT_FALSE(options.Validate(&error));
   const SolveResult result = [&] {
@@ -411,6 +421,55 @@ TEST(IpoptSolverTest, OptionsValidate) {
     return IpoptSolver(options).Solve(problem);
   }();
   EXPECT_EQ(result.status, SolveStatus::kInvalidProblem);
+}
+
+// min h subject to y = 300 h, h in [0.01, 0.02]: h ends at its lower bound, which IPOPT
+// relaxes by bound_relax_factor. Projected back into the bound, the point would miss the row by
+// 300 times the relaxation (3e-6 with IPOPT's 1e-8).
+Problem MakeSensitiveRowAtABound() {
+  Problem problem;
+  const BlockId x = problem.AddVariableBlock(
+      VariableBlock::Bounded("h_y", Eigen::Vector2d(0.01, -10.0), Eigen::Vector2d(0.02, 10.0),
+                             Eigen::Vector2d(0.015, 1.0)));
+  problem.AddCost(std::make_shared<solvers_testing::LambdaCost>(
+                      "h", 2,
+                      [](const Eigen::VectorXd& v, Eigen::VectorXd* grad) {
+                        if (grad) *grad = Eigen::Vector2d(1.0, 0.0);
+                        return v[0];
+                      },
+                      [](const Eigen::VectorXd&, Eigen::MatrixXd* H) { H->setZero(); }),
+                  {x});
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(1);
+  problem.AddConstraint(
+      std::make_shared<solvers_testing::LambdaConstraint>(
+          "y_is_300_h", 2, zero, zero,
+          [](const Eigen::VectorXd& v, Eigen::VectorXd* g, Eigen::MatrixXd* J) {
+            (*g)[0] = v[1] - 300.0 * v[0];
+            if (J) *J << -300.0, 1.0;
+          },
+          [](const Eigen::VectorXd&, const Eigen::VectorXd&, Eigen::MatrixXd* H) { H->setZero(); }),
+      {x});
+  return problem;
+}
+
+TEST(IpoptSolverTest, TheFinalPointKeepsItsRowsRatherThanItsRelaxedBounds) {
+  // IPOPT's point as it is: the row holds to IPOPT's precision, h is within the relaxation
+  // (1e-8 x max(1, 0.01)) of its bound.
+  Problem problem = MakeSensitiveRowAtABound();
+  const SolveResult result = IpoptSolver().Solve(problem);
+  ASSERT_EQ(result.status, SolveStatus::kSolved) << result.message;
+  EXPECT_LT(std::abs(result.x[1] - 300.0 * result.x[0]), 1e-9);
+  EXPECT_GT(result.x[0], 0.01 - 1.01e-8);
+  EXPECT_LT(result.x[0], 0.01 + 1e-8);
+  EXPECT_LE(result.max_violation, 1.01e-8);
+  // A tighter tolerance relaxes the bounds less (1e-2 x 1e-9).
+  Problem tight = MakeSensitiveRowAtABound();
+  IpoptOptions options;
+  options.feasibility_tolerance = 1e-9;
+  const SolveResult tight_result = IpoptSolver(options).Solve(tight);
+  ASSERT_EQ(tight_result.status, SolveStatus::kSolved) << tight_result.message;
+  EXPECT_GT(tight_result.x[0], 0.01 - 1.01e-11);
+  EXPECT_LE(tight_result.max_violation, 1e-9);
 }
 
 TEST(IpoptSolverTest, TwoSolvesInTwoThreads) {
