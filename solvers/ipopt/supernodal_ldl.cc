@@ -6,8 +6,8 @@
 #include <limits>
 #include <vector>
 
-// The reference BLAS' dgemm (Fortran calling convention), from whichever BLAS libblas.so.3
-// resolves to (OpenBLAS picks its kernels for the CPU at run time).
+// The BLAS routine dgemm (Fortran calling convention, 32-bit integers), from whichever BLAS
+// libblas.so.3 resolves to (OpenBLAS picks its kernels for the CPU at run time).
 extern "C" void dgemm_(const char* transa, const char* transb, const int* m, const int* n,
                        const int* k, const double* alpha, const double* a, const int* lda,
                        const double* b, const int* ldb, const double* beta, double* c,
