@@ -385,7 +385,7 @@ TEST_F(LcmServe, ACancelStopsALongSolve) {
   EXPECT_LT(seconds, 5.0);
   EXPECT_EQ(bus_.CountResults("long"), 1);
 
-  Child client({kWbp, "request", kTrot, "--tolerance", "1e-14", "--id", "ctrl-c"},
+  Child client({kWbp, "request", kLanding, "--tolerance", "1e-14", "--id", "ctrl-c"},
                (dir_ / "request.log").string());
   ASSERT_TRUE(
       bus_.WaitFor([&] { return bus_.HasPhase("ctrl-c", lcmt_wbp_progress::PHASE_SOLVING); }, 60));
