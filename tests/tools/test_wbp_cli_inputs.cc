@@ -121,6 +121,22 @@ TEST_F(WbpCliInputs, MissingSpecExitsOne) {
   ExpectOneLineError(Run("plan /nonexistent.yaml -o x.json"), {"/nonexistent.yaml"});
 }
 
+// NaN passed CLI11's PositiveNumber and was then read as "no --tolerance given": a plan at the
+// spec's tolerance, exit 0. Every positive option now refuses NaN, infinity and words.
+TEST_F(WbpCliInputs, NonFiniteNumbersAreRefused) {
+  const std::string trot = kSource + "/examples/plans/quadruped_walking_trot.yaml";
+  for (const char* value : {"nan", "inf", "-1", "0"}) {
+    ExpectOneLineError(Run("plan '" + trot + "' -o x.json --tolerance " + value),
+                       {"--tolerance", "not a finite number greater than 0"});
+    ExpectOneLineError(Run("plan '" + trot + "' -o x.json --max-seconds " + value),
+                       {"--max-seconds", "not a finite number greater than 0"});
+  }
+  ExpectOneLineError(Run("plan '" + trot + "' -o x.json --tolerance abc"),
+                     {"--tolerance", "could not be converted"});
+  ExpectOneLineError(Run("check x.json --tolerance nan"),
+                     {"--tolerance", "not a finite number greater than 0"});
+}
+
 TEST_F(WbpCliInputs, NewlinesInNamesAreEscaped) {
   // A joint whose parent link name holds a newline (&#10;) and a tab.
   const std::string urdf = WriteFile(

@@ -15,6 +15,7 @@
 #include "planning/plan_io.h"
 #include "planning/plan_model.h"
 #include "tools/wbp/commands.h"
+#include "tools/wbp/finite_positive_number.h"
 
 namespace wbp::cli {
 namespace {
@@ -186,7 +187,7 @@ void AddCheckCommand(CLI::App& app) {
   command
       ->add_option("--tolerance", arguments->tolerance,
                    "largest residual accepted, in scaled units (forces / m|g|)")
-      ->check(CLI::PositiveNumber)
+      ->check(FinitePositiveNumber())
       ->capture_default_str();
   command->add_option("--model", arguments->model_path,
                       "check against this URDF instead of the plan's model");

@@ -12,6 +12,7 @@
 #include "messaging/channels.h"
 #include "messaging/decode_message.h"
 #include "tools/wbp/commands.h"
+#include "tools/wbp/finite_positive_number.h"
 #include "wbp/lcmt_wbp_cancel.hpp"
 #include "wbp/lcmt_wbp_plan.hpp"
 #include "wbp/lcmt_wbp_plan_request.hpp"
@@ -145,8 +146,9 @@ void AddListenCommand(CLI::App& app) {
   command->add_option("--url", a->url, "LCM URL (default: LCM's)");
   command->add_option("--channel-prefix", a->channel_prefix,
                       "listen to PREFIX.* when no --channel is given (default WBP_)");
-  command->add_option("--count", a->count, "exit after N messages")->check(CLI::PositiveNumber);
-  command->add_option("--timeout", a->timeout, "exit after S seconds")->check(CLI::PositiveNumber);
+  command->add_option("--count", a->count, "exit after N messages")->check(FinitePositiveNumber());
+  command->add_option("--timeout", a->timeout, "exit after S seconds")
+      ->check(FinitePositiveNumber());
   command->callback([a]() { Run(*a); });
 }
 

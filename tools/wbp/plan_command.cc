@@ -20,6 +20,7 @@
 #include "planning/trajectory_problem.h"
 #include "planning/trajectory_spec.h"
 #include "tools/wbp/commands.h"
+#include "tools/wbp/finite_positive_number.h"
 
 namespace wbp::cli {
 namespace {
@@ -178,11 +179,11 @@ void AddPlanCommand(CLI::App& app) {
   command
       ->add_option("--tolerance", arguments->tolerance,
                    "feasibility tolerance in scaled units (overrides solver.tolerance)")
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositiveNumber());
   command
       ->add_option("--max-seconds", arguments->max_seconds,
                    "wall-clock budget of the whole solve (overrides solver.max_seconds)")
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositiveNumber());
   command
       ->add_option("--warm-start", arguments->warm_start_path,
                    "seed from an earlier plan (resampled in time if its knot count differs)")

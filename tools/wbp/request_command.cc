@@ -24,6 +24,7 @@
 #include "messaging/plan_messages.h"
 #include "planning/spec_fields.h"
 #include "tools/wbp/commands.h"
+#include "tools/wbp/finite_positive_number.h"
 #include "wbp/lcmt_wbp_cancel.hpp"
 #include "wbp/lcmt_wbp_plan_request.hpp"
 #include "wbp/lcmt_wbp_progress.hpp"
@@ -278,18 +279,18 @@ void AddRequestCommand(CLI::App& app) {
   command->add_option("-o,--output", a->output_path,
                       "write the plan (JSON, also when unsolved) or the posture (when solved)");
   command->add_option("--timeout", a->timeout, "give up (and cancel) after S seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositiveNumber());
   command->add_option("--url", a->url, "LCM URL (default: LCM's)");
   command->add_option("--channel-prefix", a->channel_prefix, "channel prefix (default WBP_)");
   command->add_option("--solver", a->solver, "solver backend (overrides the spec's)");
   command->add_option("--tolerance", a->tolerance, "feasibility tolerance (overrides the spec's)")
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositiveNumber());
   command->add_option("--max-seconds", a->max_seconds, "solve budget (overrides the spec's)")
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositiveNumber());
   command
       ->add_option("--deadline", a->deadline,
                    "the server gives up S seconds after it received the request")
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositiveNumber());
   command->add_option("--model", a->model_path, "URDF replacing the spec's model (a server path)");
   command->add_flag("--send-urdf", a->send_urdf,
                     "send the --model URDF's text instead of its path (no relative meshes)");
