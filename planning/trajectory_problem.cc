@@ -333,20 +333,30 @@ Eigen::VectorXd TrajectoryProblem::GuessFromPlan(const Plan& plan) const {
   };
   const int n = spec_->num_knots;
   const int m = plan.num_knots();
-  for (const Knot& knot : blocks_.knots.knots) {
-    // Position of knot k in the plan's knots (same normalised time).
-    const double s = static_cast<double>(knot.index) * (m - 1) / (n - 1);
+  // Knot k sits at the plan's fractional knot index s_k = k (m - 1) / (n - 1); its time is the
+  // plan's time interpolated there, so h[k] = t(s_k) - t(s_{k-1}) keeps the plan's own
+  // (optimised, unequal) time steps when n == m and resamples them otherwise.
+  auto plan_position = [n, m](int k) {
+    const double s = static_cast<double>(k) * (m - 1) / (n - 1);
     const int a = std::min(static_cast<int>(std::floor(s)), m - 2);
-    const double u = s - a;
+    return std::make_pair(a, s - a);
+  };
+  auto plan_time = [&](int k) {
+    const auto [a, u] = plan_position(k);
+    return (1.0 - u) * plan.knots[a].t + u * plan.knots[a + 1].t;
+  };
+  for (const Knot& knot : blocks_.knots.knots) {
+    const auto [a, u] = plan_position(knot.index);
     const PlanKnot& ka = plan.knots[a];
     const PlanKnot& kb = plan.knots[a + 1];
-    auto lerp = [u](const auto& x, const auto& y) { return ((1.0 - u) * x + u * y).eval(); };
+    auto lerp = [u = u](const auto& x, const auto& y) { return ((1.0 - u) * x + u * y).eval(); };
     Eigen::VectorXd q = lerp(ka.q, kb.q);
     q.segment<4>(3).normalize();
     set(knot.q(), q);
     set(knot.Get(roles::kV), lerp(ka.v, kb.v));
     if (const auto h = knot.Find(roles::kH)) {
-      set(*h, Eigen::VectorXd::Constant(1, plan.duration() / (n - 1)));
+      const double step = plan_time(knot.index) - plan_time(knot.index - 1);
+      set(*h, Eigen::VectorXd::Constant(1, std::clamp(step, spec_->h_min, spec_->h_max)));
     }
     set(knot.Get(roles::kCom), lerp(ka.com, kb.com));
     set(knot.Get(roles::kComVelocity), lerp(ka.com_velocity, kb.com_velocity));

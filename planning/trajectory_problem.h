@@ -56,8 +56,11 @@ class TrajectoryProblem {
   /// backward difference, L = A_ang(q) v, contact points at their frames, each knot's weight
   /// split over its active contacts along their normals.
   Eigen::VectorXd InitialGuess() const;
-  /// x from an earlier plan (resampled in time by linear interpolation of every knot quantity,
-  /// the base orientation by normalised interpolation, if its knot count differs).
+  /// x from an earlier plan: with the same knot count the plan's own point (its unequal time
+  /// steps included, so a re-plan starts on the rows the plan satisfied); otherwise resampled
+  /// at the same normalised knot positions, every knot quantity interpolated linearly (the base
+  /// orientation normalised) and the time steps taken as differences of the plan's interpolated
+  /// knot times (the duration kept), clamped to the spec's time-step bounds.
   /// @throws std::invalid_argument if its coordinates do not match the model.
   Eigen::VectorXd GuessFromPlan(const Plan& plan) const;
 

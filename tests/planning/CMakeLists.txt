@@ -62,6 +62,10 @@ target_compile_definitions(test_trajectory_spec PRIVATE WBP_SOURCE_DIR="${PROJEC
 wbp_add_test(test_trajectory_cost SOURCES test_trajectory_cost.cc LIBS wbp_planning)
 wbp_add_test(test_trajectory_planner SOURCES test_trajectory_planner.cc LIBS wbp_planning)
 target_compile_definitions(test_trajectory_planner PRIVATE WBP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+wbp_add_test(test_trajectory_guess_from_plan SOURCES test_trajectory_guess_from_plan.cc
+  LIBS wbp_planning)
+target_compile_definitions(test_trajectory_guess_from_plan PRIVATE
+  WBP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # `wbp plan` on the example specs, then `wbp check` on the plans it wrote; a bad and an
 # infeasible spec. The small gaits (walking and running trot, the jump) run in the default
