@@ -28,20 +28,21 @@ struct IpoptOptions : CommonSolverOptions {
   /// (IPOPT's warm_start_bound_push, _bound_frac, _slack_bound_push and _slack_bound_frac),
   /// the least value of a bound multiplier (warm_start_mult_bound_push), and the initial
   /// barrier parameter (mu_init). IPOPT's own defaults (1e-3, 1e-3, 0.1) suit a start far from
-  /// the answer; these suit a start near it (a re-solve after a small change). mu_init 1e-4
-  /// rather than 1e-6: re-planning six quadruped gaits after a 10 % change of their goal took
-  /// 213 IPOPT iterations in all against 266, the humanoid run 110 against 93 (docs/benchmarks.md,
-  /// "Six gaits, and the warm start's barrier parameter"); the pendulum re-solve takes 4 either
-  /// way.
-  double warm_start_bound_push = 1e-6;
-  double warm_start_mult_bound_push = 1e-6;
-  double warm_start_mu_init = 1e-4;
+  /// the answer; these suit a start near it (a re-plan after a small change). Measured on seven
+  /// gaits (six quadruped gaits and the humanoid run) re-planned after +10 % and -10 % of their
+  /// velocity and stride: 402 IPOPT iterations in all with these, 589 with the earlier 1e-6,
+  /// 1e-6, 1e-4, 431 with 1e-6, 1e-6, 1e-5 and 445 with 1e-3, 1e-3, 1e-5 (docs/benchmarks.md,
+  /// "Re-planning with the plan's own time steps").
+  double warm_start_bound_push = 1e-2;
+  double warm_start_mult_bound_push = 1e-2;
+  double warm_start_mu_init = 1e-5;
   /// IPOPT's mu_init for a primal-only start that is near a solution (WarmStart::near_solution
-  /// without multipliers), e.g. `wbp plan --warm-start`. IPOPT's default 0.1 first pulls such a
-  /// start back into the interior; 1e-3 halves the iterations of re-planning the walking trot
-  /// after a 10 % change of its goal (65 -> 36, docs/benchmarks.md). A cold start keeps 0.1
-  /// (smaller values cost iterations there). 0: IPOPT's default also for near starts.
-  double primal_warm_start_mu_init = 1e-3;
+  /// without multipliers), e.g. `wbp plan --warm-start` from a plan without multipliers or of
+  /// another knot count. IPOPT's default 0.1 first pulls such a start back into the interior;
+  /// the same seven re-plans from x alone took 424 iterations at 1e-5 against 529 at 1e-3
+  /// (docs/benchmarks.md). A cold start keeps 0.1 (smaller values cost iterations there). 0:
+  /// IPOPT's default also for near starts.
+  double primal_warm_start_mu_init = 1e-5;
   /// IPOPT relaxes every variable bound and inequality side by this times max(1, |bound|)
   /// before it starts (its bound_relax_factor). wbp keeps IPOPT's final point as it is
   /// (honor_original_bounds "no", IPOPT 3.14's default): its rows hold to IPOPT's tolerance and

@@ -230,7 +230,7 @@ TEST(IpoptSolverTest, NearSolutionPrimalStartUsesSmallBarrierParameter) {
   const SolveResult near = solver.Solve(problem, start);
   ASSERT_EQ(plain.status, SolveStatus::kSolved) << plain.message;
   ASSERT_EQ(near.status, SolveStatus::kSolved) << near.message;
-  EXPECT_NE(near.message.find("primal warm start (mu_init 0.001)"), std::string::npos)
+  EXPECT_NE(near.message.find("primal warm start (mu_init 1e-05)"), std::string::npos)
       << near.message;
   EXPECT_EQ(plain.message.find("primal warm start"), std::string::npos) << plain.message;
   EXPECT_NEAR(near.cost, kHs71Optimum, 1e-6);
