@@ -29,12 +29,12 @@ struct IpoptOptions : CommonSolverOptions {
   /// the least value of a bound multiplier (warm_start_mult_bound_push), and the initial
   /// barrier parameter (mu_init). IPOPT's own defaults (1e-3, 1e-3, 0.1) suit a start far from
   /// the answer; these suit a start near it (a re-plan after a small change). Measured on seven
-  /// gaits (six quadruped gaits and the humanoid run) re-planned after +10 % and -10 % of their
-  /// velocity and stride: 402 IPOPT iterations in all with these, 589 with the earlier 1e-6,
-  /// 1e-6, 1e-4, 431 with 1e-6, 1e-6, 1e-5 and 445 with 1e-3, 1e-3, 1e-5 (docs/benchmarks.md,
-  /// "Re-planning with the plan's own time steps").
-  double warm_start_bound_push = 1e-2;
-  double warm_start_mult_bound_push = 1e-2;
+  /// gaits (six quadruped gaits and the humanoid run) re-planned from their own plans after
+  /// -10 %, 0 and +10 % of their velocity and stride: 524 IPOPT iterations in all with these,
+  /// 723 with the earlier mu_init 1e-4; pushes of 1e-2 took 540 (fewer at +-10 %, more at 0)
+  /// (docs/benchmarks.md, "Re-planning with the plan's own time steps").
+  double warm_start_bound_push = 1e-6;
+  double warm_start_mult_bound_push = 1e-6;
   double warm_start_mu_init = 1e-5;
   /// IPOPT's mu_init for a primal-only start that is near a solution (WarmStart::near_solution
   /// without multipliers), e.g. `wbp plan --warm-start` from a plan without multipliers or of
