@@ -16,6 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include "constraints/constraint_registry.h"
 #include "constraints/spec_error.h"
@@ -121,6 +122,7 @@ class PlanServer::Impl {
     }
     if (options_.workers < 1) throw std::runtime_error("--workers must be >= 1");
     if (options_.queue_length < 0) throw std::runtime_error("--queue-length must be >= 0");
+    if (options_.kept_plans < 0) throw std::runtime_error("--kept-plans must be >= 0");
     if (options_.model_search_paths.empty()) {
       options_.model_search_paths.push_back(fs::current_path().string());
     }
@@ -394,6 +396,10 @@ class PlanServer::Impl {
 
   void SolveIkRequest(Job& job, lcmt_wbp_result& result) {
     const lcmt_wbp_plan_request& r = job.request;
+    if (!r.warm_start_request_id.empty()) {
+      throw Refusal("warm_start_request_id '" + r.warm_start_request_id +
+                    "': only trajectory requests take a warm start");
+    }
     const std::string name = SpecName(r);
     const auto [directory, yaml] = Resolve(r, name);
     IkSpec spec = ParseIkSpec(yaml, name, directory, models_.Loader());
@@ -468,6 +474,10 @@ class PlanServer::Impl {
       Progress(job, lcmt_wbp_progress::PHASE_SOLVING, &p.iteration, p.stage, p.worst_row, false);
       return KeepGoing(job);
     };
+    // A re-plan: the solved plan of an earlier request seeds this one (held here, so that a
+    // newer plan may push it out of the kept ones meanwhile).
+    const std::shared_ptr<const Plan> warm = KeptPlan(r.warm_start_request_id);
+    options.warm_start = warm.get();
     const std::string backend = r.solver.empty() ? spec.solver_name : r.solver;
     std::unique_lock<std::mutex> ipopt;
     if (backend.find("ipopt") != std::string::npos && !LockIpopt(job, ipopt)) return;
@@ -492,6 +502,10 @@ class PlanServer::Impl {
       message << " (worst " << worst->name << " " << worst->scaled() << " " << worst->scaled_unit
               << " at knot " << worst->knot << ")";
     }
+    if (warm) {
+      message << "; warm start from '" << r.warm_start_request_id << "' ("
+              << (planned.dual_warm_start ? "primal-dual" : "primal") << ")";
+    }
     for (const std::string& warning : planned.warnings) {
       message << "; warning: " << warning;
       Log(1, "request '" + r.request_id + "': warning: " + warning);
@@ -504,7 +518,38 @@ class PlanServer::Impl {
     result.iterations = planned.total_iterations;
     result.plan = PlanToMessage(planned.plan, *spec.model, &check, solved, message.str(), true);
     result.plan.request_id = r.request_id;
-    if (solved) Publish(channels_.plan, result.plan);
+    if (solved) {
+      Keep(r.request_id, std::move(planned.plan));
+      Publish(channels_.plan, result.plan);
+    }
+  }
+
+  // ---- Kept plans (warm starts of later requests). -----------------------------------------
+  // The kept plan of request `id`; null for "" (a cold start). @throws Refusal if none is kept.
+  std::shared_ptr<const Plan> KeptPlan(const std::string& id) {
+    if (id.empty()) return nullptr;
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [kept_id, plan] : kept_plans_) {
+      if (kept_id == id) return plan;
+    }
+    throw Refusal("warm_start_request_id '" + id +
+                  "': no solved trajectory plan of that request is kept here (this server keeps "
+                  "its last " +
+                  std::to_string(options_.kept_plans) + "; see wbp serve --kept-plans)");
+  }
+
+  void Keep(const std::string& id, Plan plan) {
+    if (options_.kept_plans == 0) return;
+    auto kept = std::make_shared<const Plan>(std::move(plan));
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = kept_plans_.begin(); it != kept_plans_.end(); ++it) {
+      if (it->first == id) {
+        kept_plans_.erase(it);
+        break;
+      }
+    }
+    kept_plans_.emplace_front(id, std::move(kept));
+    while (static_cast<int>(kept_plans_.size()) > options_.kept_plans) kept_plans_.pop_back();
   }
 
   // ---- Publishing (any thread). ------------------------------------------------------------
@@ -641,6 +686,8 @@ class PlanServer::Impl {
   std::condition_variable wake_;
   std::deque<std::shared_ptr<Job>> queue_;
   std::map<std::string, std::shared_ptr<Job>> running_;
+  // Solved trajectory plans by request id, newest first (at most options_.kept_plans).
+  std::deque<std::pair<std::string, std::shared_ptr<const Plan>>> kept_plans_;
   bool stopping_ = false;
   int idle_workers_ = 0;
   std::vector<std::thread> workers_;

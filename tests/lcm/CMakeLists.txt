@@ -17,7 +17,7 @@ add_dependencies(test_lcm_serve wbp)
 foreach(name SolvesAnIkAndATrajectoryRequest AnswersBadMessagesAndCarriesOn
     ACancelStopsALongSolve ADeadlineTimesOut AFullQueueAnswersBusy SigtermAnswersEverything
     AVanishedClientDoesNotStopTheServer AFloodIsAnsweredRequestByRequest
-    ALoggedSessionReplaysIntoListen TheAnswerCarriesThePlannersWarnings)
+    ALoggedSessionReplaysIntoListen TheAnswerCarriesThePlannersWarnings ReplansFromAKeptPlan)
   add_test(NAME lcm_${name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_isolated.sh $<TARGET_FILE:test_lcm_serve>
       --gtest_filter=LcmServe.${name})

@@ -154,7 +154,10 @@ class Bus {
   void OnStatus(const lcm::ReceiveBuffer* b, const std::string&) { Decode(b, &status); }
   void OnPlan(const lcm::ReceiveBuffer* b, const std::string&) { Decode(b, &plans); }
 
-  lcm::LCM lcm_;
+  // LCM's default group with a 4 MB receive buffer (capped by net.core.rmem_max): a solved
+  // trot's result and plan arrive together, about 320 kB, more than the default 212 kB buffer
+  // holds (docs/lcm.md "Large messages and bursts").
+  lcm::LCM lcm_{"udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304"};
 };
 
 lcmt_wbp_plan_request Request(const std::string& id, const std::string& spec_path, int8_t kind) {
@@ -430,6 +433,89 @@ TEST_F(LcmServe, TheAnswerCarriesThePlannersWarnings) {
             0u)
       << ik.warnings[0];
   EXPECT_NE(ik.message.find("; warning: " + ik.warnings[0]), std::string::npos) << ik.message;
+}
+
+// A re-plan on the bus: the walking trot, then the same trot with its goal moved by 10 %
+// seeded from the first request's solved plan (warm_start_request_id): SOLVED, primal-dual (the
+// structure is the same), in fewer iterations than the moved trot solved cold. The server keeps
+// its last --kept-plans solved plans: an older id, an unknown one and an IK request that asks
+// for a warm start are answered ERROR naming the field; `wbp request --warm-start-id` re-plans.
+TEST_F(LcmServe, ReplansFromAKeptPlan) {
+  StartServer({"--kept-plans", "2"});
+  lcmt_wbp_plan_request first = Request("trot", kTrot, lcmt_wbp_plan_request::KIND_TRAJECTORY);
+  Send(first);
+  ASSERT_TRUE(bus_.WaitForResult("trot", 120));
+  ASSERT_EQ(bus_.Result("trot")->status, lcmt_wbp_result::STATUS_SOLVED)
+      << bus_.Result("trot")->message;
+
+  lcmt_wbp_plan_request moved = first;
+  auto replace = [&moved](const std::string& from, const std::string& to) {
+    const std::size_t at = moved.spec_yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    moved.spec_yaml.replace(at, from.size(), to);
+  };
+  replace("velocity: [0.4, 0, 0]", "velocity: [0.44, 0, 0]");
+  replace("stride: [0.125, 0, 0]", "stride: [0.1375, 0, 0]");
+  moved.request_id = "moved-cold";
+  Send(moved);
+  ASSERT_TRUE(bus_.WaitForResult("moved-cold", 120));
+  moved.request_id = "moved-warm";
+  moved.warm_start_request_id = "trot";
+  Send(moved);
+  ASSERT_TRUE(bus_.WaitForResult("moved-warm", 120));
+  const lcmt_wbp_result& cold = *bus_.Result("moved-cold");
+  const lcmt_wbp_result& warm = *bus_.Result("moved-warm");
+  ASSERT_EQ(cold.status, lcmt_wbp_result::STATUS_SOLVED) << cold.message;
+  ASSERT_EQ(warm.status, lcmt_wbp_result::STATUS_SOLVED) << warm.message;
+  EXPECT_EQ(cold.message.find("warm start"), std::string::npos) << cold.message;
+  EXPECT_NE(warm.message.find("; warm start from 'trot' (primal-dual)"), std::string::npos)
+      << warm.message;
+  EXPECT_LT(warm.iterations, cold.iterations) << warm.message;
+  for (const auto& r : warm.plan.residuals) EXPECT_TRUE(r.ok) << r.name << " " << r.scaled;
+
+  // Two plans are kept ("moved-warm", "moved-cold"): "trot" is gone.
+  lcmt_wbp_plan_request again = moved;
+  again.request_id = "from-evicted";
+  again.warm_start_request_id = "trot";
+  Send(again);
+  again.request_id = "from-unknown";
+  again.warm_start_request_id = "no-such-request";
+  Send(again);
+  lcmt_wbp_plan_request ik = Request("ik-warm", kReach, lcmt_wbp_plan_request::KIND_IK);
+  ik.warm_start_request_id = "moved-warm";
+  Send(ik);
+  for (const char* id : {"from-evicted", "from-unknown", "ik-warm"}) {
+    ASSERT_TRUE(bus_.WaitForResult(id, 60)) << id;
+    EXPECT_EQ(bus_.Result(id)->status, lcmt_wbp_result::STATUS_ERROR) << id;
+  }
+  EXPECT_NE(bus_.Result("from-evicted")
+                ->message.find("warm_start_request_id 'trot': no solved "
+                               "trajectory plan of that request is kept "
+                               "here (this server keeps its last 2"),
+            std::string::npos)
+      << bus_.Result("from-evicted")->message;
+  EXPECT_NE(bus_.Result("from-unknown")->message.find("'no-such-request'"), std::string::npos);
+  EXPECT_NE(bus_.Result("ik-warm")->message.find(
+                "warm_start_request_id 'moved-warm': only trajectory requests take a warm start"),
+            std::string::npos)
+      << bus_.Result("ik-warm")->message;
+
+  // The client: a re-plan from the kept "moved-warm", exit 0.
+  // (written elsewhere than the example, so with the example's relative paths made absolute)
+  std::string text = moved.spec_yaml;
+  for (std::size_t at; (at = text.find("../../models/")) != std::string::npos;) {
+    text.replace(at, 13, kSource + "/models/");
+  }
+  const fs::path spec = dir_ / "quadruped_walking_trot_moved.yaml";
+  std::ofstream(spec) << text;
+  const std::string out = (dir_ / "replan.json").string();
+  Child client({kWbp, "request", spec.string(), "-o", out, "--timeout", "60", "--id", "client",
+                "--warm-start-id", "moved-warm"},
+               (dir_ / "request.log").string());
+  EXPECT_EQ(client.Wait(90), 0) << client.Log() << client.Out();
+  ASSERT_TRUE(bus_.WaitForResult("client", 10));
+  EXPECT_NE(bus_.Result("client")->message.find("warm start from 'moved-warm'"), std::string::npos)
+      << bus_.Result("client")->message;
 }
 
 TEST_F(LcmServe, ADeadlineTimesOut) {

@@ -57,6 +57,7 @@ struct RequestArguments {
   bool send_urdf = false;
   bool quiet = false;
   std::string request_id;
+  std::string warm_start_id;
   bool no_directory = false;
 };
 
@@ -171,6 +172,7 @@ int Run(const RequestArguments& a) {
   request.tolerance = a.tolerance;
   request.max_seconds = a.max_seconds;
   request.deadline_seconds = a.deadline;
+  request.warm_start_request_id = a.warm_start_id;
   if (!a.model_path.empty()) {
     if (a.send_urdf) {
       std::ifstream in(a.model_path);
@@ -298,6 +300,9 @@ void AddRequestCommand(CLI::App& app) {
                     "do not send the spec's folder: the server resolves paths on its "
                     "--model-path");
   command->add_option("--id", a->request_id, "request id (default: client name and time)");
+  command->add_option("--warm-start-id", a->warm_start_id,
+                      "trajectory specs: re-plan from the solved plan of this earlier request "
+                      "(its --id), kept by the server");
   command->add_flag("-q,--quiet", a->quiet, "no progress bar");
   command->callback([a]() {
     const int code = Run(*a);

@@ -37,6 +37,10 @@ void AddServeCommand(CLI::App& app) {
                    "requests waiting for a worker before new ones are answered busy (default 16)")
       ->check(CLI::Range(0, 100000));
   command
+      ->add_option("--kept-plans", options->kept_plans,
+                   "solved trajectory plans kept for requests' warm_start_request_id (default 8)")
+      ->check(CLI::Range(0, 10000));
+  command
       ->add_option("--model-path", options->model_search_paths,
                    "folder against which a request's relative paths resolve (repeatable, tried "
                    "in order after the request's own spec_directory; default: the working "
