@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 
 #include "constraints/constraint_registry.h"
@@ -41,6 +42,16 @@ ConstraintRegistry Registry() {
   return registry;
 }
 
+// The spec's problem, finalized, without the IK guess (the nominal posture moved along the path).
+// `spec` must outlive it.
+std::unique_ptr<TrajectoryProblem> Build(const TrajectorySpec& spec) {
+  TrajectoryProblemOptions build;
+  build.ik_guess = false;
+  auto trajectory = std::make_unique<TrajectoryProblem>(spec, Registry(), build);
+  trajectory->problem().Finalize();
+  return trajectory;
+}
+
 // The initial guess with unequal time steps (h[k] = T/(N-1) (0.6 + 0.15 k)): what an optimised
 // plan has, and what a uniform resampling of the steps would lose.
 Eigen::VectorXd WithUnequalSteps(const TrajectoryProblem& trajectory, Eigen::VectorXd x) {
@@ -57,10 +68,8 @@ Eigen::VectorXd WithUnequalSteps(const TrajectoryProblem& trajectory, Eigen::Vec
 
 TEST(TrajectoryGuessFromPlan, TheSameKnotCountGivesThePlansOwnPoint) {
   const TrajectorySpec spec = ParseTrajectorySpec(TrotSpec(6), "trot6.yaml", ".");
-  TrajectoryProblemOptions build;
-  build.ik_guess = false;
-  TrajectoryProblem trajectory(spec, Registry(), build);
-  trajectory.problem().Finalize();
+  const std::unique_ptr<TrajectoryProblem> built = Build(spec);
+  TrajectoryProblem& trajectory = *built;
   const Eigen::VectorXd x = WithUnequalSteps(trajectory, trajectory.problem().x_initial());
   const Plan plan = trajectory.ToPlan(x);
   const Eigen::VectorXd again = trajectory.GuessFromPlan(plan);
@@ -85,21 +94,17 @@ TEST(TrajectoryGuessFromPlan, TheSameKnotCountGivesThePlansOwnPoint) {
 
 TEST(TrajectoryGuessFromPlan, AnotherKnotCountResamplesThePlansTimes) {
   const TrajectorySpec coarse_spec = ParseTrajectorySpec(TrotSpec(6), "trot6.yaml", ".");
-  TrajectoryProblemOptions build;
-  build.ik_guess = false;
-  TrajectoryProblem coarse(coarse_spec, Registry(), build);
-  coarse.problem().Finalize();
-  const Plan plan = coarse.ToPlan(WithUnequalSteps(coarse, coarse.problem().x_initial()));
+  const std::unique_ptr<TrajectoryProblem> coarse = Build(coarse_spec);
+  const Plan plan = coarse->ToPlan(WithUnequalSteps(*coarse, coarse->problem().x_initial()));
 
   // 11 knots on the 6 of the plan: knot 2 i of the new grid is knot i of the plan.
   const TrajectorySpec fine_spec = ParseTrajectorySpec(TrotSpec(11), "trot11.yaml", ".");
-  TrajectoryProblem fine(fine_spec, Registry(), build);
-  fine.problem().Finalize();
-  const Eigen::VectorXd x = fine.GuessFromPlan(plan);
+  const std::unique_ptr<TrajectoryProblem> fine = Build(fine_spec);
+  const Eigen::VectorXd x = fine->GuessFromPlan(plan);
   double t = 0.0;
-  for (const Knot& knot : fine.blocks().knots.knots) {
+  for (const Knot& knot : fine->blocks().knots.knots) {
     if (const auto h = knot.Find(trajectory_roles::kH)) {
-      const double step = x[fine.problem().block_offset(*h)];
+      const double step = x[fine->problem().block_offset(*h)];
       EXPECT_GT(step, 0.0);
       t += step;
     }
