@@ -29,6 +29,7 @@
 #include "planning/ik_spec.h"
 #include "planning/model_cache.h"
 #include "planning/plan_check.h"
+#include "planning/plan_model.h"
 #include "planning/spec_fields.h"
 #include "planning/trajectory_planner.h"
 #include "planning/trajectory_spec.h"
@@ -477,6 +478,12 @@ class PlanServer::Impl {
     // A re-plan: the solved plan of an earlier request seeds this one (held here, so that a
     // newer plan may push it out of the kept ones meanwhile).
     const std::shared_ptr<const Plan> warm = KeptPlan(r.warm_start_request_id);
+    if (warm) {
+      const std::string mismatch = PlanCoordinatesMismatch(*warm, *spec.model);
+      if (!mismatch.empty()) {
+        throw Refusal("warm_start_request_id '" + r.warm_start_request_id + "': " + mismatch);
+      }
+    }
     options.warm_start = warm.get();
     const std::string backend = r.solver.empty() ? spec.solver_name : r.solver;
     std::unique_lock<std::mutex> ipopt;

@@ -13,6 +13,7 @@
 #include "core/kinematics/kinematics_data.h"
 #include "planning/collision_distance.h"
 #include "planning/contact_geometry.h"
+#include "planning/plan_model.h"
 
 namespace wbp {
 namespace {
@@ -172,18 +173,8 @@ void CheckFits(const Plan& plan, const Model& model, std::vector<int>& frame_ind
     throw std::runtime_error("model '" + model.name +
                              "' has a fixed base; plans need a floating base");
   }
-  if (plan.q_names != model.q_names || plan.v_names != model.v_names) {
-    const bool q = plan.q_names != model.q_names;
-    const std::vector<std::string>& a = q ? plan.q_names : plan.v_names;
-    const std::vector<std::string>& b = q ? model.q_names : model.v_names;
-    std::size_t i = 0;
-    while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
-    throw std::runtime_error(
-        std::string(q ? "q_names" : "v_names") + "[" + std::to_string(i) + "]: the plan has " +
-        (i < a.size() ? "\"" + a[i] + "\"" : "no name") + ", model '" + model.name + "' has " +
-        (i < b.size() ? "\"" + b[i] + "\"" : "no name") + " (" + std::to_string(a.size()) + " vs " +
-        std::to_string(b.size()) + " coordinates); the plan is for another model");
-  }
+  const std::string mismatch = PlanCoordinatesMismatch(plan, model);
+  if (!mismatch.empty()) throw std::runtime_error(mismatch);
   for (std::size_t j = 0; j < plan.contacts.size(); ++j) {
     try {
       frame_index.push_back(model.GetFrame(plan.contacts[j].frame));

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "core/model/urdf_loader.h"
 #include "planning/file_hash.h"
@@ -78,6 +80,19 @@ LoadedPlanModel LoadPlanModel(const Plan& plan, const std::string& plan_path,
     }
   }
   return out;
+}
+
+std::string PlanCoordinatesMismatch(const Plan& plan, const Model& model) {
+  if (plan.q_names == model.q_names && plan.v_names == model.v_names) return "";
+  const bool q = plan.q_names != model.q_names;
+  const std::vector<std::string>& a = q ? plan.q_names : plan.v_names;
+  const std::vector<std::string>& b = q ? model.q_names : model.v_names;
+  std::size_t i = 0;
+  while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+  return std::string(q ? "q_names" : "v_names") + "[" + std::to_string(i) + "]: the plan has " +
+         (i < a.size() ? "\"" + a[i] + "\"" : "no name") + ", model '" + model.name + "' has " +
+         (i < b.size() ? "\"" + b[i] + "\"" : "no name") + " (" + std::to_string(a.size()) +
+         " vs " + std::to_string(b.size()) + " coordinates); the plan is for another model";
 }
 
 }  // namespace wbp

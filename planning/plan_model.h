@@ -16,6 +16,10 @@ namespace wbp {
 /// @throws std::runtime_error if a file cannot be read.
 PlanModelInfo DescribeModelFiles(const std::string& urdf_path, const std::string& frames_path = "");
 
+/// "" if the plan's coordinates are the model's (q_names and v_names equal), else what differs:
+/// the first differing name of each and the counts, ending "the plan is for another model".
+std::string PlanCoordinatesMismatch(const Plan& plan, const Model& model);
+
 /// The model a plan is checked against, where it came from, and whether its files still hash
 /// to what the plan recorded.
 struct LoadedPlanModel {

@@ -322,10 +322,8 @@ Eigen::VectorXd TrajectoryProblem::InitialGuess() const {
 
 Eigen::VectorXd TrajectoryProblem::GuessFromPlan(const Plan& plan) const {
   const Model& model = *spec_->model;
-  if (plan.q_names != model.q_names) {
-    throw std::invalid_argument("warm-start plan: its coordinates (q_names) differ from model '" +
-                                model.name + "'");
-  }
+  const std::string mismatch = PlanCoordinatesMismatch(plan, model);
+  if (!mismatch.empty()) throw std::invalid_argument("warm-start plan: " + mismatch);
   if (plan.num_knots() < 2) throw std::invalid_argument("warm-start plan: fewer than 2 knots");
   Eigen::VectorXd out = InitialGuess();
   auto set = [&](BlockId id, const Eigen::VectorXd& value) {

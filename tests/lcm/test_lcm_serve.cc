@@ -438,8 +438,9 @@ TEST_F(LcmServe, TheAnswerCarriesThePlannersWarnings) {
 // A re-plan on the bus: the walking trot, then the same trot with its goal moved by 10 %
 // seeded from the first request's solved plan (warm_start_request_id): SOLVED, primal-dual (the
 // structure is the same), in fewer iterations than the moved trot solved cold. The server keeps
-// its last --kept-plans solved plans: an older id, an unknown one and an IK request that asks
-// for a warm start are answered ERROR naming the field; `wbp request --warm-start-id` re-plans.
+// its last --kept-plans solved plans: an older id, an unknown one, an IK request that asks for a
+// warm start and a plan of another robot are answered ERROR naming the field; `wbp request
+// --warm-start-id` re-plans.
 TEST_F(LcmServe, ReplansFromAKeptPlan) {
   StartServer({"--kept-plans", "2"});
   lcmt_wbp_plan_request first = Request("trot", kTrot, lcmt_wbp_plan_request::KIND_TRAJECTORY);
@@ -484,7 +485,11 @@ TEST_F(LcmServe, ReplansFromAKeptPlan) {
   lcmt_wbp_plan_request ik = Request("ik-warm", kReach, lcmt_wbp_plan_request::KIND_IK);
   ik.warm_start_request_id = "moved-warm";
   Send(ik);
-  for (const char* id : {"from-evicted", "from-unknown", "ik-warm"}) {
+  lcmt_wbp_plan_request humanoid =
+      Request("humanoid-warm", kClosePairs, lcmt_wbp_plan_request::KIND_TRAJECTORY);
+  humanoid.warm_start_request_id = "moved-warm";
+  Send(humanoid);
+  for (const char* id : {"from-evicted", "from-unknown", "ik-warm", "humanoid-warm"}) {
     ASSERT_TRUE(bus_.WaitForResult(id, 60)) << id;
     EXPECT_EQ(bus_.Result(id)->status, lcmt_wbp_result::STATUS_ERROR) << id;
   }
@@ -499,6 +504,11 @@ TEST_F(LcmServe, ReplansFromAKeptPlan) {
                 "warm_start_request_id 'moved-warm': only trajectory requests take a warm start"),
             std::string::npos)
       << bus_.Result("ik-warm")->message;
+  // A plan of another robot: refused before solving, naming the first coordinate that differs.
+  EXPECT_NE(bus_.Result("humanoid-warm")
+                ->message.find("warm_start_request_id 'moved-warm': q_names[7]: the plan has"),
+            std::string::npos)
+      << bus_.Result("humanoid-warm")->message;
 
   // The client: a re-plan from the kept "moved-warm", exit 0.
   // (written elsewhere than the example, so with the example's relative paths made absolute)

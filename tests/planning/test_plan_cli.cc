@@ -118,6 +118,14 @@ TEST_F(PlanCli, BadInputExits1) {
   r = Run("check '" + Write(s.plan, "gone.json") + "'");
   EXPECT_EQ(r.exit_code, 1);
   ExpectOneErrorLine(r, "model.path: the plan's model was not found");
+  // A re-plan of the humanoid from the quadruped's plan: refused before solving, naming the
+  // file, the option and the first coordinate that differs.
+  r = Run("plan '" + std::string(WBP_SOURCE_DIR) + "/examples/plans/humanoid_walk.yaml' -o '" +
+          (dir_ / "walk.json").string() + "' --warm-start '" + plan + "'");
+  EXPECT_EQ(r.exit_code, 1);
+  ExpectOneErrorLine(r, "standing.json: --warm-start: q_names[7]: the plan has");
+  EXPECT_NE(r.err.find("the plan is for another model"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "walk.json"));
 }
 
 TEST_F(PlanCli, ChangedModelExits3) {

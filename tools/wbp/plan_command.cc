@@ -10,12 +10,14 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "constraints/constraint_registry.h"
 #include "planning/plan_csv.h"
 #include "planning/plan_io.h"
+#include "planning/plan_model.h"
 #include "planning/trajectory_planner.h"
 #include "planning/trajectory_problem.h"
 #include "planning/trajectory_spec.h"
@@ -86,6 +88,10 @@ void Run(const PlanArguments& arguments) {
   Plan warm;
   if (!arguments.warm_start_path.empty()) {
     warm = ReadPlanFile(arguments.warm_start_path);
+    const std::string mismatch = PlanCoordinatesMismatch(warm, *spec.model);
+    if (!mismatch.empty()) {
+      throw std::runtime_error(arguments.warm_start_path + ": --warm-start: " + mismatch);
+    }
     options.warm_start = &warm;
   }
   const bool progress = arguments.progress;
