@@ -15,11 +15,11 @@ namespace wbp {
 
 /// Options of PlanServer (the flags of `wbp serve`).
 struct PlanServerOptions {
-  std::string url;                      ///< "" = LCM's default URL
-  std::string channel_prefix = "WBP_";  ///< channels: prefix + REQUEST, ...
-  int workers = 1;                      ///< solver threads, >= 1
-  int queue_length = 16;                ///< queued (not running) requests, >= 0
-  int kept_plans = 8;  ///< solved trajectory plans kept for warm starts (newest first), >= 0
+  std::string url;                              ///< "" = LCM's default URL
+  std::string channel_prefix = "WBP_";          ///< channels: prefix + REQUEST, ...
+  int workers = 1;                              ///< solver threads, >= 1
+  int queue_length = 16;                        ///< queued (not running) requests, >= 0
+  int kept_plans = 8;                           ///< solved plans kept for warm starts, >= 0
   std::vector<std::string> model_search_paths;  ///< folders; empty = the working folder
   double progress_interval = 0.1;               ///< s between progress messages of a request
   double status_interval = 1.0;                 ///< s between heartbeats
