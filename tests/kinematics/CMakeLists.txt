@@ -3,7 +3,7 @@ add_library(wbp_kinematics_test_models STATIC test_models.cc)
 target_link_libraries(wbp_kinematics_test_models PUBLIC wbp::core PRIVATE wbp_options)
 
 foreach(unit forward_kinematics frame_placement frame_jacobian center_of_mass centroidal_momentum
-    second_order configuration mimic)
+    second_order configuration mimic mirror_symmetry)
   wbp_add_test(kinematics_${unit}_test SOURCES ${unit}_test.cc
     LIBS wbp_kinematics_test_models wbp::core)
 endforeach()
