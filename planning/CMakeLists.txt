@@ -22,6 +22,7 @@ target_sources(wbp_planning PRIVATE
   model_cache.cc
   plan_io.cc
   plan_model.cc
+  plan_mirror.cc
   close_collision_pairs.cc
   collision_distance.cc
   plan_check.cc

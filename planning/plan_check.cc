@@ -13,6 +13,7 @@
 #include "core/kinematics/kinematics_data.h"
 #include "planning/collision_distance.h"
 #include "planning/contact_geometry.h"
+#include "planning/plan_mirror.h"
 #include "planning/plan_model.h"
 
 namespace wbp {
@@ -189,9 +190,10 @@ void CheckFits(const Plan& plan, const Model& model, std::vector<int>& frame_ind
 // the model alone: base rotation log(R_P^T R_last) (rad) and translation R_P^T (p_last - p_P)
 // (m) with P(p) = M p + stride and the mirrored quaternion (w, -x, y, -z); each joint against
 // its partner times the sign (unlisted joints: themselves); body velocities (-w_x, w_y, -w_z,
-// v_x, -v_y, v_z); r with the stride, r', and L (-L_x, L_y, -L_z).
+// v_x, -v_y, v_z); r with the stride, r', and L (-L_x, L_y, -L_z); for a mirror of a model
+// that is not mirror symmetric r' only of the three (MirrorAsymmetryNote).
 void CheckPeriodicity(const Plan& plan, const PlanPeriodicity& periodic, const Model& model,
-                      Accumulator& acc) {
+                      Accumulator& acc, std::vector<std::string>* not_checked) {
   if (plan.num_knots() < 2 || !model.floating_base) return;
   const int first_knot = periodic.first_knot < 0 ? 0 : periodic.first_knot;
   const int k = periodic.last_knot < 0 ? plan.num_knots() - 1 : periodic.last_knot;
@@ -225,17 +227,7 @@ void CheckPeriodicity(const Plan& plan, const PlanPeriodicity& periodic, const M
             prefix + "v[" + model.v_names[iv + i] + "]");
   }
   const std::map<std::string, int> joint_body = model.CoordinateJoints();
-  std::map<int, std::pair<int, double>> partner;
-  for (const PlanPeriodicity::JointPair& pair : periodic.joint_pairs) {
-    const auto a = joint_body.find(pair.a), b = joint_body.find(pair.b);
-    if (a == joint_body.end() || b == joint_body.end()) {
-      throw std::runtime_error("plan: periodic.joint_pairs names joint '" +
-                               (a == joint_body.end() ? pair.a : pair.b) +
-                               "', which has no coordinate in model '" + model.name + "'");
-    }
-    partner[a->second] = {b->second, pair.sign};
-    partner[b->second] = {a->second, pair.sign};
-  }
+  const std::map<int, std::pair<int, double>> partner = SagittalMirrorOf(periodic, model).partner;
   for (const auto& [joint, b] : joint_body) {
     const Body& body = model.bodies[b];
     int from = b;
@@ -250,13 +242,18 @@ void CheckPeriodicity(const Plan& plan, const PlanPeriodicity& periodic, const M
     acc.Add(kPeriodicV, std::abs(last.v[body.idx_v] - sign * first.v[source.idx_v]), k, "",
             prefix + "v[" + joint + "]");
   }
+  // A mirror of a model that is not mirror symmetric relates r' alone (the planner leaves the
+  // r and L rows out: MirrorAsymmetryNote).
+  const std::string asymmetry = MirrorAsymmetryNote(periodic, model);
+  if (!asymmetry.empty()) not_checked->push_back(asymmetry);
   const Eigen::Vector3d L_sign(s, 1.0, s);
   for (int a = 0; a < 3; ++a) {
     const std::string axis(1, "xyz"[a]);
-    acc.Add(kPeriodicQ, std::abs(last.com[a] - (m[a] * first.com[a] + periodic.stride[a])), k, "",
-            prefix + "com[" + axis + "]");
     acc.Add(kPeriodicV, std::abs(last.com_velocity[a] - m[a] * first.com_velocity[a]), k, "",
             prefix + "com_velocity[" + axis + "]");
+    if (!asymmetry.empty()) continue;
+    acc.Add(kPeriodicQ, std::abs(last.com[a] - (m[a] * first.com[a] + periodic.stride[a])), k, "",
+            prefix + "com[" + axis + "]");
     acc.Add(kPeriodicL, std::abs(last.angular_momentum[a] - L_sign[a] * first.angular_momentum[a]),
             k, "", prefix + "angular_momentum[" + axis + "]");
   }
@@ -491,9 +488,12 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
   acc.Add(kDuration, std::max({0.0, b.duration_min - duration, duration - b.duration_max}),
           plan.num_knots() - 1);
 
-  if (plan.periodicity.enabled) CheckPeriodicity(plan, plan.periodicity, model, acc);
+  std::vector<std::string> periodic_not_checked;
+  if (plan.periodicity.enabled) {
+    CheckPeriodicity(plan, plan.periodicity, model, acc, &periodic_not_checked);
+  }
   for (const PlanPeriodicity& periodic : plan.periodic_constraints) {
-    CheckPeriodicity(plan, periodic, model, acc);
+    CheckPeriodicity(plan, periodic, model, acc, &periodic_not_checked);
   }
   report.categories = acc.Take();
   report.knot_worst = acc.knot_worst();
@@ -516,6 +516,8 @@ PlanCheckReport CheckPlan(const Plan& plan, const Model& model, const PlanCheckO
     report.not_checked.push_back(
         "periodic entries under the spec's constraints: format version 3 does not record them");
   }
+  report.not_checked.insert(report.not_checked.end(), periodic_not_checked.begin(),
+                            periodic_not_checked.end());
   std::string unbounded;
   for (const ContactModel& contact : plan.contacts) {
     if (contact.kind == ContactModel::Kind::kSurface && !contact.cone.torsion)

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "planning/close_collision_pairs.h"
+#include "planning/plan_mirror.h"
 #include "planning/trajectory_problem.h"
 
 namespace wbp {
@@ -68,6 +69,12 @@ PlanResult PlanTrajectory(const TrajectorySpec& spec, const ConstraintRegistry& 
       if (!close.empty()) {
         result.warnings.push_back(CloseCollisionPairsWarning(close, "nominal"));
         if (options.warning) options.warning(result.warnings.back());
+      }
+      for (const PlanPeriodicity& periodic : trajectory.periodicities()) {
+        const std::string note = MirrorAsymmetryNote(periodic, *spec.model);
+        if (note.empty()) continue;
+        result.warnings.push_back(note);
+        if (options.warning) options.warning(note);
       }
     }
     if (x.size() == 0) {

@@ -442,6 +442,15 @@ bool TrajectoryProblem::DualsFromPlan(const Plan& plan, WarmStart* start) const 
   return true;
 }
 
+std::vector<PlanPeriodicity> TrajectoryProblem::periodicities() const {
+  std::vector<PlanPeriodicity> out;
+  if (spec_->periodicity.enabled) {
+    out.push_back(PeriodicityOf(spec_->periodicity.stride, spec_->periodicity.mirror));
+  }
+  out.insert(out.end(), periodic_entries_.begin(), periodic_entries_.end());
+  return out;
+}
+
 Plan TrajectoryProblem::ToPlan(const Eigen::VectorXd& x) const {
   const Model& model = *spec_->model;
   const double weight = Weight(model);

@@ -88,6 +88,8 @@ class TrajectoryProblem {
   /// The robot-robot pairs of the problem's collision_avoidance entries (at the knots) and
   /// collision_avoidance_between_knots entries (with their fractions), as a plan records them.
   std::vector<PlanCollisionPair> collision_pairs() const;
+  /// The spec's periodicity (if any) and its own `periodic` entries, as a plan records them.
+  std::vector<PlanPeriodicity> periodicities() const;
 
  private:
   void ScaleForceVariables();

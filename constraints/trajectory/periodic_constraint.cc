@@ -9,6 +9,7 @@
 #include "constraints/trajectory/knot_rows.h"
 #include "constraints/trajectory/trajectory_entry.h"
 #include "constraints/trajectory/trajectory_knots.h"
+#include "core/kinematics/mirror_symmetry.h"
 #include "core/util/edit_distance.h"
 
 namespace wbp {
@@ -214,9 +215,16 @@ mirror:
       L_rows.push_back(
           {a, a, L_sign[a], 0.0, inv_weight, name + ".angular_momentum[" + axis + "]"});
     }
-    AddPairRows(problem, name, roles::kCom, first, last, r_rows);
+    // r and L follow from q and v through the momentum rows: exactly for a shift, and for a
+    // mirror of a mirror-symmetric model, so their rows are redundant there. For a model that is
+    // not mirror symmetric they are left out: with the q and v rows they would impose
+    // com(M q) = M com(q) on the first knot's posture, a row whose gradient is of the size of
+    // the model's asymmetry, which leaves the problem degenerate (docs/trajectory.md).
+    const bool r_and_L_follow =
+        !mirror || MeasureMirrorSymmetryDefect(model, SagittalMirror{partner}).symmetric();
+    if (r_and_L_follow) AddPairRows(problem, name, roles::kCom, first, last, r_rows);
     AddPairRows(problem, name, roles::kComVelocity, first, last, rd_rows);
-    AddPairRows(problem, name, roles::kAngularMomentum, first, last, L_rows);
+    if (r_and_L_follow) AddPairRows(problem, name, roles::kAngularMomentum, first, last, L_rows);
   };
   return type;
 }

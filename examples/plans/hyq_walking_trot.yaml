@@ -6,10 +6,10 @@
 # and time scaled from the bundled quadruped by the leg length to the foot bottom,
 # s = 0.718 / 0.17 = 4.22: stride x s, time x sqrt(s) (the same Froude number), so a stride of
 # 1.0556 m in 1.2842 s (0.8219 m/s). HyQ's trunk CoM is 0.0215 m off the mid-plane, so a
-# mirror-image half stride does not exist: this is a full stride, periodic with the stride and
-# no mirror (N = 41), the walking trot's schedules repeated for the second half with the
-# diagonal pairs swapped. The model is read from ../shared/models, not part of the repo (README
-# "Trajectory planning").
+# mirror-image half stride is not a gait of HyQ (its mirror image is off by 3 cm; `wbp plan`
+# warns): this is a full stride, periodic with the stride and no mirror (N = 41), the walking
+# trot's schedules repeated for the second half with the diagonal pairs swapped. The model is
+# read from ../shared/models, not part of the repo (README "Trajectory planning").
 model: ../../../shared/models/hyq/robots/hyq_no_sensors.urdf
 nominal: hyq_nominal_state.json
 knots: 41

@@ -37,9 +37,8 @@ cost:
   velocity: 0.01
   com_acceleration: 0.001
   force: 0.01
-# The solver section is the bundled quadruped's (default backend, default variable scaling) plus
-# a larger IPOPT Jacobian regularisation (docs/solvers.md "IPOPT's Jacobian regularisation"):
-# with IPOPT's default 1e-8 this robot's solve ends at the iteration limit with the rows at
-# 1e-7 and the dual infeasibility not converging (1071 iterations); with 1e-4 it solves in 135
-# (measured 2026-12-17).
-solver: {name: ceres+ipopt, max_seconds: 120, tolerance: 1e-6, jacobian_regularization: 1e-4}
+# The solver section is the bundled quadruped's. Solo 12's URDF is not exactly mirror symmetric
+# (the upper legs' inertial origins are +-1.377e-5 m along x where a mirror needs equal values),
+# so `wbp plan` warns and `periodic` mirrors q, v and the CoM velocity, not the CoM and the
+# angular momentum (docs/trajectory.md "Periodicity and mirror symmetry").
+solver: {name: ceres+ipopt, max_seconds: 120, tolerance: 1e-6}

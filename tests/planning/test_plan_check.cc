@@ -5,6 +5,9 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/kinematics/configuration.h"
 #include "core/kinematics/kinematics.h"
@@ -118,20 +121,58 @@ TEST(PlanCheck, PeriodicityIsCheckedAgainstTheFirstKnot) {
   EXPECT_EQ(report.at("periodic_v").violated, 0);
 }
 
+// The bundled humanoid's full left/right joint map (examples/plans/humanoid_run.yaml), under
+// which the model is mirror symmetric.
+const std::vector<PlanPeriodicity::JointPair> kHumanoidMirror = {
+    {"l_leg_hpz", "r_leg_hpz", -1},  {"l_leg_hpx", "r_leg_hpx", -1}, {"l_leg_hpy", "r_leg_hpy", 1},
+    {"l_leg_kny", "r_leg_kny", 1},   {"l_leg_aky", "r_leg_aky", 1},  {"l_leg_akx", "r_leg_akx", -1},
+    {"l_arm_shz", "r_arm_shz", -1},  {"l_arm_shx", "r_arm_shx", -1}, {"l_arm_ely", "r_arm_ely", 1},
+    {"l_arm_elx", "r_arm_elx", -1},  {"l_arm_wry", "r_arm_wry", 1},  {"l_arm_wrx", "r_arm_wrx", -1},
+    {"l_arm_wry2", "r_arm_wry2", 1}, {"back_bkz", "back_bkz", -1},   {"back_bkx", "back_bkx", -1}};
+
+std::pair<int, int> CoordinateIndices(const Model& model, const std::string& joint) {
+  for (const Body& b : model.bodies)
+    if (b.joint_name == joint) return std::make_pair(b.idx_q, b.idx_v);
+  ADD_FAILURE() << "no joint " << joint;
+  return std::make_pair(0, 0);
+}
+
+// The last knot made the mirror image of the first by hand, from docs/trajectory.md's formulas:
+// base (x, y, z) -> (x + s, -y, z), quaternion (w, x, y, z) -> (w, -x, y, -z), body velocities
+// (-w_x, w_y, -w_z, v_x, -v_y, v_z), each pair swapped with its sign, r -> (r_x + s, -r_y, r_z),
+// r' -> (r'_x, -r'_y, r'_z), L -> (-L_x, L_y, -L_z).
+void MirrorLastKnot(const Model& model, const Eigen::Vector3d& stride,
+                    const std::vector<PlanPeriodicity::JointPair>& pairs, Plan* plan) {
+  const PlanKnot& first = plan->knots.front();
+  PlanKnot& last = plan->knots.back();
+  last = first;
+  last.q[0] = first.q[0] + stride.x();
+  last.q[1] = -first.q[1];
+  last.q[4] = -first.q[4];
+  last.q[6] = -first.q[6];
+  last.v[0] = -first.v[0];
+  last.v[2] = -first.v[2];
+  last.v[4] = -first.v[4];
+  for (const PlanPeriodicity::JointPair& pair : pairs) {
+    const auto [qa, va] = CoordinateIndices(model, pair.a);
+    const auto [qb, vb] = CoordinateIndices(model, pair.b);
+    last.q[qb] = pair.sign * first.q[qa];
+    last.q[qa] = pair.sign * first.q[qb];
+    last.v[vb] = pair.sign * first.v[va];
+    last.v[va] = pair.sign * first.v[vb];
+  }
+  last.com = Eigen::Vector3d(first.com.x() + stride.x(), -first.com.y(), first.com.z());
+  last.com_velocity = first.com_velocity.cwiseProduct(Eigen::Vector3d(1, -1, 1));
+  last.angular_momentum = first.angular_momentum.cwiseProduct(Eigen::Vector3d(-1, 1, -1));
+}
+
 TEST(PlanCheck, MirrorSymmetryIsCheckedJointByJoint) {
   SyntheticPlan s = FlyingHumanoid();
   Plan& plan = s.plan;
   const Model& model = *s.model;
   PlanKnot& first = plan.knots.front();
-  PlanKnot& last = plan.knots.back();
-  auto q_index = [&](const std::string& joint) {
-    for (const Body& b : model.bodies)
-      if (b.joint_name == joint) return std::make_pair(b.idx_q, b.idx_v);
-    ADD_FAILURE() << "no joint " << joint;
-    return std::make_pair(0, 0);
-  };
-  const auto [qa, va] = q_index("l_leg_hpx");
-  const auto [qb, vb] = q_index("r_leg_hpx");
+  const auto [qa, va] = CoordinateIndices(model, "l_leg_hpx");
+  const auto [qb, vb] = CoordinateIndices(model, "r_leg_hpx");
   first.q[qa] = 0.2;
   first.q[qb] = -0.05;
   first.v[va] = 1.5;
@@ -139,35 +180,29 @@ TEST(PlanCheck, MirrorSymmetryIsCheckedJointByJoint) {
   first.angular_momentum = Eigen::Vector3d(1.0, 2.0, 3.0);
   first.com_velocity = Eigen::Vector3d(0.5, 0.3, -0.2);
   const Eigen::Vector3d stride(0.6, 0.0, 0.0);
-  last = first;
-  // Base: (x, y, z) -> (x + s, -y, z); quaternion (w, x, y, z) -> (w, -x, y, -z).
-  last.q[0] = first.q[0] + stride.x();
-  last.q[1] = -first.q[1];
-  last.q[4] = -first.q[4];
-  last.q[6] = -first.q[6];
-  // Body velocities (-w_x, w_y, -w_z, v_x, -v_y, v_z).
-  last.v[0] = -first.v[0];
-  last.v[2] = -first.v[2];
-  last.v[4] = -first.v[4];
-  // The pair swapped with sign -1; every other joint maps to itself.
-  last.q[qb] = -first.q[qa];
-  last.q[qa] = -first.q[qb];
-  last.v[vb] = -first.v[va];
-  last.v[va] = -first.v[vb];
-  last.com = Eigen::Vector3d(first.com.x() + stride.x(), -first.com.y(), first.com.z());
-  last.com_velocity = Eigen::Vector3d(0.5, -0.3, -0.2);
-  last.angular_momentum = Eigen::Vector3d(-1.0, 2.0, -3.0);
+  MirrorLastKnot(model, stride, kHumanoidMirror, &plan);
   plan.periodicity.enabled = true;
   plan.periodicity.stride = stride;
   plan.periodicity.mirror = true;
-  plan.periodicity.joint_pairs = {{"l_leg_hpx", "r_leg_hpx", -1.0}};
+  plan.periodicity.joint_pairs = kHumanoidMirror;
   PlanCheckReport report = Check(s);
   for (const char* name : {"periodic_q", "periodic_v", "periodic_L"}) {
     EXPECT_LT(report.at(name).worst, 1e-12) << name << "\n" << Describe(report);
   }
+  EXPECT_EQ(report.at("periodic_q").rows, model.nv + 3);  // q, and r
+  EXPECT_EQ(report.at("periodic_L").rows, 3);
+  // A mirror-image CoM off by 1 mm and an angular momentum off by 0.5 kg m^2/s are caught.
+  plan.knots.back().com.y() += 1e-3;
+  plan.knots.back().angular_momentum.x() += 0.5;
+  report = Check(s);
+  ExpectFails(report, "periodic_q", 1e-3, 5, "");
+  EXPECT_EQ(report.at("periodic_q").detail, "com[y]");
+  ExpectFails(report, "periodic_L", 0.5, 5, "");
+  EXPECT_EQ(report.at("periodic_L").detail, "angular_momentum[x]");
+  MirrorLastKnot(model, stride, kHumanoidMirror, &plan);
   // The swapped joints with the wrong sign: r_leg_hpx ends at -0.2 where +0.2 is expected,
   // its velocity at -1.5 where +1.5 is.
-  plan.periodicity.joint_pairs[0].sign = 1.0;
+  plan.periodicity.joint_pairs[1].sign = 1.0;
   report = Check(s);
   ExpectFails(report, "periodic_q", 0.4, 5, "");
   EXPECT_EQ(report.at("periodic_q").detail, "q[r_leg_hpx]");
@@ -178,6 +213,45 @@ TEST(PlanCheck, MirrorSymmetryIsCheckedJointByJoint) {
   report = Check(s);
   ExpectFails(report, "periodic_L", 6.0, 5, "");  // L_z: -3 against 3
   EXPECT_EQ(report.at("periodic_L").detail, "angular_momentum[z]");
+}
+
+// A mirror under which the model is not symmetric (here a map that swaps one pair of hip joints
+// and leaves the other legs' joints to themselves): the mirrored posture's CoM is not the
+// mirrored CoM, so the checker, like the planner, relates q, v and r' only, and says so.
+TEST(PlanCheck, MirrorOfAnAsymmetricModelRelatesQVAndCoMVelocityOnly) {
+  SyntheticPlan s = FlyingHumanoid();
+  Plan& plan = s.plan;
+  const Model& model = *s.model;
+  const std::vector<PlanPeriodicity::JointPair> one_pair = {{"l_leg_hpx", "r_leg_hpx", -1}};
+  const Eigen::Vector3d stride(0.6, 0.0, 0.0);
+  plan.knots.front().angular_momentum = Eigen::Vector3d(1.0, 2.0, 3.0);
+  MirrorLastKnot(model, stride, one_pair, &plan);
+  plan.knots.back().com.y() += 1e-3;              // not checked
+  plan.knots.back().angular_momentum.x() += 0.5;  // not checked
+  plan.periodicity.enabled = true;
+  plan.periodicity.stride = stride;
+  plan.periodicity.mirror = true;
+  plan.periodicity.joint_pairs = one_pair;
+  PlanCheckReport report = Check(s);
+  // (The knot made a mirror image breaks the integration rows; only periodicity is looked at.)
+  for (const char* name : {"periodic_q", "periodic_v"}) {
+    EXPECT_LT(report.at(name).worst, 1e-12) << name << "\n" << Describe(report);
+  }
+  EXPECT_EQ(report.at("periodic_q").rows, model.nv);  // q only
+  EXPECT_EQ(report.at("periodic_v").rows, model.nv + 3);
+  EXPECT_EQ(report.at("periodic_L").rows, 0);
+  std::string notes;
+  for (const std::string& note : report.not_checked) notes += note + "\n";
+  EXPECT_NE(
+      notes.find("periodic: model 'wbp_humanoid' is not mirror symmetric (mirrored states: CoM "
+                 "off by up to "),
+      std::string::npos)
+      << notes;
+  // r' is still related.
+  plan.knots.back().com_velocity.y() += 0.25;
+  report = Check(s);
+  ExpectFails(report, "periodic_v", 0.25, 5, "");
+  EXPECT_EQ(report.at("periodic_v").detail, "com_velocity[y]");
 }
 
 // A spec's own `periodic` entry (format version 4) ties the last knot of its span to the first

@@ -459,6 +459,29 @@ TEST(TrajectoryTypeValues, AMirroredKnotSatisfiesPeriodicWithMirror) {
   EXPECT_NEAR(momentum.g[0], 1 / W, 1e-15);
 }
 
+// Under a map the model is not symmetric for (one pair of hip joints swapped, every other joint
+// to itself), a mirrored posture's CoM is not the mirrored CoM: `periodic` then relates q, v
+// and r' only (its r and L rows would tie the first posture to com(M q) = M com(q)).
+TEST(TrajectoryTypeValues, PeriodicWithAMirrorTheModelLacksRelatesQVAndCoMVelocity) {
+  REQUIRE_MODELS();
+  auto fixture = MakeFixture(Humanoid(), HumanoidLayout());
+  BuildEntry(*fixture, R"(type: periodic
+name: half_stride
+stride: [0.3, 0, 0]
+mirror: {joints: [[l_leg_hpx, r_leg_hpx, -1]]})");
+  const Model& model = *fixture->model;
+  fixture->problem.Finalize();
+  EXPECT_EQ(fixture->problem.num_constraints(), 2 * model.nv + 3);
+  std::vector<std::string> blocks;
+  for (const auto& binding : fixture->problem.constraints()) {
+    blocks.push_back(binding.constraint->name());
+  }
+  EXPECT_EQ(blocks,
+            (std::vector<std::string>{"half_stride.q_base", "half_stride.q#0", "half_stride.q#1",
+                                      "half_stride.v#0", "half_stride.v#1", "half_stride.v#2",
+                                      "half_stride.com_velocity"}));
+}
+
 TEST(TrajectoryTypeValues, AShiftedKnotSatisfiesPeriodic) {
   REQUIRE_MODELS();
   auto fixture = MakeFixture(Quadruped(), QuadrupedLayout());
