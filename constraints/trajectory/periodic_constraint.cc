@@ -81,7 +81,7 @@ ConstraintType PeriodicConstraintType() {
   type.name = "periodic";
   type.summary =
       "the last knot of the span is the first shifted by a stride, or its sagittal mirror image "
-      "(q, v, CoM, CoM velocity, angular momentum)";
+      "(q, v, CoM velocity; CoM and angular momentum unless the model lacks the mirror symmetry)";
   type.example_yaml = R"(type: periodic
 name: half_stride
 stride: [0.3, 0, 0]

@@ -2,7 +2,8 @@
 /// @file
 /// `periodic`: the last knot of the span is the first one shifted by a stride, or its mirror
 /// image (docs/trajectory.md, "Periodicity and mirror symmetry"): q through Difference (nv rows,
-/// rad or m), v (nv rows), CoM r (m), r' (m/s) and L (kg m^2/s / W_g = m s).
+/// rad or m), v (nv rows), CoM r (m), r' (m/s) and L (kg m^2/s / W_g = m s); r and L not for a
+/// mirror under which the model is not symmetric (MeasureMirrorSymmetryDefect).
 
 #include <Eigen/Core>
 #include <vector>
