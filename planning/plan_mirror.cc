@@ -37,11 +37,12 @@ std::string MirrorAsymmetryNote(const PlanPeriodicity& periodic, const Model& mo
   if (defect.symmetric()) return "";
   const std::string entry = periodic.name.empty() ? "periodic" : "periodic '" + periodic.name + "'";
   return entry + ": model '" + model.name +
-         "' is not mirror symmetric (mirrored states: CoM off by up to " + Short(defect.com) +
-         " m, angular momentum by " + Short(defect.angular_momentum) +
+         "' is not mirror symmetric under mirror.joints (mirrored states: CoM off by up to " +
+         Short(defect.com) + " m, angular momentum by " + Short(defect.angular_momentum) +
          " kg m^2/s): its rows relate q, v and the CoM velocity, not the CoM and the angular "
          "momentum, and the plan's mirror image is a motion of the model only up to that defect "
-         "(a full stride without mirror is exact)";
+         "(a full stride without mirror is exact; a pair missing from mirror.joints or a wrong "
+         "sign shows the same way)";
 }
 
 }  // namespace wbp

@@ -243,8 +243,9 @@ TEST(PlanCheck, MirrorOfAnAsymmetricModelRelatesQVAndCoMVelocityOnly) {
   std::string notes;
   for (const std::string& note : report.not_checked) notes += note + "\n";
   EXPECT_NE(
-      notes.find("periodic: model 'wbp_humanoid' is not mirror symmetric (mirrored states: CoM "
-                 "off by up to "),
+      notes.find(
+          "periodic: model 'wbp_humanoid' is not mirror symmetric under mirror.joints (mirrored "
+          "states: CoM off by up to "),
       std::string::npos)
       << notes;
   // r' is still related.

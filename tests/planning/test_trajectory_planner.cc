@@ -2,8 +2,8 @@
 // a ballistic flight is planned and passes the independent check; an infeasible request is
 // reported unsolved with the violated rows named; a warm start from the solved plan re-solves
 // (without an IK guess, from its multipliers when the structure matches, else primal only);
-// the phase timings add up; self-collision pairs within their clearance at the nominal posture
-// are named in a warning before the solve.
+// the phase timings add up; self-collision pairs within their clearance at the nominal posture,
+// and a mirror the model lacks, are named in a warning before the solve.
 
 #include <gtest/gtest.h>
 
@@ -312,6 +312,44 @@ TEST(TrajectoryPlanner, WarnsBeforeSolvingAboutPairsWithinTheirClearanceAtTheNom
                                                 "[l_ufarm, l_wrist], [r_ufarm, r_wrist]]"),
                           "self_collision.yaml", ".");
   EXPECT_TRUE(PlanTrajectory(excluded, Registry()).warnings.empty());
+}
+
+// A mirror under which the model is not symmetric (here a map with one pair of the quadruped's
+// knees only, the other joints left to themselves): said before the first iteration, and not
+// said for the full map, under which the bundled quadruped is symmetric.
+TEST(TrajectoryPlanner, WarnsBeforeSolvingAboutAMirrorTheModelLacks) {
+  auto warnings_of = [](const std::string& joints) {
+    const TrajectorySpec spec = ParseTrajectorySpec(
+        FlightSpec("periodic: {stride: [0.08, 0, 0], mirror: {joints: " + joints + "}}\n"),
+        "mirror.yaml", ".");
+    std::vector<std::string> events;
+    PlannerOptions options;
+    options.warning = [&events](const std::string& w) { events.push_back("warning: " + w); };
+    options.progress = [&events](const PlanProgress&) {
+      events.push_back("iteration");
+      return false;  // stop: only what comes before the solve matters here
+    };
+    PlanTrajectory(spec, Registry(), options);
+    return events;
+  };
+  const std::vector<std::string> partial = warnings_of("[[front_left_knee, front_right_knee, 1]]");
+  ASSERT_GE(partial.size(), 2u);
+  EXPECT_EQ(partial[0].rfind("warning: periodic: model 'wbp_quadruped' is not mirror symmetric "
+                             "under mirror.joints (mirrored states: CoM off by up to ",
+                             0),
+            0u)
+      << partial[0];
+  EXPECT_NE(partial[0].find("a pair missing from mirror.joints or a wrong sign"),
+            std::string::npos);
+  EXPECT_EQ(partial[1], "iteration");
+
+  const std::vector<std::string> full = warnings_of(
+      "[[front_left_hip_roll, front_right_hip_roll, -1], [front_left_hip_pitch, "
+      "front_right_hip_pitch, 1], [front_left_knee, front_right_knee, 1], [hind_left_hip_roll, "
+      "hind_right_hip_roll, -1], [hind_left_hip_pitch, hind_right_hip_pitch, 1], "
+      "[hind_left_knee, hind_right_knee, 1]]");
+  ASSERT_FALSE(full.empty());
+  EXPECT_EQ(full[0], "iteration");
 }
 
 }  // namespace
