@@ -1,7 +1,9 @@
 #include "planning/plan_mirror.h"
 
 #include <cstdio>
+#include <map>
 #include <stdexcept>
+#include <string>
 
 namespace wbp {
 namespace {
