@@ -69,11 +69,13 @@ void PostureBounds(const Model& model, bool joint_limits, Eigen::VectorXd& lower
                    Eigen::VectorXd& upper) {
   lower = Eigen::VectorXd::Constant(model.nq, -kInf);
   upper = Eigen::VectorXd::Constant(model.nq, kInf);
+  // The floating base's quaternion coefficients stay free: the unit-norm row bounds them. Bounds
+  // of [-1, 1] would repeat that, and at the identity orientation w <= 1 is active: IPOPT's
+  // barrier then pushes w below 1, which tilts the base, and its bound relaxation lets w pass 1,
+  // where the unit-norm row cannot be met (docs/ik.md "Bounds").
   for (const Body& body : model.bodies) {
-    if (body.joint_type == JointType::kFloating) {
-      lower.segment<4>(body.idx_q + 3).setConstant(-1.0);
-      upper.segment<4>(body.idx_q + 3).setConstant(1.0);
-    } else if (body.idx_q >= 0 && joint_limits) {
+    if (body.joint_type == JointType::kFloating) continue;
+    if (body.idx_q >= 0 && joint_limits) {
       lower[body.idx_q] = body.limits.lower;
       upper[body.idx_q] = body.limits.upper;
     }

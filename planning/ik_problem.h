@@ -32,8 +32,8 @@ struct IkCost {
                                         double base_orientation, double joint);
 };
 
-/// Bounds of a q block: the model's joint limits (if `joint_limits`), [-1, 1] on each
-/// quaternion coefficient, +-infinity elsewhere.
+/// Bounds of a q block: the model's joint limits (if `joint_limits`), +-infinity elsewhere (the
+/// base quaternion's coefficients included: the unit-norm row bounds them).
 void PostureBounds(const Model& model, bool joint_limits, Eigen::VectorXd& lower,
                    Eigen::VectorXd& upper);
 

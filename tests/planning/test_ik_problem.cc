@@ -34,11 +34,9 @@ TEST(IkProblem, PostureBlockHasJointLimitsAndUnitQuaternion) {
   EXPECT_EQ(q.name, "q");
   EXPECT_EQ(q.size(), model->nq);
   EXPECT_EQ(q.unit_quaternions, std::vector<int>{3});
-  for (int i = 0; i < 3; ++i) EXPECT_TRUE(std::isinf(q.lower[i]) && std::isinf(q.upper[i]));
-  for (int i = 3; i < 7; ++i) {
-    EXPECT_EQ(q.lower[i], -1.0);
-    EXPECT_EQ(q.upper[i], 1.0);
-  }
+  // Base position and quaternion coefficients free (the unit-norm row bounds the quaternion;
+  // bounds of [-1, 1] would be active at the identity orientation).
+  for (int i = 0; i < 7; ++i) EXPECT_TRUE(std::isinf(q.lower[i]) && std::isinf(q.upper[i])) << i;
   for (const Body& body : model->bodies) {
     if (body.joint_type != JointType::kRevolute) continue;
     EXPECT_EQ(q.lower[body.idx_q], body.limits.lower) << body.joint_name;
