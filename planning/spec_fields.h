@@ -80,6 +80,13 @@ class SpecFields {
     }
     return static_cast<int>(value);
   }
+  int NonNegativeInt(const YAML::Node& node, const std::string& field) const {
+    const double value = Double(node, field);
+    if (value != std::floor(value) || value < 0 || value > 1e9) {
+      throw Error(node, field, "expected an integer >= 0");
+    }
+    return static_cast<int>(value);
+  }
   std::string Path(const YAML::Node& node, const std::string& field) const {
     std::filesystem::path path = String(node, field);
     if (path.is_relative()) path = std::filesystem::path(directory_) / path;

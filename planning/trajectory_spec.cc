@@ -425,7 +425,8 @@ TrajectorySpec ParseTrajectorySpec(const std::string& yaml_text, const std::stri
       if (!solver.IsMap()) throw f.Error(solver, "solver", "expected a name or {name: ..., ...}");
       f.CheckKeys(solver,
                   {"name", "max_iterations", "max_seconds", "tolerance", "optimality_tolerance",
-                   "variable_scaling", "jacobian_regularization", "ipopt_linear_solver"},
+                   "variable_scaling", "jacobian_regularization", "ipopt_linear_solver",
+                   "warm_start_newton_iterations"},
                   "solver");
       if (solver["name"]) spec.solver_name = f.String(solver["name"], "solver.name");
       CommonSolverOptions& o = spec.solver_options;
@@ -446,6 +447,10 @@ TrajectorySpec ParseTrajectorySpec(const std::string& yaml_text, const std::stri
       if (solver["ipopt_linear_solver"]) {
         o.ipopt_linear_solver =
             f.String(solver["ipopt_linear_solver"], "solver.ipopt_linear_solver");
+      }
+      if (solver["warm_start_newton_iterations"]) {
+        o.warm_start_newton_iterations = f.NonNegativeInt(solver["warm_start_newton_iterations"],
+                                                          "solver.warm_start_newton_iterations");
       }
       if (solver["variable_scaling"]) {
         spec.variable_scaling = f.Bool(solver["variable_scaling"], "solver.variable_scaling");

@@ -122,6 +122,8 @@ bool CommonSolverOptions::Validate(std::string* error) const {
   if (blas_threads < 0) return fail("blas_threads must be 0 (leave the BLAS alone) or positive");
   if (!(jacobian_regularization >= 0.0) || !std::isfinite(jacobian_regularization))
     return fail("jacobian_regularization must be >= 0 and finite");
+  if (warm_start_newton_iterations < 0)
+    return fail("warm_start_newton_iterations must be >= 0 (0: IPOPT alone)");
   static const char* const kLinearSolvers[] = {"ldl",  "mumps", "ma27",    "ma57", "ma77",
                                                "ma86", "ma97",  "pardiso", "wsmp"};
   if (std::find(std::begin(kLinearSolvers), std::end(kLinearSolvers), ipopt_linear_solver) ==

@@ -148,6 +148,16 @@ struct CommonSolverOptions {
   /// "ma27" not in a process that used "ldl", which takes its place). docs/solvers.md "IPOPT's
   /// linear solver" compares them.
   std::string ipopt_linear_solver = "ldl";
+  /// IPOPT only, like jacobian_regularization: a primal-dual start near a solution
+  /// (WarmStart::near_solution with multipliers: a re-plan from a plan with multipliers) first
+  /// goes to ActiveSetNewton (solvers/ipopt/active_set_newton.h), Newton's method on the KKT
+  /// conditions with the active set following the iterates, for at most this many iterations.
+  /// If it converges (every row and bound within feasibility_tolerance, stationarity within
+  /// optimality_tolerance, multipliers of the right signs, the inertia of a minimum) IPOPT does
+  /// not run; otherwise IPOPT solves from the original start as before, and the message says
+  /// why the Newton step stopped (docs/solvers.md "Re-solving with Newton's method"). 0: IPOPT
+  /// alone. >= 0.
+  int warm_start_newton_iterations = 20;
   IterationCallback callback;
   /// Fills `error` and returns false if an option is out of range.
   bool Validate(std::string* error) const;

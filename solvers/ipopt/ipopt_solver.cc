@@ -14,6 +14,7 @@
 
 #include "core/nlp/violation_report.h"
 #include "solvers/blas_threads.h"
+#include "solvers/ipopt/active_set_newton.h"
 #include "solvers/ipopt/ldl_ma27.h"
 #include "solvers/ipopt/mumps_guard.h"
 #include "solvers/solve_preparation.h"
@@ -410,6 +411,34 @@ SolveResult IpoptSolver::DoSolve(Problem& problem, const WarmStart& warm_start,
                       "(use \"limited-memory\" or \"auto\")");
   if (options_.hessian == "limited-memory") exact_hessian = false;
 
+  // A re-solve from a nearby problem's answer: Newton on the KKT conditions first.
+  std::string newton_note;
+  int newton_iterations = 0;
+  if (start.near_solution && start.has_multipliers() && exact_hessian &&
+      options_.warm_start_newton_iterations > 0) {
+    ActiveSetNewtonOptions newton;
+    newton.max_iterations = options_.warm_start_newton_iterations;
+    newton.feasibility_tolerance = options_.feasibility_tolerance;
+    newton.optimality_tolerance = options_.optimality_tolerance;
+    newton.constraint_regularization = options_.jacobian_regularization * std::pow(1e-9, 0.25);
+    newton.infinite_bound = options_.infinite_bound;
+    SolveResult newton_result;
+    const ActiveSetNewtonReport report =
+        ActiveSetNewton(problem, start, newton, run, &newton_result);
+    newton_iterations = report.iterations;
+    if (report.converged && SolveRun::EvaluateFinalPoint(problem, &newton_result, &error) &&
+        newton_result.max_violation <= options_.feasibility_tolerance) {
+      return run.Finish(
+          newton_result, SolveStatus::kSolved,
+          "active-set Newton from the primal-dual warm start " + report.reason + "; IPOPT not run");
+    }
+    if (run.stop() != SolveRun::Stop::kNone) {
+      return run.Finish(newton_result, run.StopStatus(),
+                        run.StopMessage() + " (active-set Newton from the warm start)");
+    }
+    newton_note = "active-set Newton from the warm start: " + report.reason + "; then IPOPT: ";
+  }
+
   // MUMPS is serialised by wbp's dmumps_c override when that is the one IPOPT calls, else by
   // holding this lock for the whole solve (see mumps_guard.h).
   std::unique_lock<std::mutex> whole_solve_lock = LockIpoptSolveIfNeeded();
@@ -518,6 +547,7 @@ SolveResult IpoptSolver::DoSolve(Problem& problem, const WarmStart& warm_start,
   const double tolerance = options_.feasibility_tolerance;
   const bool feasible = evaluated && result.max_violation <= tolerance;
   std::ostringstream message;
+  message << newton_note;
   if (run.stop() != SolveRun::Stop::kNone) message << run.StopMessage() << " (";
   message << IpoptStatusName(status) << " after " << result.iterations << " iterations";
   if (run.stop() != SolveRun::Stop::kNone) message << ")";
@@ -575,6 +605,7 @@ SolveResult IpoptSolver::DoSolve(Problem& problem, const WarmStart& warm_start,
     mapped = SolveStatus::kNumericalError;
   if (!evaluated && (mapped == SolveStatus::kSolved || mapped == SolveStatus::kInfeasible))
     mapped = SolveStatus::kNumericalError;
+  result.iterations += newton_iterations;  // The Newton iterations before IPOPT's count too.
   return run.Finish(result, mapped, message.str());
 }
 

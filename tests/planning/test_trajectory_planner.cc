@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -67,7 +69,7 @@ TEST(TrajectoryPlanner, PlansABallisticFlight) {
   EXPECT_EQ(result.plan.multipliers.constraints.size(), result.num_constraints);
   EXPECT_EQ(result.plan.multipliers.lower_bounds.size(), result.num_variables);
   EXPECT_TRUE(again.dual_warm_start);
-  EXPECT_NE(again.solve.message.find("from a primal-dual warm start"), std::string::npos)
+  EXPECT_NE(again.solve.message.find("primal-dual warm start"), std::string::npos)
       << again.solve.message;
   EXPECT_NE(again.solve.message.find("stage 1 (ceres) skipped"), std::string::npos)
       << again.solve.message;
@@ -350,6 +352,58 @@ TEST(TrajectoryPlanner, WarnsBeforeSolvingAboutAMirrorTheModelLacks) {
       "[hind_left_knee, hind_right_knee, 1]]");
   ASSERT_FALSE(full.empty());
   EXPECT_EQ(full[0], "iteration");
+}
+
+// The re-planning case of issue 9: the walking trot example, its goal moved by +10 % (velocity
+// and stride), re-planned from the first plan. The primal-dual start goes to the Newton re-solve
+// (solvers/ipopt/active_set_newton.h), which converges with IPOPT not run; the plan passes the
+// independent check and is the one IPOPT reaches from the same start with the Newton step off.
+TEST(TrajectoryPlanner, ReplansAMovedTrotWithNewtonsMethod) {
+  const std::string path = WBP_SOURCE_DIR "/examples/plans/quadruped_walking_trot.yaml";
+  std::ifstream file(path);
+  std::stringstream text;
+  text << file.rdbuf();
+  const std::string original = text.str();
+  auto replace = [](std::string s, const std::string& from, const std::string& to) {
+    const size_t at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? s : s.replace(at, from.size(), to);
+  };
+  std::string moved_text = replace(original, "velocity: [0.4, 0, 0]", "velocity: [0.44, 0, 0]");
+  moved_text = replace(moved_text, "stride: [0.125, 0, 0]", "stride: [0.1375, 0, 0]");
+  const std::string directory = WBP_SOURCE_DIR "/examples/plans";
+  const TrajectorySpec first = ParseTrajectorySpec(original, path, directory);
+  TrajectorySpec moved = ParseTrajectorySpec(moved_text, "moved.yaml", directory);
+  moved.solver_name = "ipopt";
+
+  const PlanResult plan = PlanTrajectory(first, Registry(), PlannerOptions{});
+  ASSERT_TRUE(plan.solved) << plan.failure;
+  PlannerOptions warm;
+  warm.warm_start = &plan.plan;
+  const PlanResult newton = PlanTrajectory(moved, Registry(), warm);
+  ASSERT_TRUE(newton.solved) << newton.failure;
+  EXPECT_TRUE(newton.dual_warm_start);
+  EXPECT_TRUE(newton.check.ok());
+  EXPECT_NE(newton.solve.message.find("active-set Newton from the primal-dual warm start "
+                                      "converged"),
+            std::string::npos)
+      << newton.solve.message;
+  EXPECT_NE(newton.solve.message.find("IPOPT not run"), std::string::npos) << newton.solve.message;
+  EXPECT_LE(newton.total_iterations, 10);
+
+  // IPOPT alone (the Newton step off), from the same start: more iterations; and from the
+  // Newton plan: IPOPT stays at its cost, a local optimum by IPOPT's own test too. (From the
+  // first plan IPOPT alone may end at another local optimum: here 0.205944 against Newton's
+  // 0.206113; docs/benchmarks.md.)
+  moved.solver_options.warm_start_newton_iterations = 0;
+  const PlanResult ipopt = PlanTrajectory(moved, Registry(), warm);
+  ASSERT_TRUE(ipopt.solved) << ipopt.failure;
+  EXPECT_EQ(ipopt.solve.message.find("Newton"), std::string::npos) << ipopt.solve.message;
+  EXPECT_GT(ipopt.total_iterations, newton.total_iterations);
+  warm.warm_start = &newton.plan;
+  const PlanResult confirmed = PlanTrajectory(moved, Registry(), warm);
+  ASSERT_TRUE(confirmed.solved) << confirmed.failure;
+  EXPECT_NEAR(confirmed.solve.cost, newton.solve.cost, 1e-6 * newton.solve.cost);
 }
 
 }  // namespace

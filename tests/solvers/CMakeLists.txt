@@ -27,6 +27,8 @@ if(TARGET wbp_test_problems)
     LIBS wbp_solvers wbp_test_problems)
   wbp_add_test(solvers_warm_start_test SOURCES warm_start_test.cc
     LIBS wbp_solvers wbp_solver_test_problems wbp_test_problems)
+  wbp_add_test(solvers_active_set_newton_test SOURCES active_set_newton_test.cc
+    LIBS wbp_solvers)
 endif()
 # The MUMPS protection when wbp is loaded with RTLD_LOCAL after IPOPT: a module linking wbp's
 # solvers, dlopen'ed by a test that does not link wbp.

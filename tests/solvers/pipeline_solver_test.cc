@@ -60,8 +60,7 @@ TEST(PipelineSolverTest, NearSolutionStartSkipsTheFeasibilityStage) {
   EXPECT_NE(result.message.find("stage 1 (ceres) skipped: the start is near a solution"),
             std::string::npos)
       << result.message;
-  EXPECT_NE(result.message.find("from a primal-dual warm start"), std::string::npos)
-      << result.message;
+  EXPECT_NE(result.message.find("primal-dual warm start"), std::string::npos) << result.message;
   // Without the flag both stages run from the same start.
   start.near_solution = false;
   ASSERT_EQ(solver.Solve(problem, start).status, SolveStatus::kSolved);
