@@ -176,6 +176,7 @@ class NewtonState {
       values[t++] = row_side_[i] == Side::kInactive ? -1.0 : -options_.constraint_regularization;
     ++factorizations_;
     const LdlFactorization f = FactorizeSupernodalLdl(structure_.data(), reals_.data());
+    last_singular_ = f.singular;
     return !f.singular && f.negative_pivots == rows_;
   }
 
@@ -419,6 +420,8 @@ class NewtonState {
 
  public:
   bool ordered() const { return ordered_; }
+  /// True if the last factorisation found a zero pivot (not only a wrong inertia).
+  bool last_singular() const { return last_singular_; }
 
  private:
   Problem& problem_;
@@ -441,6 +444,7 @@ class NewtonState {
   Eigen::VectorXd rhs_, residual_, step_;
   int factorizations_ = 0;
   bool at_current_ = false;
+  bool last_singular_ = false;
 };
 
 std::string Sci(double value) {
@@ -469,15 +473,22 @@ ActiveSetNewtonReport ActiveSetNewton(Problem& problem, const WarmStart& start,
   state.Start(start);
   // The delta_w ladder for a wrong inertia (IPOPT's first trial is 1e-4). These problems have
   // directions of (nearly) zero curvature on the active rows' null space (docs/solvers.md
-  // "Re-solving with Newton's method"), which 0 leaves singular and 1e-8 resolves.
-  constexpr double kDeltaW[] = {0.0, 1e-8, 1e-6, 1e-4, 1e-2, 1.0};
-  constexpr int kLadder = 6;
+  // "Re-solving with Newton's method"): 0, and on some 1e-10, leave the KKT matrix singular;
+  // a rung that was singular once is not tried again. A rung larger than needed costs
+  // convergence speed: with 1e-8 where 1e-10 does, HyQ's trot (forces of hundreds of N, whose
+  // curvature is small) converged linearly and not within 20 iterations.
+  constexpr double kDeltaW[] = {0.0, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2, 1.0};
+  constexpr int kLadder = 7;
   // At the answer: the inertia of a minimum with at most this delta_w (curvature >= -1e-8 on
   // the active rows' null space).
-  constexpr int kFinalLadder = 2;
-  // Each iteration starts one rung below the last one's (never below a rung that failed at the
-  // first iteration: 0 does on these problems, a wasted factorisation each time).
+  constexpr int kFinalLadder = 3;
+  // Each iteration starts one rung below the last one's, never on a rung found singular.
   int last_rung = 0, lowest_rung = 0;
+  auto factorize = [&](int rung, bool evaluate_hessian) {
+    const bool ok = state.Factorize(kDeltaW[rung], evaluate_hessian);
+    if (!ok && state.last_singular()) lowest_rung = std::max(lowest_rung, rung + 1);
+    return ok;
+  };
   constexpr int kHalvings = 5;
   const double add_slack = 1e-3 * options.feasibility_tolerance;
   const double active_target = 1e-2 * options.feasibility_tolerance;
@@ -501,9 +512,9 @@ ActiveSetNewtonReport ActiveSetNewton(Problem& problem, const WarmStart& start,
         state.Violation() <= options.feasibility_tolerance) {
       const int dropped = state.DropWrongSigns(sign_tolerance, /*keep_new=*/false);
       if (dropped == 0) {
-        bool minimum = state.Factorize(kDeltaW[0], true);
-        for (int r = 1; r < kFinalLadder && !minimum; ++r)
-          minimum = state.Factorize(kDeltaW[r], false);
+        int rung = std::min(lowest_rung, kFinalLadder - 1);
+        bool minimum = factorize(rung, true);
+        while (!minimum && rung + 1 < kFinalLadder) minimum = factorize(++rung, false);
         if (!minimum) {
           return stop(
               "converged to a point where the reduced Hessian is not positive definite "
@@ -531,9 +542,8 @@ ActiveSetNewtonReport ActiveSetNewton(Problem& problem, const WarmStart& start,
 
     // The Newton step, regularised where the inertia is wrong.
     int rung = std::max(lowest_rung, last_rung - 1);
-    bool inertia_ok = state.Factorize(kDeltaW[rung], true);
-    if (!inertia_ok && report.iterations == 1 && rung == 0) lowest_rung = 1;
-    while (!inertia_ok && rung + 1 < kLadder) inertia_ok = state.Factorize(kDeltaW[++rung], false);
+    bool inertia_ok = factorize(rung, true);
+    while (!inertia_ok && rung + 1 < kLadder) inertia_ok = factorize(++rung, false);
     if (!inertia_ok)
       return stop("the KKT matrix has the wrong inertia at iteration " +
                   std::to_string(report.iterations) + " even with delta_w " +
