@@ -476,9 +476,10 @@ ActiveSetNewtonReport ActiveSetNewton(Problem& problem, const WarmStart& start,
   // "Re-solving with Newton's method"): 0, and on some 1e-10, leave the KKT matrix singular;
   // a rung that was singular once is not tried again. A rung larger than needed costs
   // convergence speed: with 1e-8 where 1e-10 does, HyQ's trot (forces of hundreds of N, whose
-  // curvature is small) converged linearly and not within 20 iterations.
-  constexpr double kDeltaW[] = {0.0, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2, 1.0};
-  constexpr int kLadder = 7;
+  // curvature is small) converged linearly and not within 20 iterations. Ending at 1 instead
+  // of 1e4 gave up on Solo 12's trot at +10 % at iteration 2; it converges in 17.
+  constexpr double kDeltaW[] = {0.0, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2, 1.0, 1e2, 1e4};
+  constexpr int kLadder = 9;
   // At the answer: the inertia of a minimum with at most this delta_w (curvature >= -1e-8 on
   // the active rows' null space).
   constexpr int kFinalLadder = 3;
@@ -503,6 +504,11 @@ ActiveSetNewtonReport ActiveSetNewton(Problem& problem, const WarmStart& start,
     return report;
   };
   if (!state.EvaluateResidual(&norm)) return stop("the start's KKT residual is not finite");
+  // Active-set changes can raise the residual; a run of them that takes it far above the
+  // start's (or above 1 from a start that nearly solves the problem: a few rows changing sides
+  // raise a residual of 1e-4 a hundredfold) has left the start's neighbourhood.
+  const double initial_norm = norm, start_norm = std::max(norm, 1.0);
+  constexpr double kDivergence = 100.0;
   for (;;) {
     // Converged for this active set?
     const double dual_scale = state.DualScale();
@@ -538,6 +544,11 @@ ActiveSetNewtonReport ActiveSetNewton(Problem& problem, const WarmStart& start,
                   " iterations (KKT residual " + Sci(norm) + ", stationarity " +
                   Sci(state.Stationarity()) + ", violation " + Sci(state.Violation()) + ")");
     if (run.PastDeadline()) return stop("the deadline passed");
+    if (norm > kDivergence * start_norm)
+      return stop("diverging: the KKT residual " + Sci(norm) + " at iteration " +
+                  std::to_string(report.iterations) + " is more than " +
+                  std::to_string(static_cast<int>(kDivergence)) + " times max(1, the start's " +
+                  Sci(initial_norm) + ")");
     ++report.iterations;
 
     // The Newton step, regularised where the inertia is wrong.

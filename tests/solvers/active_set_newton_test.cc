@@ -152,10 +152,11 @@ TEST(ActiveSetNewtonTest, AddsTheRowsTheMovedProblemMakesActive) {
 }
 
 // Newton's method on the KKT conditions finds stationary points of any kind; the step must
-// not hand back a maximum. Next to the top of a hill (x = 0) the KKT matrix has the wrong
-// inertia even with delta_w = 1, so the step stops and IPOPT, from the original start, goes down
-// the hill to a bound. At the top itself the KKT conditions hold at once, and the final
-// inertia test refuses the point.
+// not hand back a maximum. Next to the top of a hill (x = 0) the pure Newton step goes to the
+// top; with the inertia corrected (delta_w = 1e2) it goes downhill, where |f'| grows, so the
+// step stops at iteration 1 and IPOPT, from the original start, goes down the hill to a bound.
+// At the top itself the KKT conditions hold at once, and the final inertia test refuses the
+// point.
 TEST(ActiveSetNewtonTest, NeverHandsBackAMaximum) {
   if (!IpoptBuilt()) GTEST_SKIP() << "ipopt is not built";
   Problem problem;
@@ -179,7 +180,8 @@ TEST(ActiveSetNewtonTest, NeverHandsBackAMaximum) {
   start.x = Eigen::VectorXd::Constant(1, 0.01);
   const SolveResult near_top = IpoptSolver(WithNewton(20)).Solve(problem, start);
   ASSERT_TRUE(near_top.ok()) << near_top.message;
-  EXPECT_NE(near_top.message.find("wrong inertia at iteration 1"), std::string::npos)
+  EXPECT_NE(near_top.message.find("did not decrease along the Newton step at iteration 1"),
+            std::string::npos)
       << near_top.message;
   EXPECT_NE(near_top.message.find("then IPOPT"), std::string::npos) << near_top.message;
   EXPECT_GT(std::abs(near_top.x[0]), 0.99);  // At a bound, a minimum.
