@@ -473,16 +473,17 @@ ActiveSetNewtonReport ActiveSetNewton(Problem& problem, const WarmStart& start,
   state.Start(start);
   // The delta_w ladder for a wrong inertia (IPOPT's first trial is 1e-4). These problems have
   // directions of (nearly) zero curvature on the active rows' null space (docs/solvers.md
-  // "Re-solving with Newton's method"): 0, and on some 1e-10, leave the KKT matrix singular;
-  // a rung that was singular once is not tried again. A rung larger than needed costs
-  // convergence speed: with 1e-8 where 1e-10 does, HyQ's trot (forces of hundreds of N, whose
-  // curvature is small) converged linearly and not within 20 iterations. Ending at 1 instead
+  // "Re-solving with Newton's method"): 0, and on some 1e-12 or 1e-10, leave the KKT matrix
+  // singular; a rung that was singular once is not tried again. A rung larger than needed
+  // costs convergence speed: with 1e-8 where 1e-10 does, HyQ's trot (forces of hundreds of N,
+  // whose curvature is small) converged linearly and not within 20 iterations; with 1e-10
+  // where 1e-12 does, so did the humanoid run. Ending at 1 instead
   // of 1e4 gave up on Solo 12's trot at +10 % at iteration 2; it converges in 17.
-  constexpr double kDeltaW[] = {0.0, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2, 1.0, 1e2, 1e4};
-  constexpr int kLadder = 9;
+  constexpr double kDeltaW[] = {0.0, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4, 1e-2, 1.0, 1e2, 1e4};
+  constexpr int kLadder = 10;
   // At the answer: the inertia of a minimum with at most this delta_w (curvature >= -1e-8 on
   // the active rows' null space).
-  constexpr int kFinalLadder = 3;
+  constexpr int kFinalLadder = 4;
   // Each iteration starts one rung below the last one's, never on a rung found singular.
   int last_rung = 0, lowest_rung = 0;
   auto factorize = [&](int rung, bool evaluate_hessian) {
