@@ -16,7 +16,7 @@ namespace wbp {
 /// The plan file's format name and the version this code writes. It reads this version and
 /// every earlier one (version 1: no `multipliers`).
 inline constexpr const char* kPlanFormatName = "wbp-plan";
-inline constexpr int kPlanFormatVersion = 5;
+inline constexpr int kPlanFormatVersion = 6;
 
 /// Which robot model a plan was made for: the URDF path as the spec gave it, the absolute path
 /// it resolved to, and FNV-1a 64 hashes of the URDF and frames-file bytes (planning/file_hash.h)
@@ -129,6 +129,15 @@ struct PlanMultipliers {
   bool empty() const { return structure.empty(); }
 };
 
+/// The values of one variable block of the planner's NLP that the per-knot quantities do not
+/// hold (format version 6), e.g. a sole's normal force shares (`friction_cone` with a center of
+/// pressure) or a user plugin's own block: what a warm start needs to start at the plan's point.
+struct PlanBlockValues {
+  std::string
+      name;  ///< the block's name in the NLP, e.g. "friction_left_foot/normal_force_shares@3"
+  Eigen::VectorXd values;
+};
+
 /// A whole plan (docs/plan_format.md).
 struct Plan {
   int version = kPlanFormatVersion;
@@ -147,6 +156,8 @@ struct Plan {
   std::vector<PlanKnot> knots;
   SolverStatistics solver;
   PlanMultipliers multipliers;
+  /// Version 6: the NLP's other variable blocks (PlanBlockValues), in the NLP's order.
+  std::vector<PlanBlockValues> other_blocks;
 
   int num_knots() const { return static_cast<int>(knots.size()); }
   /// t[N-1] - t[0] (s); 0 for fewer than two knots.

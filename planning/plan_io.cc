@@ -617,7 +617,11 @@ Plan ParsePlanJson(const std::string& json_text, const std::string& source_name)
     r.Fail("version", "unknown version " + std::to_string(plan.version) +
                           "; this wbp reads versions 1 to " + std::to_string(kPlanFormatVersion));
   }
-  if (plan.version >= 4) {
+  if (plan.version >= 6) {
+    r.Keys(doc, "", {"format", "version", "model", "q_names", "v_names", "contacts", "knots"},
+           {"spec", "time_bounds", "tolerances", "collision_pairs", "periodic",
+            "periodic_constraints", "solver", "multipliers", "other_blocks"});
+  } else if (plan.version >= 4) {
     r.Keys(doc, "", {"format", "version", "model", "q_names", "v_names", "contacts", "knots"},
            {"spec", "time_bounds", "tolerances", "collision_pairs", "periodic",
             "periodic_constraints", "solver", "multipliers"});
@@ -741,6 +745,20 @@ Plan ParsePlanJson(const std::string& json_text, const std::string& source_name)
     plan.solver.worst_violation = r.NonNegative(s["worst_violation"], "solver.worst_violation");
   }
   if (doc.contains("multipliers")) plan.multipliers = ReadMultipliers(r, doc["multipliers"]);
+  if (doc.contains("other_blocks")) {
+    const json& blocks = r.Array(doc["other_blocks"], "other_blocks");
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      const std::string p = At("other_blocks", i);
+      r.Object(blocks[i], p);
+      r.Keys(blocks[i], p, {"name", "values"}, {});
+      PlanBlockValues block;
+      block.name = r.String(blocks[i]["name"], Join(p, "name"));
+      if (block.name.empty()) r.Fail(Join(p, "name"), "is empty; expected a block name");
+      const json& values = r.Array(blocks[i]["values"], Join(p, "values"));
+      block.values = r.Vector(values, static_cast<int>(values.size()), Join(p, "values"));
+      plan.other_blocks.push_back(std::move(block));
+    }
+  }
   return plan;
 }
 
@@ -823,6 +841,13 @@ std::string PlanToJson(const Plan& plan) {
                           {"quaternions", ToJson(m.quaternions)},
                           {"lower_bounds", ToJson(m.lower_bounds)},
                           {"upper_bounds", ToJson(m.upper_bounds)}};
+  }
+  if (!plan.other_blocks.empty()) {
+    ordered_json blocks = ordered_json::array();
+    for (const PlanBlockValues& block : plan.other_blocks) {
+      blocks.push_back({{"name", block.name}, {"values", ToJson(block.values)}});
+    }
+    doc["other_blocks"] = std::move(blocks);
   }
   std::string text;
   try {

@@ -382,6 +382,39 @@ Eigen::VectorXd TrajectoryProblem::GuessFromPlan(const Plan& plan) const {
       }
     }
   }
+  // The other blocks by name, on the same knots only (their names carry knot indices). Without
+  // them a sole's normal force shares started at 0, 3.9 N off their rows on the humanoid run.
+  if (m == n) {
+    const std::vector<bool> knot_block = KnotQuantityBlocks();
+    for (const PlanBlockValues& block : plan.other_blocks) {
+      for (BlockId id = 0; id < problem_.num_blocks(); ++id) {
+        if (knot_block[id] || problem_.block(id).name != block.name) continue;
+        if (problem_.block(id).size() == block.values.size()) set(id, block.values);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<bool> TrajectoryProblem::KnotQuantityBlocks() const {
+  std::vector<bool> out(problem_.num_blocks(), false);
+  auto mark = [&](std::optional<BlockId> id) {
+    if (id) out[*id] = true;
+  };
+  for (const Knot& knot : blocks_.knots.knots) {
+    mark(knot.q());
+    for (const char* role :
+         {roles::kV, roles::kH, roles::kCom, roles::kComVelocity, roles::kComAcceleration,
+          roles::kAngularMomentum, roles::kAngularMomentumRate}) {
+      mark(knot.Find(role));
+    }
+    for (const ContactModel& c : spec_->contacts) {
+      mark(knot.Find(roles::ContactPoints(c.name)));
+      mark(knot.Find(roles::ContactForce(c.name)));
+      mark(knot.Find(roles::ContactTorque(c.name)));
+    }
+  }
   return out;
 }
 
@@ -507,6 +540,10 @@ Plan TrajectoryProblem::ToPlan(const Eigen::VectorXd& x) const {
       pk.contacts.push_back(std::move(state));
     }
     plan.knots.push_back(std::move(pk));
+  }
+  const std::vector<bool> knot_block = KnotQuantityBlocks();
+  for (BlockId id = 0; id < problem_.num_blocks(); ++id) {
+    if (!knot_block[id]) plan.other_blocks.push_back({problem_.block(id).name, get(id)});
   }
   return plan;
 }

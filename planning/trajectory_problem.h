@@ -60,7 +60,9 @@ class TrajectoryProblem {
   /// steps included, so a re-plan starts on the rows the plan satisfied); otherwise resampled
   /// at the same normalised knot positions, every knot quantity interpolated linearly (the base
   /// orientation normalised) and the time steps taken as differences of the plan's interpolated
-  /// knot times (the duration kept), clamped to the spec's time-step bounds.
+  /// knot times (the duration kept), clamped to the spec's time-step bounds. With the same knot
+  /// count the NLP's other blocks (Plan::other_blocks, e.g. a sole's normal force shares) are
+  /// taken from the plan too, by name and size.
   /// @throws std::invalid_argument if its coordinates do not match the model.
   Eigen::VectorXd GuessFromPlan(const Plan& plan) const;
 
@@ -83,7 +85,8 @@ class TrajectoryProblem {
   /// options.ik_guess).
   double guess_seconds() const { return guess_seconds_; }
 
-  /// The plan of point x (knot times from the h blocks, t[0] = 0).
+  /// The plan of point x (knot times from the h blocks, t[0] = 0), with the values of every
+  /// block that is not a knot quantity in Plan::other_blocks.
   Plan ToPlan(const Eigen::VectorXd& x) const;
   /// The robot-robot pairs of the problem's collision_avoidance entries (at the knots) and
   /// collision_avoidance_between_knots entries (with their fractions), as a plan records them.
@@ -92,6 +95,9 @@ class TrajectoryProblem {
   std::vector<PlanPeriodicity> periodicities() const;
 
  private:
+  /// True for the blocks a plan's knots hold (q, v, h, CoM, momentum, contact points, forces,
+  /// torques), indexed by BlockId.
+  std::vector<bool> KnotQuantityBlocks() const;
   void ScaleForceVariables();
   /// Records a spec's own `periodic` entry (built already) for the plan and its check.
   void RecordPeriodicEntry(const YAML::Node& entry, const SpecContext& context);

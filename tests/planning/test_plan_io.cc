@@ -139,6 +139,11 @@ void ExpectSamePlan(const Plan& a, const Plan& b) {
   EXPECT_EQ(a.multipliers.quaternions, b.multipliers.quaternions);
   EXPECT_EQ(a.multipliers.lower_bounds, b.multipliers.lower_bounds);
   EXPECT_EQ(a.multipliers.upper_bounds, b.multipliers.upper_bounds);
+  ASSERT_EQ(a.other_blocks.size(), b.other_blocks.size());
+  for (std::size_t i = 0; i < a.other_blocks.size(); ++i) {
+    EXPECT_EQ(a.other_blocks[i].name, b.other_blocks[i].name);
+    EXPECT_EQ(a.other_blocks[i].values, b.other_blocks[i].values);
+  }
 }
 
 // Some multipliers of awkward magnitudes (they must round-trip bit for bit).
@@ -205,6 +210,14 @@ TEST_F(PlanIo, RoundTripKeepsEveryValue) {
   EXPECT_EQ(twisted.contacts[0].cone.torsion, 0.05);
   EXPECT_FALSE(twisted.contacts[1].cone.torsion.has_value());
   EXPECT_EQ(PlanToJson(FlyingHumanoid().plan).find("torsion"), std::string::npos);
+  // The NLP's other blocks (version 6) round-trip bit for bit; a plan without them writes none.
+  gait.plan.other_blocks = {
+      {"friction_left_foot/normal_force_shares@3", Eigen::VectorXd::LinSpaced(4, 1.0 / 3.0, 7.25)},
+      {"my_plugin/slack@0", Eigen::VectorXd::Constant(1, -1e-17)}};
+  const Plan with_blocks = ParsePlanJson(PlanToJson(gait.plan), "plan.json");
+  ExpectSamePlan(gait.plan, with_blocks);
+  EXPECT_EQ(with_blocks.other_blocks[1].values[0], -1e-17);
+  EXPECT_EQ(PlanToJson(FlyingHumanoid().plan).find("other_blocks"), std::string::npos);
   // A free schedule and unbounded time steps round-trip too.
   testing::SyntheticPlan s = StandingQuadruped();
   s.plan.contacts[1].free_schedule = true;
@@ -290,8 +303,29 @@ TEST(PlanRead, MalformedFieldsNameTheirPath) {
                   "knots[2].com_velocity: is 3; expected an array of 3 numbers");
   ExpectReadError([](J& d) { d["version"] = "1"; },
                   "version: is the string \"1\"; expected an integer");
-  ExpectReadError([](J& d) { d["version"] = 6; },
-                  "version: unknown version 6; this wbp reads versions 1 to 5");
+  ExpectReadError([](J& d) { d["version"] = 7; },
+                  "version: unknown version 7; this wbp reads versions 1 to 6");
+  ExpectReadError(
+      [](J& d) {
+        d["other_blocks"] = J::array({{{"name", "b@1"}, {"values", {1.0, 2.0}}}});
+        d["version"] = 5;
+      },
+      "other_blocks: unknown field");
+  ExpectReadError(
+      [](J& d) {
+        d["other_blocks"] = J::array({{{"name", "b@1"}}});
+      },
+      "other_blocks[0].values: missing");
+  ExpectReadError(
+      [](J& d) {
+        d["other_blocks"] = J::array({{{"name", ""}, {"values", J::array()}}});
+      },
+      "other_blocks[0].name: is empty; expected a block name");
+  ExpectReadError(
+      [](J& d) {
+        d["other_blocks"] = J::array({{{"name", "b@1"}, {"values", {1.0, "x"}}}});
+      },
+      "other_blocks[0].values[1]: is the string \"x\"; expected a number");
   const auto periodic = [](J& d) {
     d["periodic"] = {
         {"stride", {0.5, 0.0, 0.0}},

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -113,6 +114,48 @@ TEST(TrajectoryGuessFromPlan, AnotherKnotCountResamplesThePlansTimes) {
     }
   }
   EXPECT_NEAR(t, plan.duration(), 1e-12);
+}
+
+// Blocks that are not knot quantities (here the humanoid run's sole contacts: each stance
+// knot's normal force shares, a block its friction_cone entry adds) are stored in the plan by
+// name and come back with it, so that the warm start is the plan's point in every block:
+// before they were, the shares restarted at 0, 3.9 N off their rows.
+TEST(TrajectoryGuessFromPlan, BlocksOutsideTheKnotsComeBackByName) {
+  const TrajectorySpec spec =
+      LoadTrajectorySpec(WBP_SOURCE_DIR "/examples/plans/humanoid_run.yaml");
+  const std::unique_ptr<TrajectoryProblem> trajectory = Build(spec);
+  const Problem& problem = trajectory->problem();
+  Eigen::VectorXd x = trajectory->InitialGuess();
+  // Values that no guess would give, within the bounds.
+  for (int i = 0; i < x.size(); ++i) {
+    if (problem.x_lower()[i] == problem.x_upper()[i]) continue;
+    x[i] = std::clamp(x[i] + 0.01 * ((i % 7) + 1), problem.x_lower()[i], problem.x_upper()[i]);
+  }
+  for (int offset : problem.unit_quaternion_offsets()) x.segment<4>(offset).normalize();
+  const Plan plan = trajectory->ToPlan(x);
+  int shares = 0;
+  for (const PlanBlockValues& block : plan.other_blocks)
+    if (block.name.find("normal_force_shares") != std::string::npos) ++shares;
+  EXPECT_GT(shares, 0);
+  const Eigen::VectorXd back = trajectory->GuessFromPlan(plan);
+  for (BlockId id = 0; id < problem.num_blocks(); ++id) {
+    const int offset = problem.block_offset(id), size = problem.block(id).size();
+    EXPECT_LE((back.segment(offset, size) - x.segment(offset, size)).lpNorm<Eigen::Infinity>(),
+              1e-15)
+        << problem.block(id).name;
+  }
+  // A plan of another knot count leaves them to the guess (their names carry knot indices).
+  Plan other = plan;
+  other.knots.pop_back();
+  const Eigen::VectorXd resampled = trajectory->GuessFromPlan(other);
+  const Eigen::VectorXd guess = trajectory->InitialGuess();
+  for (const PlanBlockValues& block : plan.other_blocks) {
+    for (BlockId id = 0; id < problem.num_blocks(); ++id) {
+      if (problem.block(id).name != block.name) continue;
+      const int offset = problem.block_offset(id), size = problem.block(id).size();
+      EXPECT_EQ(resampled.segment(offset, size), guess.segment(offset, size)) << block.name;
+    }
+  }
 }
 
 }  // namespace
