@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <lcm/lcm-cpp.hpp>
@@ -15,6 +16,7 @@
 #include "messaging/decode_message.h"
 #include "messaging/plan_messages.h"
 #include "messaging/plan_publisher.h"
+#include "messaging/receiving_url.h"
 #include "planning/model_cache.h"
 #include "planning/plan_io.h"
 #include "tests/planning/synthetic_plans.h"
@@ -43,6 +45,27 @@ lcmt_wbp_plan_request SomeRequest() {
   r.max_seconds = 2;
   r.deadline_seconds = 0;
   return r;
+}
+
+// The receiving clients' URL asks for a 4 MiB UDP receive buffer (a trot's result and plan
+// arrive together, ~320 kB, over Linux's default 212992 bytes), keeps a size the user set and
+// leaves other providers alone.
+TEST(ReceivingLcmUrl, AsksForALargeReceiveBuffer) {
+  const char* saved = std::getenv("LCM_DEFAULT_URL");
+  const std::string saved_value = saved ? saved : "";
+  unsetenv("LCM_DEFAULT_URL");
+  EXPECT_EQ(ReceivingLcmUrl(""), "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304");
+  setenv("LCM_DEFAULT_URL", "udpm://239.255.76.68:7668", 1);
+  EXPECT_EQ(ReceivingLcmUrl(""), "udpm://239.255.76.68:7668?recv_buf_size=4194304");
+  EXPECT_EQ(ReceivingLcmUrl("udpm://239.255.76.67:7667?ttl=1&recv_buf_size=100000"),
+            "udpm://239.255.76.67:7667?ttl=1&recv_buf_size=100000");
+  EXPECT_EQ(ReceivingLcmUrl("memq://"), "memq://");
+  EXPECT_EQ(ReceivingLcmUrl("file:///tmp/x.log?mode=r"), "file:///tmp/x.log?mode=r");
+  if (saved) {
+    setenv("LCM_DEFAULT_URL", saved_value.c_str(), 1);
+  } else {
+    unsetenv("LCM_DEFAULT_URL");
+  }
 }
 
 TEST(DecodeMessage, DecodesAGoodMessage) {

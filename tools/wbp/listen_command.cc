@@ -11,6 +11,7 @@
 
 #include "messaging/channels.h"
 #include "messaging/decode_message.h"
+#include "messaging/receiving_url.h"
 #include "tools/wbp/commands.h"
 #include "tools/wbp/finite_positive_number.h"
 #include "wbp/lcmt_wbp_cancel.hpp"
@@ -112,7 +113,8 @@ class Printer {
 };
 
 void Run(const ListenArguments& a) {
-  lcm::LCM bus(a.url);
+  // A receive buffer for results and plans of hundreds of kB (messaging/receiving_url.h).
+  lcm::LCM bus(ReceivingLcmUrl(a.url));
   if (!bus.good()) {
     throw std::runtime_error("cannot open the LCM bus (docs/lcm.md: multicast route)");
   }
@@ -143,7 +145,9 @@ void AddListenCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "listen", "print one line per wbp LCM message (default: every channel WBP_.*)");
   command->add_option("--channel", a->channels, "channel or regular expression (repeatable)");
-  command->add_option("--url", a->url, "LCM URL (default: LCM's)");
+  command->add_option("--url", a->url,
+                      "LCM URL (default: $LCM_DEFAULT_URL, else LCM's; udpm URLs get "
+                      "recv_buf_size=4194304 unless they set it)");
   command->add_option("--channel-prefix", a->channel_prefix,
                       "listen to PREFIX.* when no --channel is given (default WBP_)");
   command->add_option("--count", a->count, "exit after N messages")->check(FinitePositiveNumber());

@@ -22,6 +22,7 @@
 #include "messaging/channels.h"
 #include "messaging/decode_message.h"
 #include "messaging/plan_messages.h"
+#include "messaging/receiving_url.h"
 #include "planning/spec_fields.h"
 #include "tools/wbp/commands.h"
 #include "tools/wbp/finite_positive_number.h"
@@ -183,7 +184,8 @@ int Run(const RequestArguments& a) {
     }
   }
 
-  lcm::LCM bus(a.url);
+  // A receive buffer for results and plans of hundreds of kB (messaging/receiving_url.h).
+  lcm::LCM bus(ReceivingLcmUrl(a.url));
   if (!bus.good()) {
     throw std::runtime_error("cannot open the LCM bus (docs/lcm.md: multicast route)");
   }
@@ -282,7 +284,9 @@ void AddRequestCommand(CLI::App& app) {
                       "write the plan (JSON, also when unsolved) or the posture (when solved)");
   command->add_option("--timeout", a->timeout, "give up (and cancel) after S seconds")
       ->check(FinitePositiveNumber());
-  command->add_option("--url", a->url, "LCM URL (default: LCM's)");
+  command->add_option("--url", a->url,
+                      "LCM URL (default: $LCM_DEFAULT_URL, else LCM's; udpm URLs get "
+                      "recv_buf_size=4194304 unless they set it)");
   command->add_option("--channel-prefix", a->channel_prefix, "channel prefix (default WBP_)");
   command->add_option("--solver", a->solver, "solver backend (overrides the spec's)");
   command->add_option("--tolerance", a->tolerance, "feasibility tolerance (overrides the spec's)")
