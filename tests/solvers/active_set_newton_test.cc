@@ -84,25 +84,38 @@ IpoptOptions WithNewton(int iterations) {
   return options;
 }
 
+// The disc problem solved for `first`, then for `moved` cold and warm (near_solution, from the
+// first answer, with the Newton step on).
+struct Resolve {
+  SolveResult previous, cold, warm;
+};
+Resolve ResolveMoved(const Eigen::Vector3d& first, const Eigen::Vector3d& moved_target,
+                     Problem* moved) {
+  Resolve r;
+  Problem problem = MakeDiscProblem(first);
+  r.previous = IpoptSolver().Solve(problem);
+  *moved = MakeDiscProblem(moved_target);
+  r.cold = IpoptSolver().Solve(*moved);
+  WarmStart start = WarmStart::FromResult(r.previous);
+  start.near_solution = true;
+  r.warm = IpoptSolver(WithNewton(20)).Solve(*moved, start);
+  return r;
+}
+
 // The answer of the moved problem: Newton from the first problem's answer reaches IPOPT's cold
 // answer (x and multipliers), with the half-plane and the bound leaving the active set; IPOPT
 // does not run.
 TEST(ActiveSetNewtonTest, ReachesTheMovedProblemsAnswerWithAnotherActiveSet) {
   if (!IpoptBuilt()) GTEST_SKIP() << "ipopt is not built";
-  Problem first = MakeDiscProblem(Eigen::Vector3d(2, 0.3, -1));
-  const SolveResult previous = IpoptSolver().Solve(first);
+  Problem moved;
+  const auto [previous, cold, warm] =
+      ResolveMoved(Eigen::Vector3d(2, 0.3, -1), Eigen::Vector3d(0.3, 2, 0.5), &moved);
   ASSERT_TRUE(previous.ok()) << previous.message;
   // All three active at the first answer.
   EXPECT_NEAR(previous.x.head<2>().squaredNorm(), 1.0, 1e-7);
   EXPECT_NEAR(previous.x[1] - previous.x[0], -0.5, 1e-7);
   EXPECT_NEAR(previous.x[2], -0.2, 1e-7);
-
-  Problem moved = MakeDiscProblem(Eigen::Vector3d(0.3, 2, 0.5));
-  const SolveResult cold = IpoptSolver().Solve(moved);
   ASSERT_TRUE(cold.ok()) << cold.message;
-  WarmStart start = WarmStart::FromResult(previous);
-  start.near_solution = true;
-  const SolveResult warm = IpoptSolver(WithNewton(20)).Solve(moved, start);
   ASSERT_TRUE(warm.ok()) << warm.message;
   EXPECT_NE(warm.message.find("active-set Newton"), std::string::npos) << warm.message;
   EXPECT_NE(warm.message.find("IPOPT not run"), std::string::npos) << warm.message;
@@ -133,15 +146,11 @@ TEST(ActiveSetNewtonTest, ReachesTheMovedProblemsAnswerWithAnotherActiveSet) {
 // The other way: rows and a bound that were inactive join the active set.
 TEST(ActiveSetNewtonTest, AddsTheRowsTheMovedProblemMakesActive) {
   if (!IpoptBuilt()) GTEST_SKIP() << "ipopt is not built";
-  Problem first = MakeDiscProblem(Eigen::Vector3d(0.3, 2, 0.5));
-  const SolveResult previous = IpoptSolver().Solve(first);
+  Problem moved;
+  const auto [previous, cold, warm] =
+      ResolveMoved(Eigen::Vector3d(0.3, 2, 0.5), Eigen::Vector3d(2, 0.3, -1), &moved);
   ASSERT_TRUE(previous.ok()) << previous.message;
-  Problem moved = MakeDiscProblem(Eigen::Vector3d(2, 0.3, -1));
-  const SolveResult cold = IpoptSolver().Solve(moved);
   ASSERT_TRUE(cold.ok()) << cold.message;
-  WarmStart start = WarmStart::FromResult(previous);
-  start.near_solution = true;
-  const SolveResult warm = IpoptSolver(WithNewton(20)).Solve(moved, start);
   ASSERT_TRUE(warm.ok()) << warm.message;
   EXPECT_NE(warm.message.find("IPOPT not run"), std::string::npos) << warm.message;
   EXPECT_NE(warm.message.find("added"), std::string::npos) << warm.message;
