@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -76,9 +75,10 @@ class NewtonState {
     BuildStructure();
   }
 
-  int n() const { return n_; }
-  int m() const { return m_; }
-  int nq() const { return nq_; }
+  /// False if the KKT pattern could not be ordered or analysed (nothing else is then valid).
+  bool ordered() const { return ordered_; }
+  /// True if the last factorisation found a zero pivot (not only a wrong inertia).
+  bool last_singular() const { return last_singular_; }
 
   /// The start's point and the active set it implies.
   void Start(const WarmStart& start) {
@@ -418,12 +418,6 @@ class NewtonState {
     work_.resize(dim_ + sizes.max_rows);
   }
 
- public:
-  bool ordered() const { return ordered_; }
-  /// True if the last factorisation found a zero pivot (not only a wrong inertia).
-  bool last_singular() const { return last_singular_; }
-
- private:
   Problem& problem_;
   const ActiveSetNewtonOptions& options_;
   UnitQuaternionRows quaternions_;

@@ -18,6 +18,10 @@
 
 namespace wbp {
 
+/// (1e-9)^(1/4): mu^(1/4) at the barrier parameter IPOPT ends with, by which IPOPT scales its
+/// constraint regularisation (delta_c = jacobian_regularization_value * mu^(1/4)).
+inline constexpr double kFinalBarrierFourthRoot = 5.623413251903491e-3;
+
 /// Options of ActiveSetNewton.
 struct ActiveSetNewtonOptions {
   /// Newton iterations at most (factorisations of the KKT matrix: up to 4 more per iteration
@@ -29,10 +33,11 @@ struct ActiveSetNewtonOptions {
   /// magnitude (Problem::x_scale), at most this times IPOPT's s_d (max(1, mean |multiplier| /
   /// 100)): IPOPT's dual infeasibility test with user scaling.
   double optimality_tolerance = 1e-8;
-  /// The -delta_c on the diagonal of the constraint rows (IPOPT's jacobian_regularization
-  /// times mu^(1/4) at its final mu of about 1e-9): the problems' redundant rows (held contacts,
-  /// periodic CoM rows; docs/benchmarks.md) make the KKT matrix singular without it. > 0.
-  double constraint_regularization = 1e-8 * 5.6e-3;
+  /// The -delta_c on the diagonal of the constraint rows: IPOPT's jacobian_regularization
+  /// (1e-8) times mu^(1/4) at its final mu of about 1e-9 (kFinalBarrierFourthRoot). The
+  /// problems' redundant rows (held contacts, periodic CoM rows; docs/benchmarks.md) make the
+  /// KKT matrix singular without it. > 0.
+  double constraint_regularization = 1e-8 * kFinalBarrierFourthRoot;
   /// Bounds with |value| >= this are infinite (IpoptOptions::infinite_bound).
   double infinite_bound = 1e19;
   /// Fills `error` and returns false if an option is out of range.

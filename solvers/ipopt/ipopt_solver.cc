@@ -420,7 +420,11 @@ SolveResult IpoptSolver::DoSolve(Problem& problem, const WarmStart& warm_start,
     newton.max_iterations = options_.warm_start_newton_iterations;
     newton.feasibility_tolerance = options_.feasibility_tolerance;
     newton.optimality_tolerance = options_.optimality_tolerance;
-    newton.constraint_regularization = options_.jacobian_regularization * std::pow(1e-9, 0.25);
+    // IPOPT's delta_c at its final mu; with jacobian_regularization 0 (IPOPT: none) the Newton
+    // step still needs one for the redundant rows, and takes IPOPT's default 1e-8.
+    const double delta_c =
+        options_.jacobian_regularization > 0.0 ? options_.jacobian_regularization : 1e-8;
+    newton.constraint_regularization = delta_c * kFinalBarrierFourthRoot;
     newton.infinite_bound = options_.infinite_bound;
     SolveResult newton_result;
     const ActiveSetNewtonReport report =

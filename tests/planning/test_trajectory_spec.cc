@@ -77,6 +77,20 @@ TEST(TrajectorySpec, VariableScalingCanBeTurnedOff) {
                 .find("jacobian_regularization must be >= 0"),
             std::string::npos)
       << ErrorOf(Minimal("solver: {jacobian_regularization: -1}\n"));
+  // The re-plan's Newton step: 20 iterations by default, 0 turns it off, a count or an error.
+  EXPECT_EQ(
+      ParseTrajectorySpec(Minimal(""), "t.yaml", kDir).solver_options.warm_start_newton_iterations,
+      20);
+  EXPECT_EQ(
+      ParseTrajectorySpec(Minimal("solver: {warm_start_newton_iterations: 0}\n"), "t.yaml", kDir)
+          .solver_options.warm_start_newton_iterations,
+      0);
+  for (const char* bad : {"-1", "2.5", "many"}) {
+    const std::string error =
+        ErrorOf(Minimal(std::string("solver: {warm_start_newton_iterations: ") + bad + "}\n"));
+    EXPECT_NE(error.find("solver.warm_start_newton_iterations: expected"), std::string::npos)
+        << error;
+  }
   EXPECT_EQ(ParseTrajectorySpec(Minimal("solver: {ipopt_linear_solver: mumps}\n"), "t.yaml", kDir)
                 .solver_options.ipopt_linear_solver,
             "mumps");

@@ -222,6 +222,12 @@ TEST(ActiveSetNewtonTest, RunsOnlyForANearPrimalDualStartAndWhenEnabled) {
     ASSERT_TRUE(r->ok()) << r->message;
     EXPECT_EQ(r->message.find("Newton"), std::string::npos) << r->message;
   }
+  // Without IPOPT's Jacobian regularisation the step still has its delta_c and converges.
+  IpoptOptions unregularized = WithNewton(20);
+  unregularized.jacobian_regularization = 0.0;
+  const SolveResult newton = IpoptSolver(unregularized).Solve(moved, near);
+  ASSERT_TRUE(newton.ok()) << newton.message;
+  EXPECT_NE(newton.message.find("IPOPT not run"), std::string::npos) << newton.message;
   CommonSolverOptions bad;
   bad.warm_start_newton_iterations = -1;
   std::string error;
